@@ -1,0 +1,527 @@
+"""Run strategies on fire scenarios for many seeds; write per-episode rows; summarise them.
+
+One episode is one ``Simulation`` run from ``reset(seed)`` to its end, driven by a fresh strategy.
+Every (strategy, level) pair gets one ``Simulation`` that is reset for each of its seeds. Each
+finished episode becomes a row (the columns of :data:`COLUMNS`) that is appended to the CSV file at
+once, flushed and fsync'ed, so an interrupted run keeps what it finished and ``resume=True`` picks up
+where it stopped (rows are keyed by seed, strategy and level).
+
+:func:`summarise` turns rows into per-(strategy, level) means and standard errors of the six metrics
+of SPEC §5; :func:`format_summary` prints them as ``mean ± sem``.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import csv
+import math
+import multiprocessing
+import os
+import sys
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from firescape.building.model import Building
+from firescape.sim.config import SimConfig
+from firescape.sim.fire import FireScenario, LevelError
+from firescape.sim.simulation import Simulation
+
+# The per-episode CSV columns, in order.
+COLUMNS: tuple[str, ...] = (
+    "seed",
+    "strategy",
+    "level",
+    "smoke_deaths",
+    "fire_deaths",
+    "survival_rate",
+    "evacuation_time_s",
+    "remaining_health",
+    "global_health",
+    "duration_s",
+    "spread_fires",
+    "difficulty",
+    "evacuated",
+    "population",
+    "building",
+)
+_INT_COLUMNS = frozenset({"seed", "smoke_deaths", "fire_deaths", "spread_fires", "evacuated", "population"})
+_STR_COLUMNS = frozenset({"strategy", "level", "building"})
+
+# The six metrics of SPEC §5 that the summary reports, with their table headings.
+METRICS: tuple[str, ...] = (
+    "smoke_deaths",
+    "fire_deaths",
+    "survival_rate",
+    "evacuation_time_s",
+    "remaining_health",
+    "global_health",
+)
+_HEADINGS = {
+    "smoke_deaths": "smoke deaths",
+    "fire_deaths": "fire deaths",
+    "survival_rate": "survival (%)",
+    "evacuation_time_s": "evac. time (s)",
+    "remaining_health": "remaining health",
+    "global_health": "global health",
+}
+# (scale, decimals) of each metric in the text table; survival is shown in percent.
+_DISPLAY = {
+    "smoke_deaths": (1.0, 2),
+    "fire_deaths": (1.0, 2),
+    "survival_rate": (100.0, 1),
+    "evacuation_time_s": (1.0, 1),
+    "remaining_health": (1.0, 2),
+    "global_health": (1.0, 2),
+}
+
+
+class ResultsFileError(ValueError):
+    """The results CSV cannot be used as asked (exists, wrong header, malformed row); names the file."""
+
+
+@dataclass(frozen=True)
+class _Episode:
+    """One requested episode; ``index`` is its place in the requested order."""
+
+    index: int
+    strategy: str
+    level: str  # the level as given (a name or a path)
+    label: str  # the level's label as written in the CSV
+    seed: int
+
+    @property
+    def key(self) -> tuple[int, str, str]:
+        return (self.seed, self.strategy, self.label)
+
+
+def _as_list(value: str | Iterable[str], what: str) -> list[str]:
+    items = [value] if isinstance(value, str) else list(value)
+    if not items:
+        raise ValueError(f"no {what} given")
+    unique: list[str] = []
+    for item in items:
+        if not isinstance(item, str):
+            raise TypeError(f"{what} must be names (str), got {item!r}")
+        if item not in unique:
+            unique.append(item)
+    return unique
+
+
+def _scenario(level: str) -> FireScenario:
+    """``FireScenario.from_name`` with an unreadable shipped level reported as a LevelError."""
+    try:
+        return FireScenario.from_name(level)
+    except LevelError:
+        raise
+    except OSError as exc:
+        raise LevelError(f"level '{level}': cannot read its level file ({exc})") from None
+
+
+def _make_strategy(name: str):
+    from firescape.policies import make_strategy  # imported late: policies import the simulator
+
+    return make_strategy(name)
+
+
+def _new_simulation(
+    building: Building, strategy: str, level: str, population: int | None, config: SimConfig | None
+) -> Simulation:
+    robots = _make_strategy(strategy).robots_present
+    return Simulation(building, config=config, fire=_scenario(level), robots=robots, population=population)
+
+
+def _play(sim: Simulation, episode: _Episode, building_name: str) -> dict[str, Any]:
+    """Run one episode on ``sim`` with a fresh strategy and return its CSV row."""
+    strategy = _make_strategy(episode.strategy)
+    sim.reset(episode.seed)
+    strategy.reset(sim)
+    result = sim.run(strategy)
+    row: dict[str, Any] = {"seed": episode.seed, "strategy": episode.strategy, "level": episode.label}
+    row.update(result.as_row())
+    row["building"] = building_name
+    return {column: row[column] for column in COLUMNS}
+
+
+# --------------------------------------------------------------------------------------------------
+# the results file
+
+
+def parse_row(raw: dict[str, str], *, where: str) -> dict[str, Any]:
+    """A CSV row (strings) as typed values; raises ResultsFileError naming ``where``."""
+    row: dict[str, Any] = {}
+    for column in COLUMNS:
+        text = raw.get(column)
+        if text is None:
+            raise ResultsFileError(f"{where}: missing column '{column}'")
+        try:
+            if column in _STR_COLUMNS:
+                row[column] = text
+            elif column in _INT_COLUMNS:
+                row[column] = int(text)
+            else:
+                row[column] = float(text)
+        except ValueError:
+            raise ResultsFileError(f"{where}: column '{column}': not a number: {text!r}") from None
+    return row
+
+
+def read_results(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
+    """The rows of a results CSV written by :func:`run_episodes`, typed; checks the header."""
+    rows, _ = _read_existing(Path(path), repair=False)
+    return rows
+
+
+def _read_existing(path: Path, *, repair: bool) -> tuple[list[dict[str, Any]], bool]:
+    """Rows of an existing results file and whether it has a header. With ``repair``, a last line
+    cut short by an interrupted write is removed from the file."""
+    data = path.read_bytes()
+    if repair and data and not data.endswith(b"\n"):
+        cut = data.rfind(b"\n") + 1
+        with open(path, "r+b") as fh:
+            fh.truncate(cut)
+            fh.flush()
+            os.fsync(fh.fileno())
+        print(f"firescape: {path}: removed an incomplete last line (an interrupted write)", file=sys.stderr)
+        data = data[:cut]
+    lines = data.decode("utf-8").splitlines()
+    if not lines:
+        return [], False
+    reader = csv.reader(lines)
+    header = next(reader)
+    if tuple(header) != COLUMNS:
+        raise ResultsFileError(
+            f"{path}: its header is not that of a firescape results file ({', '.join(COLUMNS)}); "
+            "use --force to overwrite it or --out for another file"
+        )
+    rows = []
+    for number, fields in enumerate(reader, start=2):
+        where = f"{path}, line {number}"
+        if len(fields) != len(COLUMNS):
+            raise ResultsFileError(f"{where}: expected {len(COLUMNS)} fields, got {len(fields)}")
+        rows.append(parse_row(dict(zip(COLUMNS, fields, strict=True)), where=where))
+    return rows, True
+
+
+class _CsvSink:
+    """Appends rows to the results file, each flushed and fsync'ed as soon as it is written."""
+
+    def __init__(self, path: Path, *, append: bool, header: bool) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.path = path
+        self._fh = open(path, "a" if append else "w", newline="", encoding="utf-8")  # noqa: SIM115
+        self._writer = csv.writer(self._fh, lineterminator="\n")
+        if header:
+            self._writer.writerow(COLUMNS)
+            self._sync()
+
+    def write(self, row: dict[str, Any]) -> None:
+        self._writer.writerow([row[column] for column in COLUMNS])
+        self._sync()
+
+    def _sync(self) -> None:
+        self._fh.flush()
+        os.fsync(self._fh.fileno())
+
+    def close(self) -> None:
+        self._fh.close()
+
+
+# --------------------------------------------------------------------------------------------------
+# parallel workers
+
+_WORKER: dict[str, Any] = {}
+
+
+def _init_worker(building: Building, population: int | None, config: SimConfig | None) -> None:
+    # one Numba thread per worker process: the processes are the parallelism. A spawned worker has
+    # imported Numba (through this module) but launched no threads yet, so the setting still applies.
+    os.environ["NUMBA_NUM_THREADS"] = "1"
+    from numba.core import config as numba_config
+
+    numba_config.reload_config()
+    _WORKER.update(building=building, population=population, config=config, sims={})
+
+
+def _worker_play(episode: _Episode) -> dict[str, Any]:
+    sims: dict[tuple[str, str], Simulation] = _WORKER["sims"]
+    pair = (episode.strategy, episode.level)
+    if pair not in sims:
+        sims[pair] = _new_simulation(
+            _WORKER["building"], episode.strategy, episode.level, _WORKER["population"], _WORKER["config"]
+        )
+    return _play(sims[pair], episode, _WORKER["building"].name)
+
+
+# --------------------------------------------------------------------------------------------------
+# running
+
+
+class EpisodeRun:
+    """A checked plan of episodes: strategies, levels and simulations built, the results file
+    inspected. Construction raises (ValueError and its subclasses BuildingError, LevelError,
+    ConfigError, ResultsFileError; OSError for an unreadable file) before any episode runs;
+    :meth:`run` plays the episodes that are still missing. See :func:`run_episodes` for the arguments.
+    """
+
+    def __init__(
+        self,
+        building: Building,
+        strategy_name: str | Sequence[str],
+        level_name: str | Sequence[str],
+        seeds: Iterable[int],
+        *,
+        population: int | None = None,
+        config: SimConfig | None = None,
+        csv_path: str | os.PathLike[str] | None = None,
+        resume: bool = False,
+        force: bool = False,
+        progress: bool = True,
+        workers: int = 1,
+    ) -> None:
+        strategies = _as_list(strategy_name, "strategies")
+        levels = _as_list(level_name, "levels")
+        seed_list = [int(s) for s in seeds]
+        if not seed_list:
+            raise ValueError("no seeds given")
+        if len(set(seed_list)) != len(seed_list):
+            raise ValueError("seeds must be distinct")
+        if any(s < 0 for s in seed_list):
+            raise ValueError("seeds must be >= 0")
+        if population is not None and (isinstance(population, bool) or int(population) < 1):
+            raise ValueError(f"population must be a positive integer, got {population!r}")
+        if int(workers) < 1:
+            raise ValueError(f"workers must be >= 1, got {workers!r}")
+        if resume and force:
+            raise ValueError("resume and force exclude each other")
+        if csv_path is None and (resume or force):
+            raise ValueError("resume and force need a results file (csv_path)")
+        self.building = building
+        self.population = population
+        self.config = config
+        self.progress = bool(progress)
+        self.workers = int(workers)
+        for name in strategies:
+            _make_strategy(name)  # unknown names fail here, before anything runs
+        # one simulation per (strategy, level); building it checks the level, population and building
+        self._sims: dict[tuple[str, str], Simulation] = {}
+        labels: dict[str, str] = {}
+        for level in levels:
+            labels[level] = _scenario(level).label
+        for strategy in strategies:
+            for level in levels:
+                self._sims[(strategy, level)] = _new_simulation(building, strategy, level, population, config)
+        self.episodes = [
+            _Episode(i, strategy, level, labels[level], seed)
+            for i, (strategy, level, seed) in enumerate(
+                (st, lv, sd) for st in strategies for lv in levels for sd in seed_list
+            )
+        ]
+        self.csv_path = Path(csv_path) if csv_path is not None else None
+        self.done: dict[tuple[int, str, str], dict[str, Any]] = {}
+        self._file_has_header = False
+        self._append = False
+        if self.csv_path is not None and self.csv_path.exists():
+            if self.csv_path.is_dir():
+                raise ResultsFileError(f"{self.csv_path}: is a directory, not a results file")
+            if resume:
+                self._load_resume()
+            elif not force:
+                raise ResultsFileError(
+                    f"{self.csv_path}: already exists; use --resume to continue it or --force to overwrite it"
+                )
+
+    def _load_resume(self) -> None:
+        assert self.csv_path is not None
+        rows, self._file_has_header = _read_existing(self.csv_path, repair=True)
+        self._append = True
+        wanted = {e.key: e for e in self.episodes}
+        for row in rows:
+            key = (row["seed"], row["strategy"], row["level"])
+            episode = wanted.get(key)
+            if episode is None or key in self.done:
+                continue
+            if row["building"] != self.building.name:
+                raise ResultsFileError(
+                    f"{self.csv_path}: seed {row['seed']} of {row['strategy']} on {row['level']} was run on "
+                    f"building '{row['building']}', not '{self.building.name}'; use another --out file"
+                )
+            expected = self._sims[(episode.strategy, episode.level)].n_people
+            if row["population"] != expected:
+                raise ResultsFileError(
+                    f"{self.csv_path}: seed {row['seed']} of {row['strategy']} on {row['level']} had "
+                    f"{row['population']} people, this run has {expected}; use another --out file"
+                )
+            self.done[key] = row
+
+    @property
+    def pending(self) -> list[_Episode]:
+        """The requested episodes that the results file does not hold yet, in order."""
+        return [e for e in self.episodes if e.key not in self.done]
+
+    def run(self) -> list[dict[str, Any]]:
+        """Play the pending episodes; return the rows of all requested episodes in requested order."""
+        todo = self.pending
+        results: dict[int, dict[str, Any]] = {
+            e.index: self.done[e.key] for e in self.episodes if e.key in self.done
+        }
+        sink = None
+        if self.csv_path is not None:
+            sink = _CsvSink(self.csv_path, append=self._append, header=not self._file_has_header)
+            self._append, self._file_has_header = True, True
+        bar = tqdm(
+            total=len(todo),
+            unit="episode",
+            desc="episodes",
+            disable=None if self.progress else True,  # None: off when stderr is not a terminal
+            dynamic_ncols=True,
+        )
+        try:
+            if self.workers == 1 or len(todo) <= 1:
+                for episode in todo:
+                    bar.set_postfix_str(f"{episode.strategy} on {episode.label}", refresh=False)
+                    row = _play(self._sims[(episode.strategy, episode.level)], episode, self.building.name)
+                    self._finish(episode, row, results, sink, bar)
+            else:
+                self._run_parallel(todo, results, sink, bar)
+        finally:
+            bar.close()
+            if sink is not None:
+                sink.close()
+        return [results[e.index] for e in self.episodes]
+
+    def _finish(
+        self, episode: _Episode, row: dict[str, Any], results: dict, sink: _CsvSink | None, bar: tqdm
+    ) -> None:
+        results[episode.index] = row
+        self.done[episode.key] = row
+        if sink is not None:
+            sink.write(row)
+        bar.update(1)
+
+    def _run_parallel(self, todo: list[_Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
+        # spawn, not fork: a forked child would inherit the parent's Numba thread pool
+        context = multiprocessing.get_context("spawn")
+        with concurrent.futures.ProcessPoolExecutor(
+            max_workers=min(self.workers, len(todo)),
+            mp_context=context,
+            initializer=_init_worker,
+            initargs=(self.building, self.population, self.config),
+        ) as pool:
+            futures = {pool.submit(_worker_play, episode): episode for episode in todo}
+            try:
+                for future in concurrent.futures.as_completed(futures):
+                    self._finish(futures[future], future.result(), results, sink, bar)
+            except BaseException:
+                pool.shutdown(wait=True, cancel_futures=True)
+                raise
+
+
+def run_episodes(
+    building: Building,
+    strategy_name: str | Sequence[str],
+    level_name: str | Sequence[str],
+    seeds: Iterable[int],
+    *,
+    population: int | None = None,
+    config: SimConfig | None = None,
+    csv_path: str | os.PathLike[str] | None = None,
+    resume: bool = False,
+    force: bool = False,
+    progress: bool = True,
+    workers: int = 1,
+) -> list[dict[str, Any]]:
+    """Run every strategy on every level for every seed and return one row per episode.
+
+    Args:
+        building: the building to simulate.
+        strategy_name: a strategy name ('none', 'greedy') or a list of them.
+        level_name: a level ('L1'..'L5', 'random', 'none' or a level-file path) or a list of them.
+        seeds: episode seeds; each (strategy, level) pair runs every seed.
+        population: total head count overriding the building's own.
+        config: simulator settings (default ``SimConfig()``).
+        csv_path: if given, each row is appended to this CSV as its episode finishes.
+        resume: continue an existing results file: episodes whose (seed, strategy, level) it holds
+            are not run again and their stored rows are returned.
+        force: overwrite an existing results file. Without ``resume`` or ``force`` an existing file
+            is an error.
+        progress: show a progress bar (on a terminal only).
+        workers: processes to run episodes in; the rows are the same as with one.
+
+    Returns:
+        The rows (dicts with the keys of :data:`COLUMNS`) in requested order: strategy, then level,
+        then seed.
+    """
+    return EpisodeRun(
+        building, strategy_name, level_name, seeds, population=population, config=config, csv_path=csv_path,
+        resume=resume, force=force, progress=progress, workers=workers,
+    ).run()
+
+
+# --------------------------------------------------------------------------------------------------
+# summary
+
+
+def _mean_sem(values: list[float]) -> tuple[float, float]:
+    """Mean and standard error of the mean (ddof = 1) of the defined (non-NaN) values."""
+    x = np.asarray(values, dtype=float)
+    x = x[~np.isnan(x)]
+    if x.size == 0:
+        return math.nan, math.nan
+    mean = float(x.mean())
+    sem = float(x.std(ddof=1) / math.sqrt(x.size)) if x.size > 1 else math.nan
+    return mean, sem
+
+
+def summarise(rows: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per (strategy, level), in order of first appearance: ``n`` episodes and, for each metric in
+    :data:`METRICS`, ``<metric>_mean`` and ``<metric>_sem`` (standard error of the mean, ddof = 1).
+
+    Evacuation time and remaining health are undefined (NaN) in an episode where nobody got out;
+    such episodes are left out of that metric's mean. A SEM of fewer than two values is NaN.
+    """
+    groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for row in rows:
+        groups.setdefault((row["strategy"], row["level"]), []).append(row)
+    table = []
+    for (strategy, level), members in groups.items():
+        entry: dict[str, Any] = {"strategy": strategy, "level": level, "n": len(members)}
+        for metric in METRICS:
+            mean, sem = _mean_sem([float(r[metric]) for r in members])
+            entry[f"{metric}_mean"] = mean
+            entry[f"{metric}_sem"] = sem
+        table.append(entry)
+    return table
+
+
+def _cell(mean: float, sem: float, metric: str) -> str:
+    scale, decimals = _DISPLAY[metric]
+    if math.isnan(mean):
+        return "n/a"
+    text = f"{mean * scale:.{decimals}f}"
+    if not math.isnan(sem):
+        text += f" ± {sem * scale:.{decimals}f}"
+    return text
+
+
+def format_summary(table: list[dict[str, Any]]) -> str:
+    """The summary as a text table, one line per strategy and level, each metric as mean ± sem."""
+    header = ["strategy", "level", "n"] + [_HEADINGS[m] for m in METRICS]
+    lines = [
+        [str(e["strategy"]), str(e["level"]), str(e["n"])]
+        + [_cell(e[f"{m}_mean"], e[f"{m}_sem"], m) for m in METRICS]
+        for e in table
+    ]
+    widths = [max(len(r[i]) for r in [header, *lines]) for i in range(len(header))]
+    left = 2  # strategy and level are left-aligned, numbers right-aligned
+
+    def fmt(cells: list[str]) -> str:
+        pairs = enumerate(zip(cells, widths, strict=True))
+        return "  ".join(c.ljust(w) if i < left else c.rjust(w) for i, (c, w) in pairs)
+
+    rule = "  ".join("-" * w for w in widths)
+    return "\n".join([fmt(header), rule, *(fmt(r) for r in lines)])

@@ -1,0 +1,18 @@
+"""The no-robot baseline (§V-B-1): people find their own way out."""
+
+from __future__ import annotations
+
+from firescape.sim.simulation import Simulation
+
+
+class NoRobots:
+    """No robots in the building at all."""
+
+    name = "none"
+    robots_present = False
+
+    def reset(self, sim: Simulation) -> None:
+        pass
+
+    def act(self, sim: Simulation) -> None:
+        pass

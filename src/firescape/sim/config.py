@@ -1,0 +1,101 @@
+"""Simulator settings: every number SPEC §1 leaves open, with its default and its unit."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any
+
+
+class ConfigError(ValueError):
+    """A bad configuration value; the message names the key."""
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """World settings. Defaults follow SPEC.md; the ones marked (ours) there are choices of ours."""
+
+    dt_s: float = 0.1
+    max_duration_s: float = 300.0
+    # health and smoke (§1.4)
+    initial_health: float = 100.0
+    smoke_damage_per_s: float = 0.5
+    # people (§1.5)
+    walk_speed_mean_mps: float = 1.34
+    walk_speed_std_mps: float = 0.26
+    walk_speed_min_mps: float = 0.6
+    walk_speed_max_mps: float = 2.0
+    body_radius_m: float = 0.25
+    max_density_per_m2: float = 5.4  # Weidmann's jam density
+    weidmann_gamma: float = 1.913
+    fov_deg: float = 120.0
+    n_rays: int = 17
+    view_range_m: float = 10.0
+    sign_range_m: float = 20.0  # exits and stair doors are recognised this far (their signs)
+    memory_size: int = 10
+    follow_radius_m: float = 6.0
+    follow_distance_m: float = 1.5
+    leader_grace_s: float = 3.0
+    think_interval_s: float = 0.2  # how often a person re-perceives and decides
+    door_preference: float = 0.6  # chance an explorer picks an unvisited door over an open direction
+    stuck_time_s: float = 4.0
+    flame_avoid_radius_m: float = 1.5
+    spawn_fire_clearance_m: float = 2.0
+    stair_transit_s: float = 10.0
+    stair_flow_per_s: float = 1.2
+    trust_probability: float = 1.0  # chance a person who sees a leader joins it (1 = unconditional)
+    # robots (§1.6)
+    robot_speed_mps: float = 1.2
+    snap_radius_m: float = 5.0
+    robot_fire_radius_m: float = 1.0
+    robot_reach_m: float = 0.3
+    # fire (§1.3)
+    spread_rate_per_s: float = 0.05  # ignition hazard per burning neighbour per second
+    fire_sources: int = 8
+    first_fire_s: float = 0.0
+    fire_interval_s: float = 10.0
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if f.type == "int" and (not isinstance(value, int) or isinstance(value, bool)):
+                raise ConfigError(f"sim config key '{f.name}': expected an integer, got {value!r}")
+            if f.type == "float":
+                if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                    raise ConfigError(f"sim config key '{f.name}': expected a finite number, got {value!r}")
+                object.__setattr__(self, f.name, float(value))
+        positive = ["dt_s", "max_duration_s", "initial_health", "walk_speed_mean_mps", "body_radius_m",
+                    "fov_deg", "view_range_m", "robot_speed_mps", "think_interval_s", "stair_flow_per_s"]
+        for name in positive:
+            if getattr(self, name) <= 0:
+                raise ConfigError(f"sim config key '{name}': expected > 0, got {getattr(self, name)}")
+        for name in ["n_rays", "memory_size"]:
+            if getattr(self, name) < 1:
+                raise ConfigError(f"sim config key '{name}': expected >= 1, got {getattr(self, name)}")
+        for name in ["door_preference", "trust_probability"]:
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ConfigError(f"sim config key '{name}': expected a value in [0, 1]")
+        if self.fire_sources < 0:
+            raise ConfigError("sim config key 'fire_sources': expected >= 0")
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], *, where: str = "sim config") -> SimConfig:
+        """Strict construction: an unknown key is an error that names it."""
+        if not isinstance(data, dict):
+            raise ConfigError(f"{where}: expected a mapping of keys to values, got {type(data).__name__}")
+        known = {f.name for f in dataclasses.fields(cls)}
+        for key in data:
+            if key not in known:
+                raise ConfigError(f"{where}: unknown key '{key}'; allowed keys: {', '.join(sorted(known))}")
+        try:
+            return cls(**data)
+        except ConfigError as e:
+            raise ConfigError(f"{where}: {e}") from None
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    @property
+    def think_every_ticks(self) -> int:
+        return max(1, int(round(self.think_interval_s / self.dt_s)))

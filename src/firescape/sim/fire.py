@@ -1,0 +1,216 @@
+"""Fire sources: snapping (eq. 8-9), validity of a placement, scenarios and level files."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from firescape.building.model import Building
+
+LEVEL_NAMES = ("L1", "L2", "L3", "L4", "L5")
+# Table I: difficulty coefficient F per floor (1-based floor 1, 2, 3); above floor 3 we continue
+# the table's step of 4 (ours).
+FLOOR_DIFFICULTY = (1.5, 5.5, 9.5)
+
+
+def floor_difficulty_coefficient(floor: int) -> float:
+    """F for a 0-based floor index (Table I; +4 per floor above the third, ours)."""
+    if floor < len(FLOOR_DIFFICULTY):
+        return FLOOR_DIFFICULTY[floor]
+    return FLOOR_DIFFICULTY[-1] + 4.0 * (floor - len(FLOOR_DIFFICULTY) + 1)
+
+
+def difficulty(source_floors: list[int], spread_fires: int) -> float:
+    """Eq. 11: h = (sum over sources of 1 / F_floor) * C."""
+    return sum(1.0 / floor_difficulty_coefficient(f) for f in source_floors) * spread_fires
+
+
+def snap_to_cell_centre(x_m: float, y_m: float, cell_size_m: float = 1.0) -> tuple[float, float]:
+    """Eq. 8-9: a fire source goes to the centre of the cell that contains (x, y)."""
+    return (
+        (math.floor(x_m / cell_size_m) + 0.5) * cell_size_m,
+        (math.floor(y_m / cell_size_m) + 0.5) * cell_size_m,
+    )
+
+
+class PlacementOutcome(Enum):
+    """The result of asking for a fire source."""
+
+    PLACED = "placed"
+    RELOCATED = "relocated"  # outside training an invalid request goes to a random valid cell
+    OUTSIDE = "outside the floor"
+    WALL = "on a wall"
+    DOOR = "on a door, stair door or exit"
+    BURNING = "on a burning cell"
+    OCCUPIED = "on a cell occupied by a person or robot"
+    NO_FLOOR = "on a floor that does not exist"
+
+    @property
+    def made_fire(self) -> bool:
+        return self in (PlacementOutcome.PLACED, PlacementOutcome.RELOCATED)
+
+
+class FireMode(Enum):
+    """Who decides where fire sources go."""
+
+    LEVEL = "level"  # fixed sources, times and spread seed from a level file
+    RANDOM = "random"  # uniformly random valid cells on uniformly random floors
+    NONE = "none"  # no fire at all
+    EXTERNAL = "external"  # the caller (the env's fire agent) places each due source
+
+
+@dataclass(frozen=True)
+class FireSource:
+    """A scheduled source: time, 0-based floor and position in metres."""
+
+    time_s: float
+    floor: int
+    x_m: float
+    y_m: float
+
+
+class LevelError(ValueError):
+    """A malformed level file; the message names the file and key."""
+
+
+@dataclass(frozen=True)
+class Level:
+    """A fixed fire scenario (Experiment 2)."""
+
+    name: str
+    building: str
+    spread_rate_per_s: float
+    spread_seed: int
+    sources: tuple[FireSource, ...]
+    description: str = ""
+    source_file: str = ""
+
+
+@dataclass(frozen=True)
+class FireScenario:
+    """A fire mode plus its level (for LEVEL) and, for RANDOM/EXTERNAL, the number of sources."""
+
+    mode: FireMode
+    level: Level | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_name(cls, name: str) -> FireScenario:
+        """'L1'..'L5', 'random', 'none', or a path to a level file."""
+        if name == "random":
+            return cls(FireMode.RANDOM)
+        if name == "none":
+            return cls(FireMode.NONE)
+        if name in LEVEL_NAMES:
+            return cls(FireMode.LEVEL, level=shipped_level(name))
+        path = Path(name)
+        if path.suffix in (".yaml", ".yml") or path.exists():
+            return cls(FireMode.LEVEL, level=load_level(path))
+        raise LevelError(
+            f"unknown level '{name}': expected one of {', '.join(LEVEL_NAMES)}, random, none, "
+            "or the path of a level file"
+        )
+
+    @property
+    def label(self) -> str:
+        return self.level.name if self.level is not None else self.mode.value
+
+
+_LEVEL_KEYS = {"firescape_level", "name", "building", "description", "spread_rate_per_s", "spread_seed", "sources"}
+_SOURCE_KEYS = {"time_s", "floor", "x", "y"}
+
+
+def parse_level(data: Any, source: str) -> Level:
+    """Strictly convert a level mapping (floors 1-based in the file) into a Level."""
+
+    def fail(msg: str) -> LevelError:
+        return LevelError(f"{source}: {msg}")
+
+    if not isinstance(data, dict):
+        raise fail("expected a mapping at the top level")
+    for key in data:
+        if key not in _LEVEL_KEYS:
+            raise fail(f"unknown key '{key}'; allowed keys: {', '.join(sorted(_LEVEL_KEYS))}")
+    for key in ("firescape_level", "name", "spread_rate_per_s", "spread_seed", "sources"):
+        if key not in data:
+            raise fail(f"missing required key '{key}'")
+    if data["firescape_level"] != 1:
+        raise fail(f"key 'firescape_level': expected 1, got {data['firescape_level']!r}")
+    rate = data["spread_rate_per_s"]
+    if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not 0 <= rate <= 10:
+        raise fail(f"key 'spread_rate_per_s': expected a number in [0, 10], got {rate!r}")
+    seed = data["spread_seed"]
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise fail(f"key 'spread_seed': expected a non-negative integer, got {seed!r}")
+    sources_raw = data["sources"]
+    if not isinstance(sources_raw, list) or not sources_raw:
+        raise fail("key 'sources': expected a non-empty list of {time_s, floor, x, y}")
+    sources = []
+    for k, item in enumerate(sources_raw):
+        where = f"sources[{k}]"
+        if not isinstance(item, dict):
+            raise fail(f"{where}: expected a mapping with keys time_s, floor, x, y")
+        for key in item:
+            if key not in _SOURCE_KEYS:
+                raise fail(f"{where}: unknown key '{key}'; allowed keys: floor, time_s, x, y")
+        for key in _SOURCE_KEYS:
+            if key not in item:
+                raise fail(f"{where}: missing key '{key}'")
+            v = item[key]
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise fail(f"{where}.{key}: expected a number, got {v!r}")
+        if not isinstance(item["floor"], int) or item["floor"] < 1:
+            raise fail(f"{where}.floor: expected a floor number >= 1, got {item['floor']!r}")
+        if item["time_s"] < 0:
+            raise fail(f"{where}.time_s: expected >= 0, got {item['time_s']!r}")
+        sources.append(FireSource(float(item["time_s"]), int(item["floor"]) - 1, float(item["x"]), float(item["y"])))
+    sources.sort(key=lambda s: s.time_s)
+    return Level(
+        name=str(data["name"]),
+        building=str(data.get("building", "default")),
+        spread_rate_per_s=float(rate),
+        spread_seed=int(seed),
+        sources=tuple(sources),
+        description=str(data.get("description", "")),
+        source_file=source,
+    )
+
+
+def load_level(path: str | Path) -> Level:
+    """Load a level file (YAML, read with safe_load)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise LevelError(f"{path}: cannot read level file ({e.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise LevelError(f"{path}: not valid YAML ({e})") from None
+    return parse_level(data, str(path))
+
+
+def shipped_level(name: str) -> Level:
+    """One of the shipped levels L1..L5 (for the default building)."""
+    if name not in LEVEL_NAMES:
+        raise LevelError(f"unknown shipped level '{name}': expected one of {', '.join(LEVEL_NAMES)}")
+    ref = resources.files("firescape.levels").joinpath(f"{name}.yaml")
+    return parse_level(yaml.safe_load(ref.read_text()), f"levels/{name}.yaml")
+
+
+def check_level_fits(level: Level, building: Building) -> None:
+    """A level names its building; its sources must lie on that building's floors."""
+    for k, s in enumerate(level.sources):
+        if s.floor >= building.n_floors or not (0 <= s.x_m < building.width_m and 0 <= s.y_m < building.depth_m):
+            raise LevelError(
+                f"{level.source_file}: sources[{k}] (floor {s.floor + 1}, x {s.x_m}, y {s.y_m}) lies outside "
+                f"building '{building.name}' ({building.n_floors} floors, {building.width_m} x "
+                f"{building.depth_m} m); level '{level.name}' is made for building '{level.building}'. "
+                "Use --level random, or write a level file for this building."
+            )

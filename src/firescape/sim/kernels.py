@@ -1,0 +1,1149 @@
+"""Compiled kernels for one simulator tick (Numba, nopython, cached).
+
+Positions are in metres; the grid is indexed ``[floor, row, col]`` with x along columns and y along
+rows. Each phase reads the state as it was at the start of the tick and writes its result to fresh
+arrays (or to fields no other person reads in the same phase), which are applied afterwards.
+The integer constants mirror the IntEnums of ``firescape.sim.state`` and ``firescape.building``
+(checked by a test).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from firescape.sim.rng import uniform
+
+# CellType
+WALL = 0
+FLOOR = 1
+DOOR = 2
+STAIR_UP = 3
+STAIR_DOWN = 4
+EXIT = 5
+# PersonStatus
+ACTIVE = 0
+IN_STAIRS = 1
+EVACUATED = 2
+DEAD_SMOKE = 3
+DEAD_FIRE = 4
+# PersonMode
+EXPLORER = 0
+FOLLOWER = 1
+# LeaderKind
+L_NONE = 0
+L_ROBOT = 1
+L_HUMAN = 2
+# TargetKind
+T_NONE = 0
+T_WAYPOINT = 1
+T_DOOR = 2
+T_EXIT = 3
+T_STAIR_DOWN = 4
+T_STAIR_UP = 5
+T_LEADER = 6
+# Command
+C_EXIT = 0
+C_DOWN = 1
+C_UP = 2
+# PersonEvent
+E_NONE = 0
+E_EVACUATED = 1
+E_DIED_SMOKE = 2
+E_DIED_FIRE = 3
+# random-draw purposes (third counter of rng.uniform)
+P_FIRE = 1
+P_DOOR_OR_DIR = 2
+P_DIRECTION = 3
+P_TURN = 4
+P_TRUST = 5
+
+INF = 1e18
+
+
+# ----------------------------------------------------------------------------------------------
+# grid helpers
+# ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
+    """March a ray through one floor's grid (DDA) from (x0, y0) metres.
+
+    Returns the distance to the first wall (or ``max_dist``). Fills ``hits`` (float64[6, 2]) with
+    the distance and flat cell index of the first cell of each kind passed before that wall:
+    rows DOOR, STAIR_UP, STAIR_DOWN, EXIT as their CellType, row 1 = first flame; -1 when none.
+    A stairwell's landing is signposted: ``sign_f[r, c, 0]`` / ``[..., 1]`` give the stair-down /
+    stair-up door a landing cell leads to (-1 if none), reported as a sighting of that door.
+    """
+    rows, cols = cells_f.shape
+    for k in range(6):
+        hits[k, 0] = -1.0
+        hits[k, 1] = -1.0
+    dx = math.cos(angle)
+    dy = math.sin(angle)
+    gx = x0 / cs
+    gy = y0 / cs
+    cx = int(math.floor(gx))
+    cy = int(math.floor(gy))
+    if dx > 0:
+        step_x = 1
+        t_max_x = (cx + 1 - gx) / dx
+        t_dx = 1.0 / dx
+    elif dx < 0:
+        step_x = -1
+        t_max_x = (gx - cx) / -dx
+        t_dx = -1.0 / dx
+    else:
+        step_x = 0
+        t_max_x = INF
+        t_dx = INF
+    if dy > 0:
+        step_y = 1
+        t_max_y = (cy + 1 - gy) / dy
+        t_dy = 1.0 / dy
+    elif dy < 0:
+        step_y = -1
+        t_max_y = (gy - cy) / -dy
+        t_dy = -1.0 / dy
+    else:
+        step_y = 0
+        t_max_y = INF
+        t_dy = INF
+    limit = max_dist / cs
+    t = 0.0
+    while True:
+        if t_max_x < t_max_y:
+            cx += step_x
+            t = t_max_x
+            t_max_x += t_dx
+        else:
+            cy += step_y
+            t = t_max_y
+            t_max_y += t_dy
+        if t > limit:
+            return max_dist
+        if cx < 0 or cy < 0 or cx >= cols or cy >= rows:
+            return t * cs
+        ct = cells_f[cy, cx]
+        if ct == WALL:
+            return t * cs
+        flat = cy * cols + cx
+        if burning_f[cy, cx] and hits[1, 0] < 0:
+            hits[1, 0] = t * cs
+            hits[1, 1] = flat
+        if ct >= DOOR and hits[ct, 0] < 0:
+            hits[ct, 0] = t * cs
+            hits[ct, 1] = flat
+        if sign_f[cy, cx, 0] >= 0 and hits[STAIR_DOWN, 0] < 0:
+            hits[STAIR_DOWN, 0] = t * cs
+            hits[STAIR_DOWN, 1] = sign_f[cy, cx, 0]
+        if sign_f[cy, cx, 1] >= 0 and hits[STAIR_UP, 0] < 0:
+            hits[STAIR_UP, 0] = t * cs
+            hits[STAIR_UP, 1] = sign_f[cy, cx, 1]
+
+
+@njit(cache=True)
+def line_of_sight(cells_f, x0, y0, x1, y1, cs):
+    """True if no wall cell lies on the segment between the two points (metres)."""
+    dist = math.hypot(x1 - x0, y1 - y0)
+    if dist < 1e-9:
+        return True
+    rows, cols = cells_f.shape
+    gx = x0 / cs
+    gy = y0 / cs
+    cx = int(math.floor(gx))
+    cy = int(math.floor(gy))
+    tx = int(math.floor(x1 / cs))
+    ty = int(math.floor(y1 / cs))
+    dx = (x1 - x0) / dist
+    dy = (y1 - y0) / dist
+    if dx > 0:
+        step_x = 1
+        t_max_x = (cx + 1 - gx) / dx
+        t_dx = 1.0 / dx
+    elif dx < 0:
+        step_x = -1
+        t_max_x = (gx - cx) / -dx
+        t_dx = -1.0 / dx
+    else:
+        step_x = 0
+        t_max_x = INF
+        t_dx = INF
+    if dy > 0:
+        step_y = 1
+        t_max_y = (cy + 1 - gy) / dy
+        t_dy = 1.0 / dy
+    elif dy < 0:
+        step_y = -1
+        t_max_y = (gy - cy) / -dy
+        t_dy = -1.0 / dy
+    else:
+        step_y = 0
+        t_max_y = INF
+        t_dy = INF
+    limit = dist / cs
+    while not (cx == tx and cy == ty):
+        if t_max_x < t_max_y:
+            if t_max_x > limit:
+                break
+            cx += step_x
+            t_max_x += t_dx
+        else:
+            if t_max_y > limit:
+                break
+            cy += step_y
+            t_max_y += t_dy
+        if cx < 0 or cy < 0 or cx >= cols or cy >= rows:
+            return False
+        if cells_f[cy, cx] == WALL:
+            return False
+    return True
+
+
+@njit(cache=True)
+def build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items):
+    """Counting sort of ACTIVE people into grid cells: ``cell_items[cell_start[k]:cell_start[k+1]]``."""
+    n_cells = n_floors * rows * cols
+    counts = np.zeros(n_cells + 1, dtype=np.int32)
+    key = np.full(pos.shape[0], -1, dtype=np.int32)
+    for i in range(pos.shape[0]):
+        if status[i] != ACTIVE:
+            continue
+        c = min(cols - 1, max(0, int(pos[i, 0] / cs)))
+        r = min(rows - 1, max(0, int(pos[i, 1] / cs)))
+        k = (floor[i] * rows + r) * cols + c
+        key[i] = k
+        counts[k + 1] += 1
+    cell_start[0] = 0
+    for k in range(n_cells):
+        cell_start[k + 1] = cell_start[k] + counts[k + 1]
+    fill = cell_start[:n_cells].copy()
+    for i in range(pos.shape[0]):
+        k = key[i]
+        if k >= 0:
+            cell_items[fill[k]] = i
+            fill[k] += 1
+
+
+@njit(cache=True)
+def in_memory(memory, i, cell):
+    for k in range(memory.shape[1]):
+        if memory[i, k] == cell:
+            return True
+    return False
+
+
+@njit(cache=True)
+def near_memory(memory, i, x, y, cols, cs, radius):
+    for k in range(memory.shape[1]):
+        m = memory[i, k]
+        if m >= 0:
+            mx = (m % cols + 0.5) * cs
+            my = (m // cols + 0.5) * cs
+            if (mx - x) ** 2 + (my - y) ** 2 < radius * radius:
+                return True
+    return False
+
+
+@njit(cache=True)
+def push_memory(memory, memory_head, i, cell):
+    if in_memory(memory, i, cell):
+        return
+    memory[i, memory_head[i]] = cell
+    memory_head[i] = (memory_head[i] + 1) % memory.shape[1]
+
+
+@njit(cache=True)
+def direction_ok(free, new, angle, heading, bar, tier):
+    """Whether a ray is a candidate exploration direction in the given preference tier."""
+    if free < 1.5 or free < bar:
+        return False
+    if tier == 2:
+        return True
+    if not new:
+        return False
+    return tier == 1 or abs(angle_diff(angle, heading)) <= 0.55 * math.pi
+
+
+@njit(cache=True)
+def angle_diff(a, b):
+    d = (a - b) % (2.0 * math.pi)
+    if d > math.pi:
+        d -= 2.0 * math.pi
+    return d
+
+
+# ----------------------------------------------------------------------------------------------
+# fire
+# ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def spread_fire(cells, burning, seed, tick, p_ignite, new_burning, spread_count):
+    """Stochastic CA: each burning cell ignites each 4-neighbour FLOOR/DOOR cell with prob p_ignite.
+
+    Reads ``burning`` only; writes ``new_burning`` (a copy with the new cells set) and adds the
+    number of spread fires per floor to ``spread_count``. Returns the number of new cells.
+    """
+    n_floors, rows, cols = cells.shape
+    new_burning[:] = burning
+    made = 0
+    for f in range(n_floors):
+        for r in range(rows):
+            for c in range(cols):
+                if burning[f, r, c] or (cells[f, r, c] != FLOOR and cells[f, r, c] != DOOR):
+                    continue
+                n_burning = 0
+                if r > 0 and burning[f, r - 1, c]:
+                    n_burning += 1
+                if r < rows - 1 and burning[f, r + 1, c]:
+                    n_burning += 1
+                if c > 0 and burning[f, r, c - 1]:
+                    n_burning += 1
+                if c < cols - 1 and burning[f, r, c + 1]:
+                    n_burning += 1
+                if n_burning == 0:
+                    continue
+                p = 1.0 - (1.0 - p_ignite) ** n_burning
+                if uniform(seed, tick, (f * rows + r) * cols + c, P_FIRE) < p:
+                    new_burning[f, r, c] = True
+                    spread_count[f] += 1
+                    made += 1
+    return made
+
+
+# ----------------------------------------------------------------------------------------------
+# people: perception and decisions
+# ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def think(
+    tick, t_s, seed, think_every, cs,
+    cells, burning, signs,
+    pos, floor, status, mode, heading,
+    leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
+    target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
+    old_mode, old_team, old_status, old_floor,
+    robot_pos, robot_alive, robot_cmd,
+    cell_start, cell_items,
+    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
+    trust_probability,
+):
+    """Perception (ray casting, seeing leaders) and mode/target decisions for people due this tick.
+
+    Reads other people's mode, team and status from the ``old_*`` copies, so every decision is made
+    from the state at the start of the tick.
+    """
+    n = pos.shape[0]
+    n_floors, rows, cols = cells.shape
+    n_robots = robot_pos.shape[0]
+    hits = np.empty((6, 2))
+    ray_free = np.empty(3 * n_rays)
+    ray_angle = np.empty(3 * n_rays)
+    ray_new = np.empty(3 * n_rays, dtype=np.bool_)
+    for i in range(n):
+        if status[i] != ACTIVE or (tick + i) % think_every != 0:
+            continue
+        f = floor[i]
+        cells_f = cells[f]
+        burning_f = burning[f]
+        x = pos[i, 0]
+        y = pos[i, 1]
+        # --- rays: what lies in the field of view --------------------------------------------
+        best_exit_d = INF
+        best_exit = -1
+        best_down_d = INF
+        best_down = -1
+        best_down_mem = -1
+        best_up_d = INF
+        best_up = -1
+        best_up_mem = -1
+        best_door_d = INF
+        best_door = -1
+        best_old_door_d = INF
+        best_old_door = -1
+        # an explorer at a decision point looks round (three looks); otherwise one look ahead
+        n_cones = 1
+        if mode[i] == EXPLORER:
+            tk = target_kind[i]
+            if tk == T_NONE or tk == T_LEADER:
+                n_cones = 3
+            elif tk == T_WAYPOINT or tk == T_DOOR:
+                tc = target_cell[i]
+                if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= stuck_time_s:
+                    n_cones = 3
+        n_all = n_rays * n_cones
+        for k in range(n_all):
+            cone = k // n_rays
+            kk = k % n_rays
+            a = heading[i] + cone * (2.0 * math.pi / 3.0)
+            if n_rays > 1:
+                a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
+            ray_angle[k] = a
+            free = cast_ray(cells_f, burning_f, signs[f], x, y, a, sign_range_m, cs, hits)
+            flame_d = hits[1, 0]
+            if flame_d >= 0 and flame_d < free:
+                free = flame_d
+            if free > view_range_m:
+                free = view_range_m
+            ray_free[k] = free
+            # a door counts as seen only if no flame lies before it
+            d = hits[EXIT, 0]
+            if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
+                best_exit_d = d
+                best_exit = int(hits[EXIT, 1])
+            d = hits[STAIR_DOWN, 0]
+            if d >= 0 and (flame_d < 0 or d < flame_d):
+                cell = int(hits[STAIR_DOWN, 1])
+                if not in_memory(memory, i, cell):
+                    if d < best_down_d:
+                        best_down_d = d
+                        best_down = cell
+                else:
+                    best_down_mem = cell
+            d = hits[STAIR_UP, 0]
+            if d >= 0 and (flame_d < 0 or d < flame_d):
+                cell = int(hits[STAIR_UP, 1])
+                if not in_memory(memory, i, cell):
+                    if d < best_up_d:
+                        best_up_d = d
+                        best_up = cell
+                else:
+                    best_up_mem = cell
+            d = hits[DOOR, 0]
+            if d >= 0 and (flame_d < 0 or d < flame_d):
+                cell = int(hits[DOOR, 1])
+                if d > 0.6 and d <= view_range_m:
+                    if not in_memory(memory, i, cell):
+                        if d < best_door_d:
+                            best_door_d = d
+                            best_door = cell
+                    elif d < best_old_door_d:
+                        best_old_door_d = d
+                        best_old_door = cell
+
+        if mode[i] == FOLLOWER:
+            # --- follower: keep sight of the leader, obey the team's command ----------------
+            r = team_robot[i]
+            cmd = robot_cmd[r] if r >= 0 else -1
+            match = -1
+            match_kind = T_NONE
+            if r >= 0 and robot_alive[r]:
+                if cmd == C_EXIT and best_exit >= 0:
+                    match = best_exit
+                    match_kind = T_EXIT
+                elif cmd == C_DOWN and f > 0:
+                    match = best_down if best_down >= 0 else best_down_mem
+                    match_kind = T_STAIR_DOWN
+                elif cmd == C_UP and f < n_floors - 1:
+                    match = best_up if best_up >= 0 else best_up_mem
+                    match_kind = T_STAIR_UP
+            if match >= 0:
+                mode[i] = EXPLORER
+                leader_kind[i] = L_NONE
+                leader_id[i] = -1
+                team_robot[i] = -1
+                nav_robot[i] = r
+                target_kind[i] = match_kind
+                target_cell[i] = match
+                target[i, 0] = (match % cols + 0.5) * cs
+                target[i, 1] = (match // cols + 0.5) * cs
+                progress_dist[i] = INF
+                progress_t[i] = t_s
+                continue
+            valid = False
+            lx = 0.0
+            ly = 0.0
+            j = leader_id[i]
+            if leader_kind[i] == L_ROBOT:
+                if robot_alive[j] and j == f:
+                    valid = True
+                    lx = robot_pos[j, 0]
+                    ly = robot_pos[j, 1]
+            elif leader_kind[i] == L_HUMAN:
+                if old_status[j] == ACTIVE and old_mode[j] == FOLLOWER and old_team[j] >= 0 and old_floor[j] == f:
+                    valid = True
+                    lx = pos[j, 0]
+                    ly = pos[j, 1]
+                    team_robot[i] = old_team[j]
+            if valid:
+                dl = math.hypot(lx - x, ly - y)
+                if dl <= view_range_m and line_of_sight(cells_f, x, y, lx, ly, cs):
+                    leader_seen_t[i] = t_s
+                    leader_last[i, 0] = lx
+                    leader_last[i, 1] = ly
+            if t_s - leader_seen_t[i] > leader_grace_s:
+                mode[i] = EXPLORER
+                leader_kind[i] = L_NONE
+                leader_id[i] = -1
+                team_robot[i] = -1
+                target_kind[i] = T_NONE
+            else:
+                target_kind[i] = T_LEADER
+                target[i, 0] = leader_last[i, 0]
+                target[i, 1] = leader_last[i, 1]
+                heading[i] = math.atan2(leader_last[i, 1] - y, leader_last[i, 0] - x)
+                continue
+
+        # --- explorer ------------------------------------------------------------------------
+        if best_exit >= 0:
+            if target_kind[i] != T_EXIT:
+                progress_dist[i] = INF
+                progress_t[i] = t_s
+            target_kind[i] = T_EXIT
+            target_cell[i] = best_exit
+            target[i, 0] = (best_exit % cols + 0.5) * cs
+            target[i, 1] = (best_exit // cols + 0.5) * cs
+            continue
+        if target_kind[i] == T_EXIT or target_kind[i] == T_STAIR_DOWN or target_kind[i] == T_STAIR_UP:
+            # committed to a door; keep it unless it has burnt off or progress stalled
+            tc = target_cell[i]
+            if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
+                continue
+            target_kind[i] = T_NONE
+            nav_robot[i] = -1
+        if f > 0 and best_down >= 0:
+            target_kind[i] = T_STAIR_DOWN
+            target_cell[i] = best_down
+            target[i, 0] = (best_down % cols + 0.5) * cs
+            target[i, 1] = (best_down // cols + 0.5) * cs
+            progress_dist[i] = INF
+            progress_t[i] = t_s
+            continue
+        # a robot or a member of a robot-led team within the follow radius
+        best_leader_d = INF
+        best_kind = L_NONE
+        best_id = -1
+        half_fov = 0.5 * fov_rad
+        for r in range(n_robots):
+            if robot_alive[r] and r == f:
+                dxr = robot_pos[r, 0] - x
+                dyr = robot_pos[r, 1] - y
+                d = math.hypot(dxr, dyr)
+                if d <= follow_radius_m and abs(angle_diff(math.atan2(dyr, dxr), heading[i])) <= half_fov:
+                    if line_of_sight(cells_f, x, y, robot_pos[r, 0], robot_pos[r, 1], cs):
+                        best_leader_d = d
+                        best_kind = L_ROBOT
+                        best_id = r
+        if best_kind == L_NONE:
+            reach = int(math.ceil(follow_radius_m / cs))
+            pc = int(x / cs)
+            pr = int(y / cs)
+            for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
+                for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
+                    k = (f * rows + rr) * cols + cc
+                    for q in range(cell_start[k], cell_start[k + 1]):
+                        j = cell_items[q]
+                        if j == i or old_mode[j] != FOLLOWER or old_team[j] < 0:
+                            continue
+                        dxj = pos[j, 0] - x
+                        dyj = pos[j, 1] - y
+                        d = math.hypot(dxj, dyj)
+                        if d > follow_radius_m or d >= best_leader_d:
+                            continue
+                        if abs(angle_diff(math.atan2(dyj, dxj), heading[i])) > half_fov:
+                            continue
+                        if line_of_sight(cells_f, x, y, pos[j, 0], pos[j, 1], cs):
+                            best_leader_d = d
+                            best_kind = L_HUMAN
+                            best_id = j
+        if best_kind != L_NONE and (
+            trust_probability >= 1.0 or uniform(seed, tick, i, P_TRUST) < trust_probability
+        ):
+            mode[i] = FOLLOWER
+            leader_kind[i] = best_kind
+            leader_id[i] = best_id
+            if best_kind == L_ROBOT:
+                team_robot[i] = best_id
+                leader_last[i, 0] = robot_pos[best_id, 0]
+                leader_last[i, 1] = robot_pos[best_id, 1]
+            else:
+                team_robot[i] = old_team[best_id]
+                leader_last[i, 0] = pos[best_id, 0]
+                leader_last[i, 1] = pos[best_id, 1]
+            leader_seen_t[i] = t_s
+            nav_robot[i] = -1
+            target_kind[i] = T_LEADER
+            target[i, 0] = leader_last[i, 0]
+            target[i, 1] = leader_last[i, 1]
+            continue
+        # explore: keep a current waypoint/door unless reached, burnt or stalled
+        if target_kind[i] == T_WAYPOINT or target_kind[i] == T_DOOR:
+            tc = target_cell[i]
+            if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
+                continue
+        # open directions whose end is not remembered, ahead rather than back where one came
+        # from; if every one is remembered, memory is ignored
+        longest_new = 0.0
+        longest_new_ahead = 0.0
+        longest = 0.0
+        for k in range(n_all):
+            if ray_free[k] < 1.5:
+                ray_new[k] = False
+                continue
+            d = ray_free[k] - 0.7
+            ex = x + d * math.cos(ray_angle[k])
+            ey = y + d * math.sin(ray_angle[k])
+            ray_new[k] = not near_memory(memory, i, ex, ey, cols, cs, 2.5 * cs)
+            if ray_free[k] > longest:
+                longest = ray_free[k]
+            if ray_new[k]:
+                if ray_free[k] > longest_new:
+                    longest_new = ray_free[k]
+                if abs(angle_diff(ray_angle[k], heading[i])) <= 0.55 * math.pi and ray_free[k] > longest_new_ahead:
+                    longest_new_ahead = ray_free[k]
+        # 0: ahead and new, 1: new, 2: anything open
+        tier = 0 if longest_new_ahead > 0.0 else (1 if longest_new > 0.0 else 2)
+        bar = 0.8 * (longest_new_ahead if tier == 0 else (longest_new if tier == 1 else longest))
+        chosen = -1
+        if longest > 0.0:
+            n_ok = 0
+            for k in range(n_all):
+                if direction_ok(ray_free[k], ray_new[k], ray_angle[k], heading[i], bar, tier):
+                    n_ok += 1
+            pick = int(uniform(seed, tick, i, P_DIRECTION) * n_ok)
+            for k in range(n_all):
+                if direction_ok(ray_free[k], ray_new[k], ray_angle[k], heading[i], bar, tier):
+                    if pick == 0:
+                        chosen = k
+                        break
+                    pick -= 1
+        # in an enclosed space (a room) a person makes for a door; in the open, for the open
+        p_door = 0.9 if longest_new < 6.0 else door_preference
+        if best_door >= 0 and uniform(seed, tick, i, P_DOOR_OR_DIR) < p_door:
+            target_kind[i] = T_DOOR
+            target_cell[i] = best_door
+            target[i, 0] = (best_door % cols + 0.5) * cs
+            target[i, 1] = (best_door // cols + 0.5) * cs
+            progress_dist[i] = INF
+            progress_t[i] = t_s
+            continue
+        if longest_new < 6.0 and best_old_door >= 0:
+            # an enclosed space with nothing new in it: go back out through a known door
+            target_kind[i] = T_DOOR
+            target_cell[i] = best_old_door
+            target[i, 0] = (best_old_door % cols + 0.5) * cs
+            target[i, 1] = (best_old_door // cols + 0.5) * cs
+            progress_dist[i] = INF
+            progress_t[i] = t_s
+            continue
+        if chosen >= 0:
+            d = ray_free[chosen] - 0.7
+            ex = x + d * math.cos(ray_angle[chosen])
+            ey = y + d * math.sin(ray_angle[chosen])
+            target_kind[i] = T_WAYPOINT
+            target[i, 0] = ex
+            target[i, 1] = ey
+            target_cell[i] = int(ey / cs) * cols + int(ex / cs)
+            progress_dist[i] = INF
+            progress_t[i] = t_s
+        elif best_door >= 0:
+            target_kind[i] = T_DOOR
+            target_cell[i] = best_door
+            target[i, 0] = (best_door % cols + 0.5) * cs
+            target[i, 1] = (best_door // cols + 0.5) * cs
+            progress_dist[i] = INF
+            progress_t[i] = t_s
+        else:
+            # nothing new in view: look left, right or behind, and decide again at the next look
+            target_kind[i] = T_NONE
+            u = uniform(seed, tick, i, P_TURN)
+            turn = 0.5 * math.pi if u < 0.4 else (-0.5 * math.pi if u < 0.8 else math.pi)
+            heading[i] = heading[i] + turn
+
+
+# ----------------------------------------------------------------------------------------------
+# people: movement
+# ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def move_people(
+    dt, t_s, cs, cells, burning,
+    pos, floor, status, heading, speed_free, target, target_kind, target_cell,
+    memory, memory_head, progress_dist, progress_t,
+    cell_start, cell_items,
+    radius, follow_distance_m, rho_max, gamma, flame_radius_m, new_pos,
+):
+    """Walk every active person towards its target (density-reduced speed, flame avoidance), then
+    separate bodies and push them out of walls. Reads ``pos``; writes ``new_pos``."""
+    n = pos.shape[0]
+    n_floors, rows, cols = cells.shape
+    pred = pos.copy()
+    for i in range(n):
+        if status[i] != ACTIVE:
+            continue
+        x = pos[i, 0]
+        y = pos[i, 1]
+        f = floor[i]
+        tk = target_kind[i]
+        if tk == T_NONE:
+            continue
+        dxt = target[i, 0] - x
+        dyt = target[i, 1] - y
+        dist = math.hypot(dxt, dyt)
+        stop_at = follow_distance_m if tk == T_LEADER else 0.05
+        if tk == T_WAYPOINT or tk == T_DOOR:
+            if dist < 0.45 * cs:
+                push_memory(memory, memory_head, i, target_cell[i])
+                target_kind[i] = T_NONE
+                continue
+        if dist + 0.25 < progress_dist[i]:
+            progress_dist[i] = dist
+            progress_t[i] = t_s
+        if dist <= stop_at:
+            continue
+        ux = dxt / dist
+        uy = dyt / dist
+        # local density from the 3 x 3 cells around
+        pc = min(cols - 1, max(0, int(x / cs)))
+        pr = min(rows - 1, max(0, int(y / cs)))
+        count = 0
+        fx = 0.0
+        fy = 0.0
+        for rr in range(max(0, pr - 1), min(rows, pr + 2)):
+            for cc in range(max(0, pc - 1), min(cols, pc + 2)):
+                k = (f * rows + rr) * cols + cc
+                count += cell_start[k + 1] - cell_start[k]
+        reach = int(math.ceil(flame_radius_m / cs))
+        for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
+            for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
+                if burning[f, rr, cc]:
+                    qx = min(max(x, cc * cs), (cc + 1) * cs)
+                    qy = min(max(y, rr * cs), (rr + 1) * cs)
+                    ddx = x - qx
+                    ddy = y - qy
+                    dd = math.hypot(ddx, ddy)
+                    if dd < flame_radius_m:
+                        w = (flame_radius_m - dd) / flame_radius_m
+                        if dd > 1e-6:
+                            fx += w * ddx / dd
+                            fy += w * ddy / dd
+        if fx != 0.0 or fy != 0.0:
+            # steer round the flames: keep the part of the wish that does not point into them
+            ux += 1.5 * fx
+            uy += 1.5 * fy
+            norm = math.hypot(ux, uy)
+            if norm > 1e-9:
+                ux /= norm
+                uy /= norm
+        rho = (count - 1) / (9.0 * cs * cs)
+        v = speed_free[i]
+        if rho > 0.05:
+            if rho >= rho_max:
+                v *= 0.05
+            else:
+                v *= max(0.05, 1.0 - math.exp(-gamma * (1.0 / rho - 1.0 / rho_max)))
+        step = min(v * dt, dist - stop_at if tk == T_LEADER else dist)
+        pred[i, 0] = x + ux * step
+        pred[i, 1] = y + uy * step
+        heading[i] = math.atan2(uy, ux)
+    # body separation (two Jacobi passes over predicted positions, using the old cell index)
+    min_d = 2.0 * radius
+    disp = np.zeros((n, 2))
+    for _ in range(2):
+        disp[:] = 0.0
+        for i in range(n):
+            if status[i] != ACTIVE:
+                continue
+            f = floor[i]
+            pc = min(cols - 1, max(0, int(pos[i, 0] / cs)))
+            pr = min(rows - 1, max(0, int(pos[i, 1] / cs)))
+            for rr in range(max(0, pr - 1), min(rows, pr + 2)):
+                for cc in range(max(0, pc - 1), min(cols, pc + 2)):
+                    k = (f * rows + rr) * cols + cc
+                    for q in range(cell_start[k], cell_start[k + 1]):
+                        j = cell_items[q]
+                        if j == i:
+                            continue
+                        ddx = pred[i, 0] - pred[j, 0]
+                        ddy = pred[i, 1] - pred[j, 1]
+                        d = math.hypot(ddx, ddy)
+                        if d < min_d:
+                            if d < 1e-9:
+                                # coincident: split along a direction fixed by the pair's order
+                                ang = 0.7 * (i - j)
+                                ddx = math.cos(ang)
+                                ddy = math.sin(ang)
+                                d = 0.0
+                            else:
+                                ddx /= d
+                                ddy /= d
+                            push = 0.5 * (min_d - d)
+                            disp[i, 0] += ddx * push
+                            disp[i, 1] += ddy * push
+        for i in range(n):
+            pred[i, 0] += disp[i, 0]
+            pred[i, 1] += disp[i, 1]
+    # walls are hard: push each body out of wall cells around it
+    for i in range(n):
+        if status[i] != ACTIVE:
+            new_pos[i, 0] = pos[i, 0]
+            new_pos[i, 1] = pos[i, 1]
+            continue
+        f = floor[i]
+        x = pred[i, 0]
+        y = pred[i, 1]
+        for _ in range(3):
+            pc = int(math.floor(x / cs))
+            pr = int(math.floor(y / cs))
+            for rr in range(pr - 1, pr + 2):
+                for cc in range(pc - 1, pc + 2):
+                    solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
+                    if not solid:
+                        solid = cells[f, rr, cc] == WALL
+                    if not solid:
+                        continue
+                    qx = min(max(x, cc * cs), (cc + 1) * cs)
+                    qy = min(max(y, rr * cs), (rr + 1) * cs)
+                    ddx = x - qx
+                    ddy = y - qy
+                    d = math.hypot(ddx, ddy)
+                    if d < radius:
+                        if d > 1e-9:
+                            x += ddx / d * (radius - d)
+                            y += ddy / d * (radius - d)
+        pc = int(math.floor(x / cs))
+        pr = int(math.floor(y / cs))
+        if pc < 0 or pr < 0 or pc >= cols or pr >= rows or cells[f, pr, pc] == WALL:
+            x = pos[i, 0]
+            y = pos[i, 1]
+        new_pos[i, 0] = x
+        new_pos[i, 1] = y
+
+
+# ----------------------------------------------------------------------------------------------
+# people: health, fire, exits and stairs
+# ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def update_people(
+    t_s, dt, cs, cells, burning, door_index, door_partner, door_floor, door_row, door_col,
+    door_land_row, door_land_col,
+    door_well, well_down_cell, well_next_free, stair_flow_per_s, stair_transit_s,
+    pos, floor, status, health, mode, heading, leader_kind, leader_id, team_robot,
+    target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
+    stair_door, stair_arrive_t, event_time, smoke_damage, person_event, nav_event_robot, arrived,
+):
+    """Apply smoke damage and deaths, evacuations, stair entries and arrivals for one tick."""
+    n = pos.shape[0]
+    n_floors, rows, cols = cells.shape
+    for i in range(n):
+        person_event[i] = E_NONE
+        nav_event_robot[i] = -1
+        arrived[i] = False
+        st = status[i]
+        if st != ACTIVE and st != IN_STAIRS:
+            continue
+        f = floor[i]
+        if st == ACTIVE:
+            pc = min(cols - 1, max(0, int(pos[i, 0] / cs)))
+            pr = min(rows - 1, max(0, int(pos[i, 1] / cs)))
+            if burning[f, pr, pc]:
+                status[i] = DEAD_FIRE
+                health[i] = 0.0
+                event_time[i] = t_s
+                person_event[i] = E_DIED_FIRE
+                continue
+            ct = cells[f, pr, pc]
+            if ct == EXIT:
+                status[i] = EVACUATED
+                event_time[i] = t_s
+                person_event[i] = E_EVACUATED
+                if nav_robot[i] >= 0 and target_kind[i] == T_EXIT:
+                    nav_event_robot[i] = nav_robot[i]
+                continue
+        health[i] -= smoke_damage
+        if health[i] <= 0.0:
+            health[i] = 0.0
+            status[i] = DEAD_SMOKE
+            event_time[i] = t_s
+            person_event[i] = E_DIED_SMOKE
+            continue
+        if st == IN_STAIRS:
+            if t_s >= stair_arrive_t[i]:
+                d = door_partner[stair_door[i]]
+                went_down = door_floor[d] < f
+                status[i] = ACTIVE
+                floor[i] = door_floor[d]
+                pos[i, 0] = (door_land_col[d] + 0.5) * cs
+                pos[i, 1] = (door_land_row[d] + 0.5) * cs
+                heading[i] = math.atan2(door_land_row[d] - door_row[d], door_land_col[d] - door_col[d])
+                mode[i] = EXPLORER
+                target_kind[i] = T_NONE
+                push_memory(memory, memory_head, i, door_row[d] * cols + door_col[d])
+                nxt = well_down_cell[door_well[d], door_floor[d]]
+                if went_down and nxt >= 0:
+                    # the stairs go on down: keep descending
+                    target_kind[i] = T_STAIR_DOWN
+                    target_cell[i] = nxt
+                    target[i, 0] = (nxt % cols + 0.5) * cs
+                    target[i, 1] = (nxt // cols + 0.5) * cs
+                    progress_dist[i] = INF
+                    progress_t[i] = t_s
+                arrived[i] = True
+            continue
+        tk = target_kind[i]
+        if tk == T_STAIR_DOWN or tk == T_STAIR_UP:
+            tc = target_cell[i]
+            tr = tc // cols
+            tcc = tc % cols
+            cx = (tcc + 0.5) * cs
+            cy = (tr + 0.5) * cs
+            if math.hypot(pos[i, 0] - cx, pos[i, 1] - cy) < 0.75 * cs:
+                d = door_index[f, tr, tcc]
+                if d >= 0:
+                    w = door_well[d]
+                    if t_s >= well_next_free[w]:
+                        well_next_free[w] = t_s + 1.0 / stair_flow_per_s
+                        status[i] = IN_STAIRS
+                        stair_door[i] = d
+                        stair_arrive_t[i] = t_s + stair_transit_s
+                        push_memory(memory, memory_head, i, tc)
+                        if nav_robot[i] >= 0:
+                            nav_event_robot[i] = nav_robot[i]
+                            nav_robot[i] = -1
+                        mode[i] = EXPLORER
+                        leader_kind[i] = L_NONE
+                        leader_id[i] = -1
+                        team_robot[i] = -1
+
+
+# ----------------------------------------------------------------------------------------------
+# robots
+# ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def bfs_field(passable, start_r, start_c, field):
+    """4-connected BFS distances (in cells) from one cell over ``passable``; -1 where unreached."""
+    rows, cols = passable.shape
+    field[:] = -1
+    if not passable[start_r, start_c]:
+        return
+    queue = np.empty(rows * cols, dtype=np.int32)
+    head = 0
+    tail = 0
+    field[start_r, start_c] = 0
+    queue[tail] = start_r * cols + start_c
+    tail += 1
+    while head < tail:
+        k = queue[head]
+        head += 1
+        r = k // cols
+        c = k % cols
+        d = field[r, c] + 1
+        for m in range(4):
+            rr = r + (1 if m == 0 else -1 if m == 1 else 0)
+            cc = c + (1 if m == 2 else -1 if m == 3 else 0)
+            if 0 <= rr < rows and 0 <= cc < cols and passable[rr, cc] and field[rr, cc] < 0:
+                field[rr, cc] = d
+                queue[tail] = rr * cols + cc
+                tail += 1
+
+
+@njit(cache=True)
+def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, field, scratch):
+    """Distance field towards the goal cell over fire-free main-area cells.
+
+    If the goal cannot be reached from the robot's cell, the goal becomes the reachable cell
+    nearest to it. Returns the flat index of the goal actually used (-1 if the robot is boxed in).
+    """
+    rows, cols = main_f.shape
+    passable = main_f & ~burning_f
+    rr = min(rows - 1, max(0, int(robot_y / cs)))
+    rc = min(cols - 1, max(0, int(robot_x / cs)))
+    passable[rr, rc] = True
+    bfs_field(passable, rr, rc, scratch)
+    if not (passable[goal_r, goal_c] and scratch[goal_r, goal_c] >= 0):
+        best = -1
+        best_d = INF
+        for r in range(rows):
+            for c in range(cols):
+                if scratch[r, c] >= 0:
+                    d = (r - goal_r) ** 2 + (c - goal_c) ** 2
+                    if d < best_d:
+                        best_d = d
+                        best = r * cols + c
+        if best < 0:
+            field[:] = -1
+            return -1
+        goal_r = best // cols
+        goal_c = best % cols
+    bfs_field(passable, goal_r, goal_c, field)
+    return goal_r * cols + goal_c
+
+
+@njit(cache=True)
+def move_robots(
+    dt, cs, cells, main_area, burning, robot_pos, robot_alive, robot_goal, robot_field, robot_dirty,
+    robot_near_fire, robot_reached_prev, speed, fire_radius_m, reach_m, fire_changed,
+    ev_reached, ev_fire, ev_destroyed, scratch,
+):
+    """Move each live robot one tick along its distance field and raise its events."""
+    n_robots = robot_pos.shape[0]
+    n_floors, rows, cols = cells.shape
+    for r in range(n_robots):
+        ev_reached[r] = False
+        ev_fire[r] = False
+        ev_destroyed[r] = False
+        if not robot_alive[r]:
+            continue
+        f = r
+        x = robot_pos[r, 0]
+        y = robot_pos[r, 1]
+        pr = min(rows - 1, max(0, int(y / cs)))
+        pc = min(cols - 1, max(0, int(x / cs)))
+        # destroyed: its cell burns, or every main-area neighbour burns
+        trapped = burning[f, pr, pc]
+        if not trapped:
+            n_open = 0
+            n_main = 0
+            for dr in range(-1, 2):
+                for dc in range(-1, 2):
+                    if dr == 0 and dc == 0:
+                        continue
+                    rr = pr + dr
+                    cc = pc + dc
+                    if 0 <= rr < rows and 0 <= cc < cols and main_area[f, rr, cc]:
+                        n_main += 1
+                        if not burning[f, rr, cc]:
+                            n_open += 1
+            trapped = n_main > 0 and n_open == 0
+        if trapped:
+            robot_alive[r] = False
+            ev_destroyed[r] = True
+            continue
+        if robot_dirty[r] or fire_changed[f]:
+            goal = robot_goal[r]
+            plan_robot(main_area[f], burning[f], x, y, goal // cols, goal % cols, cs, robot_field[r], scratch)
+            robot_dirty[r] = False
+        field = robot_field[r]
+        goal_x = x
+        goal_y = y
+        here = field[pr, pc]
+        if here == 0:
+            # in the goal cell: head for its centre
+            goal_x = (pc + 0.5) * cs
+            goal_y = (pr + 0.5) * cs
+        elif here > 0:
+            best = here
+            br = pr
+            bc = pc
+            for dr in range(-1, 2):
+                for dc in range(-1, 2):
+                    if dr == 0 and dc == 0:
+                        continue
+                    rr = pr + dr
+                    cc = pc + dc
+                    if not (0 <= rr < rows and 0 <= cc < cols):
+                        continue
+                    v = field[rr, cc]
+                    if v < 0:
+                        continue
+                    if dr != 0 and dc != 0 and (field[pr + dr, pc] < 0 or field[pr, pc + dc] < 0):
+                        continue
+                    if v < best:
+                        best = v
+                        br = rr
+                        bc = cc
+            goal_x = (bc + 0.5) * cs
+            goal_y = (br + 0.5) * cs
+        dxg = goal_x - x
+        dyg = goal_y - y
+        dist = math.hypot(dxg, dyg)
+        step = speed * dt
+        if dist > 1e-9:
+            if step >= dist:
+                x = goal_x
+                y = goal_y
+            else:
+                x += dxg / dist * step
+                y += dyg / dist * step
+        robot_pos[r, 0] = x
+        robot_pos[r, 1] = y
+        nr = min(rows - 1, max(0, int(y / cs)))
+        nc = min(cols - 1, max(0, int(x / cs)))
+        if field[nr, nc] == 0:
+            reached = math.hypot(x - (nc + 0.5) * cs, y - (nr + 0.5) * cs) <= reach_m
+        else:
+            reached = here < 0 and field[nr, nc] < 0  # boxed in: nothing to do until a new target
+        if reached and not robot_reached_prev[r]:
+            ev_reached[r] = True
+        robot_reached_prev[r] = reached
+        # a flame within fire_radius_m of the robot
+        near = False
+        reach = int(math.ceil(fire_radius_m / cs))
+        pr = min(rows - 1, max(0, int(y / cs)))
+        pc = min(cols - 1, max(0, int(x / cs)))
+        for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
+            for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
+                if burning[f, rr, cc]:
+                    qx = min(max(x, cc * cs), (cc + 1) * cs)
+                    qy = min(max(y, rr * cs), (rr + 1) * cs)
+                    if math.hypot(x - qx, y - qy) <= fire_radius_m:
+                        near = True
+        if near and not robot_near_fire[r]:
+            ev_fire[r] = True
+        robot_near_fire[r] = near
+
+
+# ----------------------------------------------------------------------------------------------
+# one tick
+# ----------------------------------------------------------------------------------------------
+@njit(cache=True)
+def tick(
+    tick_index, t_s, t_end, dt, seed, fire_seed, think_every, cs,
+    cells, main_area, signs, burning, new_burning, p_ignite, spread_count, fire_changed,
+    door_index, door_partner, door_floor, door_row, door_col, door_land_row, door_land_col, door_well,
+    well_down_cell, well_next_free, stair_flow_per_s, stair_transit_s,
+    pos, new_pos, floor, status, health, mode, heading, speed_free, leader_kind, leader_id, team_robot,
+    leader_seen_t, leader_last, target, target_kind, target_cell, memory, memory_head,
+    progress_dist, progress_t, nav_robot, stair_door, stair_arrive_t, event_time, person_event,
+    nav_event_robot, arrived,
+    robot_pos, robot_alive, robot_cmd, robot_goal, robot_field, robot_dirty, robot_near_fire,
+    robot_reached_prev, ev_reached, ev_fire, ev_destroyed,
+    cell_start, cell_items, scratch,
+    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
+    trust_probability, radius, follow_distance_m, rho_max, gamma, flame_radius_m,
+    smoke_damage, robot_speed, robot_fire_radius_m, robot_reach_m,
+):
+    """Advance the world by one tick: fire spread, perception and decisions, movement, then health,
+    exits and stairs, then robots. Each phase reads the state from before the tick."""
+    n_floors, rows, cols = cells.shape
+    build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items)
+    # fire: the next front, from the old one
+    before = spread_count.copy()
+    spread_fire(cells, burning, fire_seed, tick_index, p_ignite, new_burning, spread_count)
+    for f in range(n_floors):
+        if spread_count[f] != before[f]:
+            fire_changed[f] = True
+    # people decide from the old state
+    old_mode = mode.copy()
+    old_team = team_robot.copy()
+    old_status = status.copy()
+    old_floor = floor.copy()
+    think(
+        tick_index, t_s, seed, think_every, cs, cells, burning, signs,
+        pos, floor, status, mode, heading, leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
+        target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
+        old_mode, old_team, old_status, old_floor, robot_pos, robot_alive, robot_cmd,
+        cell_start, cell_items,
+        fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
+        trust_probability,
+    )
+    move_people(
+        dt, t_s, cs, cells, burning, pos, floor, status, heading, speed_free, target, target_kind,
+        target_cell, memory, memory_head, progress_dist, progress_t, cell_start, cell_items,
+        radius, follow_distance_m, rho_max, gamma, flame_radius_m, new_pos,
+    )
+    # apply
+    pos[:] = new_pos
+    burning[:] = new_burning
+    # robots plan round the fire as it now stands
+    move_robots(
+        dt, cs, cells, main_area, burning, robot_pos, robot_alive, robot_goal, robot_field, robot_dirty,
+        robot_near_fire, robot_reached_prev, robot_speed, robot_fire_radius_m, robot_reach_m, fire_changed,
+        ev_reached, ev_fire, ev_destroyed, scratch,
+    )
+    update_people(
+        t_end, dt, cs, cells, burning, door_index, door_partner, door_floor, door_row, door_col,
+        door_land_row, door_land_col, door_well, well_down_cell, well_next_free, stair_flow_per_s,
+        stair_transit_s, pos, floor, status, health, mode, heading, leader_kind, leader_id, team_robot,
+        target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
+        stair_door, stair_arrive_t, event_time, smoke_damage, person_event, nav_event_robot, arrived,
+    )
+    fire_changed[:] = False

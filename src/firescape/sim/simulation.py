@@ -1,0 +1,611 @@
+"""``Simulation``: the world of SPEC §1 advanced one tick at a time, with no RL attached.
+
+State lives in arrays (one entry per person, robot or cell); each tick runs the compiled kernels of
+``firescape.sim.kernels``. Robots are driven from outside through ``set_robot_target`` and
+``set_robot_command`` (a scripted strategy or the env); fire follows a ``FireScenario`` or, in
+``FireMode.EXTERNAL``, ``place_fire`` calls whenever ``fire_due`` is true.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from firescape.building.model import Building, CellType
+from firescape.sim import kernels as K
+from firescape.sim.config import SimConfig
+from firescape.sim.fire import (
+    FireMode,
+    FireScenario,
+    PlacementOutcome,
+    check_level_fits,
+    difficulty,
+    snap_to_cell_centre,
+)
+from firescape.sim.state import Command, PersonEvent, PersonStatus
+
+
+@dataclass(frozen=True)
+class Placement:
+    """One fire-source request and what came of it (floor 0-based, position as snapped)."""
+
+    floor: int
+    x_m: float
+    y_m: float
+    outcome: PlacementOutcome
+    requested: tuple[int, float, float]
+
+
+@dataclass(frozen=True)
+class TickEvents:
+    """What happened during the last tick (indices of people and robots)."""
+
+    evacuated: np.ndarray
+    died_smoke: np.ndarray
+    died_fire: np.ndarray
+    navigated: list[tuple[int, int]]  # (person, robot): a follower reached the door its robot named
+    arrived_by_stairs: np.ndarray
+    robot_reached_target: np.ndarray
+    robot_encountered_fire: np.ndarray
+    robot_destroyed: np.ndarray
+    placements: list[Placement]
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """The metrics of SPEC §5 for one finished (or stopped) episode."""
+
+    population: int
+    evacuated: int
+    smoke_deaths: int
+    fire_deaths: int
+    survival_rate: float
+    evacuation_time_s: float  # mean over the evacuated (NaN if none)
+    remaining_health: float  # mean health of the evacuated (NaN if none)
+    global_health: float  # mean health of everyone, the dead counting 0
+    duration_s: float
+    spread_fires: int
+    difficulty: float
+    source_floors: tuple[int, ...] = field(default=())
+    invalid_placements: int = 0
+
+    def as_row(self) -> dict[str, float | int]:
+        return {
+            "smoke_deaths": self.smoke_deaths,
+            "fire_deaths": self.fire_deaths,
+            "survival_rate": self.survival_rate,
+            "evacuation_time_s": self.evacuation_time_s,
+            "remaining_health": self.remaining_health,
+            "global_health": self.global_health,
+            "duration_s": self.duration_s,
+            "spread_fires": self.spread_fires,
+            "difficulty": self.difficulty,
+            "evacuated": self.evacuated,
+            "population": self.population,
+        }
+
+
+def _ro(a: np.ndarray) -> np.ndarray:
+    v = a.view()
+    v.flags.writeable = False
+    return v
+
+
+class Simulation:
+    """One building, its people, robots and fire.
+
+    Args:
+        building: the building to simulate.
+        config: world settings (SPEC §1 defaults).
+        fire: where fire sources come from (default: random valid cells).
+        robots: whether the building has its guidance robots (False for the no-robot baseline).
+        population: total head count overriding the building's own (spread evenly over floors).
+        training: in training an invalid external placement makes no fire (the env penalises it);
+            otherwise it is relocated to a random valid cell.
+    """
+
+    def __init__(
+        self,
+        building: Building,
+        *,
+        config: SimConfig | None = None,
+        fire: FireScenario | None = None,
+        robots: bool = True,
+        population: int | None = None,
+        training: bool = False,
+    ) -> None:
+        self.building = building
+        self.config = config or SimConfig()
+        self.fire = fire or FireScenario(FireMode.RANDOM)
+        if self.fire.level is not None:
+            check_level_fits(self.fire.level, building)
+        self.robots_present = bool(robots)
+        self.training = bool(training)
+        if population is not None:
+            if population < 0:
+                raise ValueError(f"population must be >= 0, got {population}")
+            base, extra = divmod(int(population), building.n_floors)
+            self.population_per_floor = tuple(base + (1 if f < extra else 0) for f in range(building.n_floors))
+        else:
+            self.population_per_floor = building.population_per_floor
+        for f, n in enumerate(self.population_per_floor):
+            free = int(building.spawn_mask[f].sum())
+            if n > free:
+                raise ValueError(f"floor {f + 1} has {free} spawn cells, too few for {n} people")
+        self._static()
+        self._seed: int | None = None
+
+    # ------------------------------------------------------------------ set-up
+    def _static(self) -> None:
+        b = self.building
+        self._cells = np.ascontiguousarray(b.cells, dtype=np.int8)
+        self._main = np.ascontiguousarray(b.main_area, dtype=np.bool_)
+        self._door_index = b.stair_door_index()
+        doors = b.stair_doors
+        self._door_partner = np.array([d.partner for d in doors], dtype=np.int32)
+        self._door_floor = np.array([d.floor for d in doors], dtype=np.int32)
+        self._door_row = np.array([d.row for d in doors], dtype=np.int32)
+        self._door_col = np.array([d.col for d in doors], dtype=np.int32)
+        self._door_well = np.array([d.stairwell for d in doors], dtype=np.int32)
+        land_r, land_c = [], []
+        for d in doors:
+            r, c = _landing_cell(b, d.floor, d.row, d.col)
+            land_r.append(r)
+            land_c.append(c)
+        self._door_land_row = np.array(land_r, dtype=np.int32)
+        self._door_land_col = np.array(land_c, dtype=np.int32)
+        if not doors:
+            for name in ("_door_partner", "_door_floor", "_door_row", "_door_col", "_door_well",
+                         "_door_land_row", "_door_land_col"):
+                setattr(self, name, np.zeros(1, dtype=np.int32))
+        self._well_down_cell = np.full((max(1, len(b.stairwells)), b.n_floors), -1, dtype=np.int32)
+        for d in doors:
+            if d.kind == CellType.STAIR_DOWN:
+                self._well_down_cell[d.stairwell, d.floor] = d.row * b.cols + d.col
+        self._signs = np.full((b.n_floors, b.rows, b.cols, 2), -1, dtype=np.int32)
+        for d in doors:
+            k = 0 if d.kind == CellType.STAIR_DOWN else 1
+            rect = b.stairwells[d.stairwell].rect
+            area = self._signs[d.floor, rect.row0 : rect.row1 + 1, rect.col0 : rect.col1 + 1, k]
+            walk = b.cells[d.floor, rect.row0 : rect.row1 + 1, rect.col0 : rect.col1 + 1] == CellType.FLOOR
+            area[walk & (area < 0)] = d.row * b.cols + d.col
+            self._signs[d.floor, d.row, d.col, k] = d.row * b.cols + d.col
+        self._fire_ok = b.cells == CellType.FLOOR
+        self.n_people = int(sum(self.population_per_floor))
+        self.n_robots = b.n_floors
+        n_cells = b.n_floors * b.rows * b.cols
+        self._cell_start = np.zeros(n_cells + 1, dtype=np.int32)
+        self._cell_items = np.zeros(max(1, self.n_people), dtype=np.int32)
+        self._scratch = np.zeros((b.rows, b.cols), dtype=np.int32)
+        self._robot_home = []
+        for f in range(b.n_floors):
+            rr, cc = np.nonzero(self._main[f])
+            if len(rr) == 0:
+                self._robot_home.append((0, 0))
+                continue
+            cy, cx = rr.mean(), cc.mean()
+            k = int(np.argmin((rr - cy) ** 2 + (cc - cx) ** 2))
+            self._robot_home.append((int(rr[k]), int(cc[k])))
+
+    def reset(self, seed: int) -> None:
+        """Start a new episode; the same building, config, scenario and seed give the same episode."""
+        cfg, b = self.config, self.building
+        self._seed = int(seed)
+        self._rng = np.random.default_rng([int(seed), 0x5EED])
+        n, nf, rows, cols = self.n_people, b.n_floors, b.rows, b.cols
+        self.t_s = 0.0
+        self.tick = 0
+        self._burning = np.zeros((nf, rows, cols), dtype=np.bool_)
+        self._new_burning = np.zeros_like(self._burning)
+        self._spread = np.zeros(nf, dtype=np.int64)
+        self._fire_changed = np.zeros(nf, dtype=np.bool_)
+        self.sources: list[Placement] = []
+        self._placements: list[Placement] = []
+        self._slots_done = 0
+        self._invalid_placements = 0
+        level = self.fire.level
+        self._spread_rate = level.spread_rate_per_s if level is not None else cfg.spread_rate_per_s
+        self._fire_seed = (level.spread_seed if level is not None else int(self._rng.integers(2**62))) & (2**63 - 1)
+        self._kernel_seed = int(self._rng.integers(2**62))
+        self._p_ignite = 1.0 - math.exp(-self._spread_rate * cfg.dt_s)
+        # robots
+        self._robot_pos = np.zeros((self.n_robots, 2))
+        self._robot_alive = np.zeros(self.n_robots, dtype=np.bool_)
+        self._robot_goal = np.zeros(self.n_robots, dtype=np.int32)
+        self._robot_target_xy = np.zeros((self.n_robots, 2))
+        self._robot_field = np.full((self.n_robots, rows, cols), -1, dtype=np.int32)
+        self._robot_dirty = np.ones(self.n_robots, dtype=np.bool_)
+        self._robot_near_fire = np.zeros(self.n_robots, dtype=np.bool_)
+        self._robot_reached_prev = np.zeros(self.n_robots, dtype=np.bool_)
+        self._robot_cmd = np.zeros(self.n_robots, dtype=np.int8)
+        self._ev_reached = np.zeros(self.n_robots, dtype=np.bool_)
+        self._ev_fire = np.zeros(self.n_robots, dtype=np.bool_)
+        self._ev_destroyed = np.zeros(self.n_robots, dtype=np.bool_)
+        for f in range(self.n_robots):
+            r, c = self._robot_home[f]
+            self._robot_pos[f] = ((c + 0.5) * b.cell_size_m, (r + 0.5) * b.cell_size_m)
+            self._robot_goal[f] = r * cols + c
+            self._robot_target_xy[f] = self._robot_pos[f]
+            self._robot_alive[f] = self.robots_present and bool(self._main[f].any())
+            self._robot_cmd[f] = Command.EXIT if f == 0 else Command.DOWNSTAIRS
+        # people: arrays first, so that occupancy checks of t = 0 fires see an empty building
+        self._pos = np.zeros((n, 2))
+        self._new_pos = np.zeros((n, 2))
+        self._floor = np.zeros(n, dtype=np.int32)
+        self._status = np.full(n, PersonStatus.EVACUATED, dtype=np.int8)
+        self._health = np.full(n, cfg.initial_health)
+        self._mode = np.zeros(n, dtype=np.int8)
+        self._heading = np.zeros(n)
+        self._speed = np.zeros(n)
+        self._leader_kind = np.zeros(n, dtype=np.int8)
+        self._leader_id = np.full(n, -1, dtype=np.int32)
+        self._team = np.full(n, -1, dtype=np.int32)
+        self._leader_seen = np.zeros(n)
+        self._leader_last = np.zeros((n, 2))
+        self._target = np.zeros((n, 2))
+        self._target_kind = np.zeros(n, dtype=np.int8)
+        self._target_cell = np.zeros(n, dtype=np.int32)
+        self._memory = np.full((n, cfg.memory_size), -1, dtype=np.int32)
+        self._memory_head = np.zeros(n, dtype=np.int32)
+        self._progress_dist = np.full(n, K.INF)
+        self._progress_t = np.zeros(n)
+        self._nav_robot = np.full(n, -1, dtype=np.int32)
+        self._stair_door = np.full(n, -1, dtype=np.int32)
+        self._stair_arrive = np.zeros(n)
+        self._event_time = np.full(n, np.nan)
+        self._person_event = np.zeros(n, dtype=np.int8)
+        self._nav_event = np.full(n, -1, dtype=np.int32)
+        self._arrived = np.zeros(n, dtype=np.bool_)
+        self._well_next_free = np.zeros(max(1, len(b.stairwells)))
+        # fires due at t = 0 come before people, who then keep clear of them
+        self._handle_scheduled_fire()
+        self._spawn_people()
+        self._views()
+        self._events_cache: TickEvents | None = None
+
+    def _spawn_people(self) -> None:
+        cfg, b = self.config, self.building
+        cs = b.cell_size_m
+        clear = cfg.spawn_fire_clearance_m
+        i = 0
+        for f, count in enumerate(self.population_per_floor):
+            if count == 0:
+                continue
+            mask = b.spawn_mask[f].copy()
+            if self._burning[f].any():
+                br, bc = np.nonzero(self._burning[f])
+                rr, cc = np.nonzero(mask)
+                d2 = ((rr[:, None] + 0.5 - (br[None, :] + 0.5)) * cs) ** 2 + (
+                    (cc[:, None] + 0.5 - (bc[None, :] + 0.5)) * cs
+                ) ** 2
+                too_close = (d2 < clear * clear).any(axis=1)
+                mask[rr[too_close], cc[too_close]] = False
+            rr, cc = np.nonzero(mask)
+            if len(rr) < count:
+                raise ValueError(f"floor {f + 1}: only {len(rr)} spawn cells clear of fire for {count} people")
+            pick = self._rng.choice(len(rr), size=count, replace=False)
+            jitter = self._rng.uniform(-0.2, 0.2, size=(count, 2)) * cs
+            for k in range(count):
+                self._pos[i] = ((cc[pick[k]] + 0.5) * cs + jitter[k, 0], (rr[pick[k]] + 0.5) * cs + jitter[k, 1])
+                self._floor[i] = f
+                i += 1
+        self._status[:] = PersonStatus.ACTIVE
+        self._heading[:] = self._rng.uniform(-math.pi, math.pi, size=self.n_people)
+        speeds = self._rng.normal(cfg.walk_speed_mean_mps, cfg.walk_speed_std_mps, size=self.n_people)
+        self._speed[:] = np.clip(speeds, cfg.walk_speed_min_mps, cfg.walk_speed_max_mps)
+
+    def _views(self) -> None:
+        self.people_pos = _ro(self._pos)
+        self.people_floor = _ro(self._floor)
+        self.people_status = _ro(self._status)
+        self.people_health = _ro(self._health)
+        self.people_mode = _ro(self._mode)
+        self.people_team = _ro(self._team)
+        self.people_heading = _ro(self._heading)
+        self.people_target = _ro(self._target)
+        self.people_target_kind = _ro(self._target_kind)
+        self.people_event_time = _ro(self._event_time)
+        self.robot_pos = _ro(self._robot_pos)
+        self.robot_alive = _ro(self._robot_alive)
+        self.robot_command = _ro(self._robot_cmd)
+        self.robot_target = _ro(self._robot_target_xy)
+        self.burning = _ro(self._burning)
+        self.spread_per_floor = _ro(self._spread)
+
+    # ------------------------------------------------------------------ control
+    def set_robot_target(self, robot: int, x_m: float, y_m: float) -> tuple[float, float]:
+        """Send a robot towards (x, y) on its floor; returns the point it will actually go to.
+
+        The target snaps into a stairwell when within ``snap_radius_m`` of its centre (eq. 2), then
+        to the nearest cell of the robot's main area.
+        """
+        self._check_robot(robot)
+        if not (math.isfinite(x_m) and math.isfinite(y_m)):
+            raise ValueError(f"robot {robot}: target ({x_m}, {y_m}) is not finite")
+        b = self.building
+        cs = b.cell_size_m
+        best = None
+        for well in b.stairwells:
+            cx, cy = well.rect.centre_xy
+            cell = well.interior_cells[robot]
+            if cell is None:
+                continue
+            d = math.hypot(x_m - cx * cs, y_m - cy * cs)
+            if d < self.config.snap_radius_m and (best is None or d < best[0]):
+                best = (d, cell)
+        if best is not None:
+            r, c = best[1]
+        else:
+            r, c = self._nearest_main_cell(robot, x_m, y_m)
+        goal = r * b.cols + c
+        if goal != self._robot_goal[robot]:
+            self._robot_goal[robot] = goal
+            self._robot_dirty[robot] = True
+            self._robot_reached_prev[robot] = False
+        self._robot_target_xy[robot] = ((c + 0.5) * cs, (r + 0.5) * cs)
+        return float(self._robot_target_xy[robot, 0]), float(self._robot_target_xy[robot, 1])
+
+    def set_robot_command(self, robot: int, command: Command | int) -> None:
+        """Set the instruction the robot gives its team."""
+        self._check_robot(robot)
+        self._robot_cmd[robot] = Command(int(command))
+
+    def _check_robot(self, robot: int) -> None:
+        if not 0 <= robot < self.n_robots:
+            raise IndexError(f"robot index {robot} out of range 0..{self.n_robots - 1}")
+
+    def _nearest_main_cell(self, floor: int, x_m: float, y_m: float) -> tuple[int, int]:
+        cs = self.building.cell_size_m
+        rr, cc = self._main_cells(floor)
+        k = int(np.argmin(((cc + 0.5) * cs - x_m) ** 2 + ((rr + 0.5) * cs - y_m) ** 2))
+        return int(rr[k]), int(cc[k])
+
+    def _main_cells(self, floor: int) -> tuple[np.ndarray, np.ndarray]:
+        cache = getattr(self, "_main_cells_cache", None)
+        if cache is None:
+            cache = self._main_cells_cache = [np.nonzero(self._main[f]) for f in range(self.building.n_floors)]
+        return cache[floor]
+
+    # ------------------------------------------------------------------ fire
+    @property
+    def fire_slots(self) -> int:
+        """Number of sources this episode places (RANDOM/EXTERNAL: config; LEVEL: the level's)."""
+        if self.fire.mode == FireMode.LEVEL:
+            return len(self.fire.level.sources)
+        if self.fire.mode == FireMode.NONE:
+            return 0
+        return self.config.fire_sources
+
+    def next_fire_time(self) -> float:
+        """Simulated time of the next source (inf when all are placed)."""
+        if self._slots_done >= self.fire_slots:
+            return math.inf
+        if self.fire.mode == FireMode.LEVEL:
+            return self.fire.level.sources[self._slots_done].time_s
+        return self.config.first_fire_s + self._slots_done * self.config.fire_interval_s
+
+    @property
+    def fire_due(self) -> bool:
+        """In EXTERNAL mode: a source is due now and waits for ``place_fire``."""
+        return self.fire.mode == FireMode.EXTERNAL and self.t_s + 1e-9 >= self.next_fire_time()
+
+    def place_fire(self, floor: int, x_m: float, y_m: float, *, relocate_invalid: bool | None = None) -> Placement:
+        """Place the due source at (floor, x, y), snapped to the cell centre (eq. 8-9).
+
+        An invalid request makes no fire in training and goes to a random valid cell otherwise.
+        """
+        if self.fire.mode != FireMode.EXTERNAL:
+            raise RuntimeError("place_fire is for FireMode.EXTERNAL; other modes place their own sources")
+        if not self.fire_due:
+            raise RuntimeError(f"no fire source is due at t = {self.t_s:.2f} s")
+        relocate = (not self.training) if relocate_invalid is None else relocate_invalid
+        return self._place(int(floor), float(x_m), float(y_m), relocate)
+
+    def placement_outcome(self, floor: int, x_m: float, y_m: float) -> PlacementOutcome:
+        """Whether a source could go at (floor, x, y) now, and if not, why."""
+        b = self.building
+        if not 0 <= floor < b.n_floors:
+            return PlacementOutcome.NO_FLOOR
+        if not (math.isfinite(x_m) and math.isfinite(y_m)):
+            return PlacementOutcome.OUTSIDE
+        cs = b.cell_size_m
+        c, r = int(math.floor(x_m / cs)), int(math.floor(y_m / cs))
+        if not (0 <= r < b.rows and 0 <= c < b.cols):
+            return PlacementOutcome.OUTSIDE
+        t = b.cells[floor, r, c]
+        if t == CellType.WALL:
+            return PlacementOutcome.WALL
+        if t != CellType.FLOOR:
+            return PlacementOutcome.DOOR
+        if self._burning[floor, r, c]:
+            return PlacementOutcome.BURNING
+        if self._occupied(floor, r, c):
+            return PlacementOutcome.OCCUPIED
+        return PlacementOutcome.PLACED
+
+    def _occupied(self, floor: int, r: int, c: int) -> bool:
+        cs = self.building.cell_size_m
+        active = (self._status == PersonStatus.ACTIVE) & (self._floor == floor)
+        if active.any():
+            p = self._pos[active]
+            if np.any((np.floor(p[:, 0] / cs) == c) & (np.floor(p[:, 1] / cs) == r)):
+                return True
+        if floor < self.n_robots and self._robot_alive[floor]:
+            x, y = self._robot_pos[floor]
+            if int(x / cs) == c and int(y / cs) == r:
+                return True
+        return False
+
+    def _place(self, floor: int, x_m: float, y_m: float, relocate: bool) -> Placement:
+        cs = self.building.cell_size_m
+        sx, sy = snap_to_cell_centre(x_m, y_m, cs) if math.isfinite(x_m) and math.isfinite(y_m) else (x_m, y_m)
+        outcome = self.placement_outcome(floor, sx, sy)
+        if outcome != PlacementOutcome.PLACED and relocate:
+            found = self._random_valid_cell()
+            if found is not None:
+                floor, sx, sy = found
+                outcome = PlacementOutcome.RELOCATED
+        placement = Placement(floor, sx, sy, outcome, (floor, x_m, y_m))
+        if outcome.made_fire:
+            r, c = int(sy / cs), int(sx / cs)
+            self._burning[floor, r, c] = True
+            self._fire_changed[floor] = True
+            self.sources.append(placement)
+        else:
+            self._invalid_placements += 1
+        self._placements.append(placement)
+        self._slots_done += 1
+        return placement
+
+    def _random_valid_cell(self) -> tuple[int, float, float] | None:
+        b = self.building
+        cs = b.cell_size_m
+        floors = self._rng.permutation(b.n_floors)
+        for f in floors:
+            ok = self._fire_ok[f] & ~self._burning[f]
+            rr, cc = np.nonzero(ok)
+            order = self._rng.permutation(len(rr))
+            for k in order[:64]:
+                if not self._occupied(int(f), int(rr[k]), int(cc[k])):
+                    return int(f), (cc[k] + 0.5) * cs, (rr[k] + 0.5) * cs
+        return None
+
+    def _handle_scheduled_fire(self) -> None:
+        mode = self.fire.mode
+        if mode in (FireMode.NONE, FireMode.EXTERNAL):
+            return
+        while self.t_s + 1e-9 >= self.next_fire_time():
+            if mode == FireMode.LEVEL:
+                s = self.fire.level.sources[self._slots_done]
+                self._place(s.floor, s.x_m, s.y_m, relocate=True)
+            else:
+                found = self._random_valid_cell()
+                if found is None:
+                    self._slots_done += 1
+                    continue
+                self._place(*found, relocate=True)
+
+    # ------------------------------------------------------------------ stepping
+    @property
+    def done(self) -> bool:
+        """All people evacuated or dead, or the time limit reached."""
+        inside = np.any((self._status == PersonStatus.ACTIVE) | (self._status == PersonStatus.IN_STAIRS))
+        return (not inside) or self.t_s >= self.config.max_duration_s - 1e-9
+
+    def step(self) -> None:
+        """Advance one tick of ``config.dt_s``."""
+        if self._seed is None:
+            raise RuntimeError("call reset(seed) before step()")
+        cfg, b = self.config, self.building
+        self._placements = []
+        self._events_cache = None
+        self._handle_scheduled_fire()
+        cs = b.cell_size_m
+        t_end = self.t_s + cfg.dt_s
+        K.tick(
+            self.tick, self.t_s, t_end, cfg.dt_s, self._kernel_seed, self._fire_seed, cfg.think_every_ticks, cs,
+            self._cells, self._main, self._signs, self._burning, self._new_burning, self._p_ignite, self._spread,
+            self._fire_changed,
+            self._door_index, self._door_partner, self._door_floor, self._door_row, self._door_col,
+            self._door_land_row, self._door_land_col, self._door_well, self._well_down_cell, self._well_next_free,
+            cfg.stair_flow_per_s, cfg.stair_transit_s,
+            self._pos, self._new_pos, self._floor, self._status, self._health, self._mode, self._heading,
+            self._speed, self._leader_kind, self._leader_id, self._team, self._leader_seen, self._leader_last,
+            self._target, self._target_kind, self._target_cell, self._memory, self._memory_head,
+            self._progress_dist, self._progress_t, self._nav_robot, self._stair_door, self._stair_arrive,
+            self._event_time, self._person_event, self._nav_event, self._arrived,
+            self._robot_pos, self._robot_alive, self._robot_cmd, self._robot_goal, self._robot_field,
+            self._robot_dirty, self._robot_near_fire, self._robot_reached_prev,
+            self._ev_reached, self._ev_fire, self._ev_destroyed,
+            self._cell_start, self._cell_items, self._scratch,
+            math.radians(cfg.fov_deg), cfg.n_rays, cfg.view_range_m, max(cfg.view_range_m, cfg.sign_range_m), cfg.follow_radius_m, cfg.leader_grace_s,
+            cfg.door_preference, cfg.stuck_time_s, cfg.trust_probability, cfg.body_radius_m,
+            cfg.follow_distance_m, cfg.max_density_per_m2, cfg.weidmann_gamma, cfg.flame_avoid_radius_m,
+            cfg.smoke_damage_per_s * cfg.dt_s, cfg.robot_speed_mps, cfg.robot_fire_radius_m, cfg.robot_reach_m,
+        )
+        self.t_s = t_end
+        self.tick += 1
+
+    # ------------------------------------------------------------------ reading
+    @property
+    def events(self) -> TickEvents:
+        """The events of the last tick."""
+        if self._events_cache is None:
+            pe = self._person_event
+            nav = np.nonzero(self._nav_event >= 0)[0]
+            self._events_cache = TickEvents(
+                evacuated=np.nonzero(pe == PersonEvent.EVACUATED)[0],
+                died_smoke=np.nonzero(pe == PersonEvent.DIED_SMOKE)[0],
+                died_fire=np.nonzero(pe == PersonEvent.DIED_FIRE)[0],
+                navigated=[(int(i), int(self._nav_event[i])) for i in nav],
+                arrived_by_stairs=np.nonzero(self._arrived)[0],
+                robot_reached_target=np.nonzero(self._ev_reached)[0],
+                robot_encountered_fire=np.nonzero(self._ev_fire)[0],
+                robot_destroyed=np.nonzero(self._ev_destroyed)[0],
+                placements=list(self._placements),
+            )
+        return self._events_cache
+
+    def team_sizes(self) -> np.ndarray:
+        """Followers in each robot's team (int array, one per robot)."""
+        inside = self._status == PersonStatus.ACTIVE
+        teams = self._team[inside & (self._team >= 0)]
+        return np.bincount(teams, minlength=self.n_robots)[: self.n_robots]
+
+    def people_inside_per_floor(self) -> np.ndarray:
+        """People still in the building (walking or on the stairs, by their current floor)."""
+        inside = (self._status == PersonStatus.ACTIVE) | (self._status == PersonStatus.IN_STAIRS)
+        return np.bincount(self._floor[inside], minlength=self.building.n_floors)
+
+    @property
+    def spread_fires(self) -> int:
+        return int(self._spread.sum())
+
+    def result(self) -> EpisodeResult:
+        """The episode's metrics so far (final once ``done``)."""
+        st = self._status
+        evac = st == PersonStatus.EVACUATED
+        n = self.n_people
+        n_evac = int(evac.sum())
+        floors = [p.floor for p in self.sources]
+        return EpisodeResult(
+            population=n,
+            evacuated=n_evac,
+            smoke_deaths=int((st == PersonStatus.DEAD_SMOKE).sum()),
+            fire_deaths=int((st == PersonStatus.DEAD_FIRE).sum()),
+            survival_rate=n_evac / n if n else float("nan"),
+            evacuation_time_s=float(self._event_time[evac].mean()) if n_evac else float("nan"),
+            remaining_health=float(self._health[evac].mean()) if n_evac else float("nan"),
+            global_health=float(self._health.mean()) if n else float("nan"),
+            duration_s=float(self.t_s),
+            spread_fires=self.spread_fires,
+            difficulty=difficulty(floors, self.spread_fires),
+            source_floors=tuple(floors),
+            invalid_placements=self._invalid_placements,
+        )
+
+    def run(self, controller=None) -> EpisodeResult:
+        """Step to the end, calling ``controller.act(self)`` before each tick if given."""
+        while not self.done:
+            if controller is not None:
+                controller.act(self)
+            self.step()
+        return self.result()
+
+
+def _landing_cell(b: Building, floor: int, row: int, col: int) -> tuple[int, int]:
+    """The walkable, non-door cell next to a stair door where arriving people appear."""
+    best = None
+    for dr, dc in ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1)):
+        r, c = row + dr, col + dc
+        if 0 <= r < b.rows and 0 <= c < b.cols:
+            t = b.cells[floor, r, c]
+            if t == CellType.FLOOR:
+                return r, c
+            if best is None and t != CellType.WALL and t not in (CellType.STAIR_UP, CellType.STAIR_DOWN):
+                best = (r, c)
+    if best is None:
+        raise ValueError(f"stair door at floor {floor + 1}, row {row + 1}, column {col + 1} has no walkable neighbour")
+    return best
