@@ -27,6 +27,7 @@ import numpy as np
 from tqdm import tqdm
 
 from firescape.building.model import Building
+from firescape.evaluation import _worker
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireScenario, LevelError
 from firescape.sim.simulation import Simulation
@@ -232,32 +233,6 @@ class _CsvSink:
 
 
 # --------------------------------------------------------------------------------------------------
-# parallel workers
-
-_WORKER: dict[str, Any] = {}
-
-
-def _init_worker(building: Building, population: int | None, config: SimConfig | None) -> None:
-    # one Numba thread per worker process: the processes are the parallelism. A spawned worker has
-    # imported Numba (through this module) but launched no threads yet, so the setting still applies.
-    os.environ["NUMBA_NUM_THREADS"] = "1"
-    from numba.core import config as numba_config
-
-    numba_config.reload_config()
-    _WORKER.update(building=building, population=population, config=config, sims={})
-
-
-def _worker_play(episode: _Episode) -> dict[str, Any]:
-    sims: dict[tuple[str, str], Simulation] = _WORKER["sims"]
-    pair = (episode.strategy, episode.level)
-    if pair not in sims:
-        sims[pair] = _new_simulation(
-            _WORKER["building"], episode.strategy, episode.level, _WORKER["population"], _WORKER["config"]
-        )
-    return _play(sims[pair], episode, _WORKER["building"].name)
-
-
-# --------------------------------------------------------------------------------------------------
 # running
 
 
@@ -409,10 +384,10 @@ class EpisodeRun:
         with concurrent.futures.ProcessPoolExecutor(
             max_workers=min(self.workers, len(todo)),
             mp_context=context,
-            initializer=_init_worker,
+            initializer=_worker.init_worker,
             initargs=(self.building, self.population, self.config),
         ) as pool:
-            futures = {pool.submit(_worker_play, episode): episode for episode in todo}
+            futures = {pool.submit(_worker.play, episode): episode for episode in todo}
             try:
                 for future in concurrent.futures.as_completed(futures):
                     self._finish(futures[future], future.result(), results, sink, bar)

@@ -73,8 +73,9 @@ def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
     Returns the distance to the first wall (or ``max_dist``). Fills ``hits`` (float64[6, 2]) with
     the distance and flat cell index of the first cell of each kind passed before that wall:
     rows DOOR, STAIR_UP, STAIR_DOWN, EXIT as their CellType, row 1 = first flame; -1 when none.
-    A stairwell's landing is signposted: ``sign_f[r, c, 0]`` / ``[..., 1]`` give the stair-down /
-    stair-up door a landing cell leads to (-1 if none), reported as a sighting of that door.
+    Stairwells and exits are signposted: ``sign_f[r, c, k]`` for k = 0, 1, 2 gives the stair-down
+    door, stair-up door or exit whose sign is seen from cell (r, c) (-1 if none); a ray through
+    such a cell reports a sighting of that door.
     """
     rows, cols = cells_f.shape
     for k in range(6):
@@ -141,6 +142,9 @@ def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
         if sign_f[cy, cx, 1] >= 0 and hits[STAIR_UP, 0] < 0:
             hits[STAIR_UP, 0] = t * cs
             hits[STAIR_UP, 1] = sign_f[cy, cx, 1]
+        if sign_f[cy, cx, 2] >= 0 and hits[EXIT, 0] < 0:
+            hits[EXIT, 0] = t * cs
+            hits[EXIT, 1] = sign_f[cy, cx, 2]
 
 
 @njit(cache=True)

@@ -164,14 +164,7 @@ class Simulation:
         for d in doors:
             if d.kind == CellType.STAIR_DOWN:
                 self._well_down_cell[d.stairwell, d.floor] = d.row * b.cols + d.col
-        self._signs = np.full((b.n_floors, b.rows, b.cols, 2), -1, dtype=np.int32)
-        for d in doors:
-            k = 0 if d.kind == CellType.STAIR_DOWN else 1
-            rect = b.stairwells[d.stairwell].rect
-            area = self._signs[d.floor, rect.row0 : rect.row1 + 1, rect.col0 : rect.col1 + 1, k]
-            walk = b.cells[d.floor, rect.row0 : rect.row1 + 1, rect.col0 : rect.col1 + 1] == CellType.FLOOR
-            area[walk & (area < 0)] = d.row * b.cols + d.col
-            self._signs[d.floor, d.row, d.col, k] = d.row * b.cols + d.col
+        self._signs = _sign_grid(b, self.config.sign_reach_cells)
         self._fire_ok = b.cells == CellType.FLOOR
         self.n_people = int(sum(self.population_per_floor))
         self.n_robots = b.n_floors
@@ -609,3 +602,40 @@ def _landing_cell(b: Building, floor: int, row: int, col: int) -> tuple[int, int
     if best is None:
         raise ValueError(f"stair door at floor {floor + 1}, row {row + 1}, column {col + 1} has no walkable neighbour")
     return best
+
+
+def _sign_grid(b: Building, reach: int) -> np.ndarray:
+    """Where each stair door's and exit's sign can be read (see ``kernels.cast_ray``).
+
+    A stair door signs its stairwell's landing; every door and exit also signs the walkable cells
+    within ``reach`` cells of it or of its landing, so a sign is seen from the corridor in front.
+    """
+    signs = np.full((b.n_floors, b.rows, b.cols, 3), -1, dtype=np.int32)
+    walk = b.cells != CellType.WALL
+
+    def mark(f: int, k: int, cells: np.ndarray, value: int) -> None:
+        grown = cells.copy()
+        for _ in range(reach):
+            g = grown.copy()
+            g[1:, :] |= grown[:-1, :]
+            g[:-1, :] |= grown[1:, :]
+            g[:, 1:] |= grown[:, :-1]
+            g[:, :-1] |= grown[:, 1:]
+            grown = g & walk[f]
+        layer = signs[f, :, :, k]
+        layer[grown & (layer < 0)] = value
+
+    for d in b.stair_doors:
+        k = 0 if d.kind == CellType.STAIR_DOWN else 1
+        rect = b.stairwells[d.stairwell].rect
+        area = np.zeros((b.rows, b.cols), dtype=bool)
+        area[rect.row0 : rect.row1 + 1, rect.col0 : rect.col1 + 1] = True
+        area &= b.cells[d.floor] == CellType.FLOOR
+        area[d.row, d.col] = True
+        mark(d.floor, k, area, d.row * b.cols + d.col)
+    for f in range(b.n_floors):
+        for r, c in zip(*np.nonzero(b.cells[f] == CellType.EXIT), strict=True):
+            one = np.zeros((b.rows, b.cols), dtype=bool)
+            one[r, c] = True
+            mark(f, 2, one, int(r) * b.cols + int(c))
+    return signs
