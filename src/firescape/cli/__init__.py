@@ -1,5 +1,1 @@
-"""The ``firescape`` command line (see ``firescape.cli.main``)."""
-
-from firescape.cli.main import main
-
-__all__ = ["main"]
+"""The ``firescape`` command line; the entry point is ``firescape.cli.main.main``."""

@@ -259,6 +259,21 @@ def push_memory(memory, memory_head, i, cell):
 
 
 @njit(cache=True)
+def chain_reaches_robot(old_leader_kind, old_leader_id, j, i):
+    """Whether following person ``j`` would put ``i`` in a robot-led tree (no loop back to ``i``)."""
+    for _ in range(old_leader_kind.shape[0] + 1):
+        if j == i:
+            return False
+        k = old_leader_kind[j]
+        if k == L_ROBOT:
+            return True
+        if k != L_HUMAN:
+            return False
+        j = old_leader_id[j]
+    return False
+
+
+@njit(cache=True)
 def direction_ok(free, new, angle, heading, bar, tier):
     """Whether a ray is a candidate exploration direction in the given preference tier."""
     if free < 1.5 or free < bar:
@@ -325,7 +340,7 @@ def think(
     pos, floor, status, mode, heading,
     leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
     target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
-    old_mode, old_team, old_status, old_floor,
+    old_mode, old_team, old_status, old_floor, old_leader_kind, old_leader_id,
     robot_pos, robot_alive, robot_cmd,
     cell_start, cell_items,
     fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
@@ -463,7 +478,10 @@ def think(
                     lx = robot_pos[j, 0]
                     ly = robot_pos[j, 1]
             elif leader_kind[i] == L_HUMAN:
-                if old_status[j] == ACTIVE and old_mode[j] == FOLLOWER and old_team[j] >= 0 and old_floor[j] == f:
+                if (
+                    old_status[j] == ACTIVE and old_mode[j] == FOLLOWER and old_team[j] >= 0 and old_floor[j] == f
+                    and chain_reaches_robot(old_leader_kind, old_leader_id, j, i)
+                ):
                     valid = True
                     lx = pos[j, 0]
                     ly = pos[j, 1]
@@ -522,7 +540,8 @@ def think(
                 dxr = robot_pos[r, 0] - x
                 dyr = robot_pos[r, 1] - y
                 d = math.hypot(dxr, dyr)
-                if d <= follow_radius_m and abs(angle_diff(math.atan2(dyr, dxr), heading[i])) <= half_fov:
+                # a robot calls out to the people around it, so it is noticed from any side
+                if d <= follow_radius_m:
                     if line_of_sight(cells_f, x, y, robot_pos[r, 0], robot_pos[r, 1], cs):
                         best_leader_d = d
                         best_kind = L_ROBOT
@@ -537,6 +556,8 @@ def think(
                     for q in range(cell_start[k], cell_start[k + 1]):
                         j = cell_items[q]
                         if j == i or old_mode[j] != FOLLOWER or old_team[j] < 0:
+                            continue
+                        if not chain_reaches_robot(old_leader_kind, old_leader_id, j, i):
                             continue
                         dxj = pos[j, 0] - x
                         dyj = pos[j, 1] - y
@@ -1124,7 +1145,8 @@ def tick(
         tick_index, t_s, seed, think_every, cs, cells, burning, signs,
         pos, floor, status, mode, heading, leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
         target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
-        old_mode, old_team, old_status, old_floor, robot_pos, robot_alive, robot_cmd,
+        old_mode, old_team, old_status, old_floor, leader_kind.copy(), leader_id.copy(),
+        robot_pos, robot_alive, robot_cmd,
         cell_start, cell_items,
         fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
         trust_probability,

@@ -1,0 +1,14 @@
+# Level L3 for the default building (floors 1-based, x/y in metres).
+firescape_level: 1
+name: L3
+building: default
+description: "Six sources, two on floor 1."
+spread_rate_per_s: 0.045
+spread_seed: 303
+sources:
+  - {time_s: 0, floor: 3, x: 28.5, y: 20.5}
+  - {time_s: 10, floor: 2, x: 58.5, y: 13.5}
+  - {time_s: 20, floor: 2, x: 56.5, y: 36.5}
+  - {time_s: 30, floor: 1, x: 1.5, y: 21.5}
+  - {time_s: 40, floor: 1, x: 44.5, y: 23.5}
+  - {time_s: 50, floor: 3, x: 9.5, y: 35.5}
