@@ -37,9 +37,12 @@ def test_main_structure_is_sixty_by_forty_metres_with_the_stairwells_outside_it(
 def test_floor_one_has_exactly_one_exit_on_its_outer_wall_and_no_other_floor_has_one():
     b = default_building()
     exits = np.argwhere(b.cells == CellType.EXIT)
-    assert len(exits) == 1
-    f, r, c = exits[0]
-    assert f == 0 and (c in (0, b.cols - 1) or r in (4, 43))
+    assert set(exits[:, 0]) == {0}
+    # one opening: the exit cells form a single straight run on the outer wall
+    rows, cols = set(exits[:, 1]), sorted(exits[:, 2])
+    assert len(rows) == 1 and cols == list(range(cols[0], cols[0] + len(cols))) and len(cols) <= 2
+    r = rows.pop()
+    assert r in (4, 43)
 
 
 def test_stair_doors_link_floor_one_to_two_and_two_to_three_in_both_stairwells():

@@ -297,16 +297,18 @@ def angle_diff(a, b):
 # fire
 # ----------------------------------------------------------------------------------------------
 @njit(cache=True)
-def spread_fire(cells, burning, seed, tick, p_ignite, new_burning, spread_count):
+def spread_fire(cells, burning, floor_on_fire, seed, tick, p_ignite, new_burning, spread_count):
     """Stochastic CA: each burning cell ignites each 4-neighbour FLOOR/DOOR cell with prob p_ignite.
 
-    Reads ``burning`` only; writes ``new_burning`` (a copy with the new cells set) and adds the
+    Floors without fire (``floor_on_fire`` False) are skipped. Reads ``burning`` only; writes ``new_burning`` (a copy with the new cells set) and adds the
     number of spread fires per floor to ``spread_count``. Returns the number of new cells.
     """
     n_floors, rows, cols = cells.shape
     new_burning[:] = burning
     made = 0
     for f in range(n_floors):
+        if not floor_on_fire[f]:
+            continue
         for r in range(rows):
             for c in range(cols):
                 if burning[f, r, c] or (cells[f, r, c] != FLOOR and cells[f, r, c] != DOOR):
@@ -1112,7 +1114,7 @@ def move_robots(
 @njit(cache=True)
 def tick(
     tick_index, t_s, t_end, dt, seed, fire_seed, think_every, cs,
-    cells, main_area, signs, burning, new_burning, p_ignite, spread_count, fire_changed,
+    cells, main_area, signs, burning, floor_on_fire, new_burning, p_ignite, spread_count, fire_changed,
     door_index, door_partner, door_floor, door_row, door_col, door_land_row, door_land_col, door_well,
     well_down_cell, well_next_free, stair_flow_per_s, stair_transit_s,
     pos, new_pos, floor, status, health, mode, heading, speed_free, leader_kind, leader_id, team_robot,
@@ -1132,7 +1134,7 @@ def tick(
     build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items)
     # fire: the next front, from the old one
     before = spread_count.copy()
-    spread_fire(cells, burning, fire_seed, tick_index, p_ignite, new_burning, spread_count)
+    spread_fire(cells, burning, floor_on_fire, fire_seed, tick_index, p_ignite, new_burning, spread_count)
     for f in range(n_floors):
         if spread_count[f] != before[f]:
             fire_changed[f] = True

@@ -194,6 +194,7 @@ class Simulation:
         self._new_burning = np.zeros_like(self._burning)
         self._spread = np.zeros(nf, dtype=np.int64)
         self._fire_changed = np.zeros(nf, dtype=np.bool_)
+        self._floor_on_fire = np.zeros(nf, dtype=np.bool_)
         self.sources: list[Placement] = []
         self._placements: list[Placement] = []
         self._slots_done = 0
@@ -445,6 +446,7 @@ class Simulation:
             r, c = int(sy / cs), int(sx / cs)
             self._burning[floor, r, c] = True
             self._fire_changed[floor] = True
+            self._floor_on_fire[floor] = True
             self.sources.append(placement)
         else:
             self._invalid_placements += 1
@@ -499,7 +501,7 @@ class Simulation:
         t_end = self.t_s + cfg.dt_s
         K.tick(
             self.tick, self.t_s, t_end, cfg.dt_s, self._kernel_seed, self._fire_seed, cfg.think_every_ticks, cs,
-            self._cells, self._main, self._signs, self._burning, self._new_burning, self._p_ignite, self._spread,
+            self._cells, self._main, self._signs, self._burning, self._floor_on_fire, self._new_burning, self._p_ignite, self._spread,
             self._fire_changed,
             self._door_index, self._door_partner, self._door_floor, self._door_row, self._door_col,
             self._door_land_row, self._door_land_col, self._door_well, self._well_down_cell, self._well_next_free,

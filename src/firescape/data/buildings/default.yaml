@@ -5,10 +5,10 @@
 # joined to a corridor through an opening in the outer wall, with its stair doors in the back wall; a
 # stair-down door 'v' on floor k sits at the same row and column as the stair-up door '^' on floor k-1.
 #
-# Floor 1: 32 small rooms off 2 m corridors; the only exit 'E' is at the west end of the south
-#   corridor, next to the south stairwell. The north stairwell is reached only through the long
-#   central spine (columns 30-31), so fire in the spine or the south corridor cuts it off from the
-#   exit and forces people "up and over": up the north stairs, across floor 2, down the south stairs.
+# Floor 1: 32 small rooms off 2 m corridors; the only exit 'EE' (2 m wide) is in the south wall at
+#   the foot of the long central spine (columns 30-31), near the south stairwell. The north
+#   stairwell is reached only through the spine, so fire in the spine cuts it off from the exit and
+#   forces people "up and over": up the north stairs, across floor 2, down the south stairs.
 # Floor 2: six large rooms around a north corridor, a 3 m central corridor and a south corridor.
 # Floor 3: one open hall with two store rooms, a partition and four pillars.
 #
