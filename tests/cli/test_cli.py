@@ -34,17 +34,18 @@ def csv_rows(path: Path) -> list[dict[str, str]]:
 
 def test_run_prints_one_summary_row_per_strategy_and_level(capsys, building_file, tmp_path):
     out = tmp_path / "results.csv"
-    code, stdout, _ = run_cli(capsys, "run", "--building", str(building_file), "--strategy", "none",
+    code, stdout, _ = run_cli(capsys, "run", "--building", str(building_file), "--strategy", "none", "greedy",
                               "--level", "random", "none", "--episodes", "2", "--out", str(out),
                               "--no-progress")
     assert code == 0
     table = [line.split() for line in stdout.splitlines()]
-    body = [cells for cells in table if cells[:1] == ["none"]]
-    assert [cells[:3] for cells in body] == [["none", "random", "2"], ["none", "none", "2"]]
+    body = [cells[:3] for cells in table if cells[:1] in (["none"], ["greedy"])]
+    assert body == [["none", "random", "2"], ["none", "none", "2"], ["greedy", "random", "2"],
+                    ["greedy", "none", "2"]]
     assert any("±" in line for line in stdout.splitlines())
     rows = csv_rows(out)
     assert list(rows[0]) == list(COLUMNS)
-    assert len(rows) == 4
+    assert len(rows) == 8
 
 
 def test_seeds_run_from_seed_to_seed_plus_episodes_minus_one(capsys, building_file, tmp_path):
@@ -100,6 +101,7 @@ def test_a_bad_building_file_exits_2_with_the_file_name_in_one_line(capsys, tmp_
         (["--population", "1000000"], "too few"),
         (["--episodes", "-1"], "--episodes"),
         (["--resume"], "--out"),
+        (["--level", "L1"], "made for building 'default'"),
     ],
 )
 def test_bad_inputs_exit_2_with_one_clear_line(capsys, building_file, args, message):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
+import pickle
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +16,7 @@ from firescape.evaluation import (
     METRICS,
     EpisodeRun,
     ResultsFileError,
+    _worker,
     format_summary,
     read_results,
     run_episodes,
@@ -114,7 +116,12 @@ def test_resume_drops_a_last_row_cut_short_by_an_interrupted_write(small_buildin
     run_episodes(small_building, "none", "random", [0, 1], csv_path=out, progress=False)
     complete = out.read_text(encoding="utf-8")
     out.write_text(complete + "2,none,rand", encoding="utf-8")
-    run_episodes(small_building, "none", "random", [0, 1, 2], csv_path=out, resume=True, progress=False)
+    assert len(read_results(out)) == 2
+    plan = EpisodeRun(small_building, "none", "random", [0, 1, 2], csv_path=out, resume=True, progress=False)
+    assert plan.truncated_line
+    assert [e.seed for e in plan.pending] == [2]
+    assert out.read_text(encoding="utf-8").endswith("2,none,rand")  # nothing changes before run()
+    plan.run()
     lines = lines_of(out)
     assert lines[:3] == complete.splitlines()
     assert len(lines) == 4 and lines[3].startswith("2,none,random,")
@@ -153,16 +160,26 @@ def test_resume_refuses_rows_of_another_population(small_building, tmp_path):
 
 def test_every_strategy_and_level_runs_every_seed_and_gives_one_summary_row(small_building, tmp_path):
     out = tmp_path / "results.csv"
-    rows = run_episodes(small_building, ["none"], ["random", "none"], [0, 1], csv_path=out, progress=False)
-    assert [(r["strategy"], r["level"], r["seed"]) for r in rows] == [
-        ("none", "random", 0), ("none", "random", 1), ("none", "none", 0), ("none", "none", 1),
-    ]
-    assert all(r["spread_fires"] == 0 and r["fire_deaths"] == 0 for r in rows[2:])
+    rows = run_episodes(small_building, ["none", "greedy"], ["random", "none"], [0, 1], csv_path=out,
+                        progress=False)
+    pairs = [("none", "random"), ("none", "none"), ("greedy", "random"), ("greedy", "none")]
+    assert [(r["strategy"], r["level"], r["seed"]) for r in rows] == [(*p, s) for p in pairs for s in (0, 1)]
+    assert len(lines_of(out)) == 1 + 8
+    assert all(r["spread_fires"] == 0 and r["fire_deaths"] == 0 for r in rows if r["level"] == "none")
     table = summarise(rows)
-    groups = [(e["strategy"], e["level"], e["n"]) for e in table]
-    assert groups == [("none", "random", 2), ("none", "none", 2)]
-    text = format_summary(table)
-    assert len(text.splitlines()) == 2 + 2
+    assert [(e["strategy"], e["level"], e["n"]) for e in table] == [(*p, 2) for p in pairs]
+    lines = format_summary(table).splitlines()
+    assert len(lines) == 2 + 4
+    assert [line.split()[:2] for line in lines[2:]] == [list(p) for p in pairs]
+
+
+def test_pickled_buildings_get_their_read_only_arrays_back(small_building):
+    # a worker's building must type like the parent's in Numba, or the kernels compile twice
+    flags = _worker.writeable_flags(small_building)
+    assert flags and not any(flags.values())
+    copy = pickle.loads(pickle.dumps(small_building))
+    _worker.restore_writeable(copy, flags)
+    assert _worker.writeable_flags(copy) == flags
 
 
 def test_parallel_workers_give_the_same_rows_as_serial(small_building, tmp_path):
@@ -182,6 +199,11 @@ def test_unknown_names_and_bad_values_fail_before_any_episode_runs(small_buildin
         run_episodes(small_building, "none", "L0", [0], csv_path=out, progress=False)
     with pytest.raises(ValueError, match="population"):
         run_episodes(small_building, "none", "random", [0], population=0, csv_path=out, progress=False)
+    level_file = tmp_path / "my-level.yaml"
+    level_file.write_text("firescape_level: 1\nname: random\nspread_rate_per_s: 0.1\nspread_seed: 1\n"
+                          "sources: [{time_s: 0, floor: 1, x: 2.5, y: 6.5}]\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="both named 'random'"):
+        run_episodes(small_building, "none", ["random", str(level_file)], [0], csv_path=out, progress=False)
     with pytest.raises(ValueError, match="distinct"):
         run_episodes(small_building, "none", "random", [1, 1], csv_path=out, progress=False)
     assert not out.exists()

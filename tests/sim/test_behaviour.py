@@ -187,7 +187,8 @@ def _led_to_exit(seed: int, command: Command) -> tuple[Simulation, list[tuple[fl
             sent = True
         sim.step()
         navigated.extend(sim.events.navigated)
-        log.append((sim.t_s, int(sim.people_mode[0]), int(sim.people_team[0]), int(sim.people_target_kind[0])))
+        log.append((sim.t_s, int(sim.people_mode[0]), int(sim.people_team[0]),
+                    int(sim.people_target_kind[0])))
     sim.navigated_log = navigated
     return sim, log
 
@@ -260,7 +261,7 @@ def test_team_forms_a_tree() -> None:
             assert sim.people_team[west] == sim.people_team[east] == 0
             assert sim.team_sizes()[0] == 2
             trees += 1
-    assert trees >= 5
+    assert trees >= 8  # measured: 10 of 10
 
 
 # ----------------------------------------------------------------------------------------------
@@ -340,8 +341,9 @@ def _stair_run(flow: float, n: int, seed: int = 0) -> tuple[Simulation, dict[int
 def test_stairs_take_transit_time_to_the_floor_below() -> None:
     sim, entered, arrived = _stair_run(flow=1.2, n=4)
     assert sorted(entered) == sorted(arrived) == [0, 1, 2, 3]
+    transit = sim.config.stair_transit_s
     for i in entered:
-        assert sim.config.stair_transit_s - 1e-6 <= arrived[i] - entered[i] <= sim.config.stair_transit_s + DT + 1e-6
+        assert transit - 1e-6 <= arrived[i] - entered[i] <= transit + DT + 1e-6
     res = sim.result()
     assert res.evacuated == 4  # and floor 1's exit is found after the stairs
 
@@ -510,13 +512,6 @@ L_CORRIDOR = """
 """
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="followers are shed at corners: a follower walks only to 1.5 m short of the leader's last-seen "
-    "point (kernels.move_people, stop_at = follow_distance_m for T_LEADER), so when the robot turns a corner "
-    "the follower stops before the corner, never regains line of sight, and becomes an explorer after "
-    "leader_grace_s",
-)
 def test_follower_keeps_its_robot_round_a_corner() -> None:
     """A robot at its normal speed leads a follower round the 90-degree turn of a 2 m wide corridor
     (the generator's corridor width); the follower should stay in the team all the way."""

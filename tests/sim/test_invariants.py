@@ -20,10 +20,12 @@ from firescape.sim.state import Command, PersonStatus
 
 TICKS = 600
 RETARGET_EVERY = 20
-# The closest two active people on one floor ever came in these episodes (measured: 0.215 m,
-# with body radius 0.25 m, i.e. a contact distance of 0.5 m). Bodies are soft: a person pinned
-# in a wall corner by another can be pushed well inside the other's radius, so the bound is loose.
-MIN_BODY_DISTANCE_M = 0.2
+# Bodies (radius 0.25 m, contact at 0.5 m) are soft: separation is two Jacobi passes, walls are hard,
+# so a person pinned in a wall corner by another can be pushed well inside the other's radius.
+# Measured minimum distance between two active people on one floor: 0.265 m over the episodes
+# below; 0.176 m over 100 further random episodes of the same kind (a corner jam). The bound
+# leaves room for that and still catches a broken separation step (which gives ~0 m).
+MIN_BODY_DISTANCE_M = 0.15
 
 # (building seed, rows, cols, people per floor, episode seed)
 CASES = [
@@ -32,6 +34,9 @@ CASES = [
     (3, 30, 40, 10, 13),
     (5, 26, 36, 10, 14),
     (8, 30, 28, 7, 15),
+    (13, 20, 24, 10, 16),
+    (21, 22, 30, 10, 17),
+    (34, 28, 36, 9, 18),
 ]
 
 DEAD = (PersonStatus.DEAD_SMOKE, PersonStatus.DEAD_FIRE)
@@ -43,6 +48,7 @@ class Record:
 
     ticks: int = 0
     min_body_distance: float = np.inf
+    min_wall_clearance: float = np.inf
     floor_changes: int = 0
     deaths: int = 0
     evacuations: int = 0
@@ -60,6 +66,26 @@ def _min_body_distance(pos: np.ndarray, floor: np.ndarray, active: np.ndarray, n
         d[np.diag_indices(len(p))] = np.inf
         best = min(best, float(d.min()))
     return best
+
+
+_NEIGHBOURS = np.array([(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)])
+
+
+def _min_wall_clearance(building, pos: np.ndarray, floor: np.ndarray) -> float:
+    """Smallest distance from a person's centre to a wall cell (or the grid's edge) around it."""
+    if len(pos) == 0:
+        return np.inf
+    cs = building.cell_size_m
+    rr = np.floor(pos[:, 1] / cs).astype(int)[:, None] + _NEIGHBOURS[None, :, 0]
+    cc = np.floor(pos[:, 0] / cs).astype(int)[:, None] + _NEIGHBOURS[None, :, 1]
+    inside = (rr >= 0) & (cc >= 0) & (rr < building.rows) & (cc < building.cols)
+    ff = np.broadcast_to(floor[:, None], rr.shape)
+    solid = ~inside
+    solid[inside] = building.cells[ff[inside], rr[inside], cc[inside]] == CellType.WALL
+    qx = np.clip(pos[:, 0:1], cc * cs, (cc + 1) * cs)
+    qy = np.clip(pos[:, 1:2], rr * cs, (rr + 1) * cs)
+    d = np.hypot(pos[:, 0:1] - qx, pos[:, 1:2] - qy)
+    return float(np.min(np.where(solid, d, np.inf)))
 
 
 def run_episode(b_seed: int, rows: int, cols: int, pop: int, seed: int) -> Record:
@@ -87,7 +113,8 @@ def run_episode(b_seed: int, rows: int, cols: int, pop: int, seed: int) -> Recor
             break
         if t % RETARGET_EVERY == 0:
             for r in range(sim.n_robots):
-                sim.set_robot_target(r, float(rng.uniform(0, building.width_m)), float(rng.uniform(0, building.depth_m)))
+                x, y = rng.uniform(0, building.width_m), rng.uniform(0, building.depth_m)
+                sim.set_robot_target(r, float(x), float(y))
                 sim.set_robot_command(r, Command(int(rng.integers(3))))
         sim.step()
         rec.ticks += 1
@@ -122,7 +149,9 @@ def run_episode(b_seed: int, rows: int, cols: int, pop: int, seed: int) -> Recor
         if sum(counts.values()) != n:
             fail(f"status counts {counts} do not add up to {n}")
         res = sim.result()
-        if res.evacuated != counts[PersonStatus.EVACUATED] or res.smoke_deaths != counts[PersonStatus.DEAD_SMOKE]:
+        if (res.evacuated, res.smoke_deaths, res.fire_deaths) != (
+            counts[PersonStatus.EVACUATED], counts[PersonStatus.DEAD_SMOKE], counts[PersonStatus.DEAD_FIRE]
+        ):
             fail("result() disagrees with people_status")
 
         # 4. the dead stay dead (same cause), the evacuated stay out; both keep their health
@@ -174,7 +203,11 @@ def run_episode(b_seed: int, rows: int, cols: int, pop: int, seed: int) -> Recor
         rec.new_burning += int((burning & ~prev_burning).sum())
 
         # 8. bodies
-        rec.min_body_distance = min(rec.min_body_distance, _min_body_distance(pos, floor, active, building.n_floors))
+        closest = _min_body_distance(pos, floor, active, building.n_floors)
+        rec.min_body_distance = min(rec.min_body_distance, closest)
+        if not off.any():
+            clearance = _min_wall_clearance(building, pos[ia], floor[ia])
+            rec.min_wall_clearance = min(rec.min_wall_clearance, clearance)
 
         if len(rec.failures) > 10:
             break
@@ -199,6 +232,12 @@ def test_invariants_hold_at_every_tick(episodes: list[Record]) -> None:
 def test_bodies_keep_apart(episodes: list[Record]) -> None:
     worst = min(rec.min_body_distance for rec in episodes)
     assert worst >= MIN_BODY_DISTANCE_M, f"two active people came {worst:.3f} m apart"
+
+
+def test_bodies_keep_out_of_walls(episodes: list[Record]) -> None:
+    """Walls are hard: no body (radius 0.25 m) overlaps a wall cell (measured: 0.25 m to within 4e-15)."""
+    worst = min(rec.min_wall_clearance for rec in episodes)
+    assert worst >= SimConfig().body_radius_m - 1e-6, f"a body came {worst:.6f} m from a wall"
 
 
 def test_episodes_exercise_the_invariants(episodes: list[Record]) -> None:

@@ -118,6 +118,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
         )
     except (ValueError, OSError) as exc:  # BuildingError, LevelError, ResultsFileError, bad names
         raise UsageError(str(exc)) from None
+    if plan.truncated_line:
+        print(f"{PROG}: {args.out}: dropping its last line, cut short by an interrupted write",
+              file=sys.stderr)
     skipped = len(plan.episodes) - len(plan.pending)
     if skipped:
         print(f"{PROG}: {args.out}: {skipped} of {len(plan.episodes)} episodes already done", file=sys.stderr)

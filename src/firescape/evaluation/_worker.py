@@ -7,32 +7,43 @@ This module imports nothing from firescape at import time, so that a spawned wor
 from __future__ import annotations
 
 import os
+import signal
 from typing import Any
 
 _STATE: dict[str, Any] = {}
 
 
-def init_worker(building: Any, population: int | None, config: Any) -> None:
+def init_worker(building: Any, writeable: dict[str, bool], population: int | None, config: Any) -> None:
     """Pool initializer: one Numba thread per worker (the processes are the parallelism)."""
     os.environ["NUMBA_NUM_THREADS"] = "1"
-    _readonly_arrays(building)
+    # Ctrl-C reaches the whole process group; the parent handles it and cancels the pool
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    restore_writeable(building, writeable)
     _STATE.update(building=building, population=population, config=config, sims={})
 
 
-def _readonly_arrays(building: Any) -> None:
-    """Make the building's arrays read-only again, as they were in the parent process.
-
-    Pickling drops numpy's writeable=False flag, and Numba types a read-only array differently from a
-    writeable one: without this, every worker would compile (and cache) a second copy of the kernels.
-    """
+def writeable_flags(building: Any) -> dict[str, bool]:
+    """numpy's writeable flag of each array field of the building (dataclass)."""
     import dataclasses
 
     import numpy as np
 
-    for f in dataclasses.fields(building):
-        value = getattr(building, f.name)
-        if isinstance(value, np.ndarray):
-            value.flags.writeable = False
+    return {
+        f.name: bool(getattr(building, f.name).flags.writeable)
+        for f in dataclasses.fields(building)
+        if isinstance(getattr(building, f.name), np.ndarray)
+    }
+
+
+def restore_writeable(building: Any, writeable: dict[str, bool]) -> None:
+    """Give the building's arrays back the writeable flags they had in the parent process.
+
+    Pickling drops numpy's writeable=False, and Numba types a read-only array differently from a
+    writeable one: without this, every worker would compile (and cache) a second copy of the kernels.
+    """
+    for name, flag in writeable.items():
+        if not flag:
+            getattr(building, name).flags.writeable = False
 
 
 def play(episode: Any) -> dict[str, Any]:

@@ -17,7 +17,7 @@ import csv
 import math
 import multiprocessing
 import os
-import sys
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -172,26 +172,26 @@ def parse_row(raw: dict[str, str], *, where: str) -> dict[str, Any]:
 
 
 def read_results(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
-    """The rows of a results CSV written by :func:`run_episodes`, typed; checks the header."""
-    rows, _ = _read_existing(Path(path), repair=False)
+    """The rows of a results CSV written by :func:`run_episodes`, typed; checks the header. A last
+    line cut short by an interrupted write is ignored."""
+    rows, _, _ = _read_existing(Path(path))
     return rows
 
 
-def _read_existing(path: Path, *, repair: bool) -> tuple[list[dict[str, Any]], bool]:
-    """Rows of an existing results file and whether it has a header. With ``repair``, a last line
-    cut short by an interrupted write is removed from the file."""
+def _read_existing(path: Path) -> tuple[list[dict[str, Any]], bool, int | None]:
+    """Rows of an existing results file, whether it has a header, and, if its last line was cut short
+    by an interrupted write, the length in bytes of its complete lines (else None)."""
     data = path.read_bytes()
-    if repair and data and not data.endswith(b"\n"):
-        cut = data.rfind(b"\n") + 1
-        with open(path, "r+b") as fh:
-            fh.truncate(cut)
-            fh.flush()
-            os.fsync(fh.fileno())
-        print(f"firescape: {path}: removed an incomplete last line (an interrupted write)", file=sys.stderr)
-        data = data[:cut]
-    lines = data.decode("utf-8").splitlines()
+    complete = None
+    if data and not data.endswith(b"\n"):
+        complete = data.rfind(b"\n") + 1
+        data = data[:complete]
+    try:
+        lines = data.decode("utf-8").splitlines()
+    except UnicodeDecodeError:
+        raise ResultsFileError(f"{path}: not a text (UTF-8) file; use --force to overwrite it") from None
     if not lines:
-        return [], False
+        return [], False, complete
     reader = csv.reader(lines)
     header = next(reader)
     if tuple(header) != COLUMNS:
@@ -205,15 +205,20 @@ def _read_existing(path: Path, *, repair: bool) -> tuple[list[dict[str, Any]], b
         if len(fields) != len(COLUMNS):
             raise ResultsFileError(f"{where}: expected {len(COLUMNS)} fields, got {len(fields)}")
         rows.append(parse_row(dict(zip(COLUMNS, fields, strict=True)), where=where))
-    return rows, True
+    return rows, True, complete
 
 
 class _CsvSink:
     """Appends rows to the results file, each flushed and fsync'ed as soon as it is written."""
 
-    def __init__(self, path: Path, *, append: bool, header: bool) -> None:
+    def __init__(self, path: Path, *, append: bool, header: bool, truncate_to: int | None = None) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         self.path = path
+        if append and truncate_to is not None:  # drop a last line cut short by an interrupted write
+            with open(path, "r+b") as fh:
+                fh.truncate(truncate_to)
+                fh.flush()
+                os.fsync(fh.fileno())
         self._fh = open(path, "a" if append else "w", newline="", encoding="utf-8")  # noqa: SIM115
         self._writer = csv.writer(self._fh, lineterminator="\n")
         if header:
@@ -287,6 +292,10 @@ class EpisodeRun:
         labels: dict[str, str] = {}
         for level in levels:
             labels[level] = _scenario(level).label
+            same = [other for other in labels if other != level and labels[other] == labels[level]]
+            if same:
+                raise ValueError(f"levels '{same[0]}' and '{level}' are both named '{labels[level]}'; "
+                                 "results rows could not tell them apart")
         for strategy in strategies:
             for level in levels:
                 self._sims[(strategy, level)] = _new_simulation(building, strategy, level, population, config)
@@ -300,6 +309,8 @@ class EpisodeRun:
         self.done: dict[tuple[int, str, str], dict[str, Any]] = {}
         self._file_has_header = False
         self._append = False
+        self.truncated_line = False  # whether resuming dropped a last line cut short by an interrupt
+        self._truncate_to: int | None = None
         if self.csv_path is not None and self.csv_path.exists():
             if self.csv_path.is_dir():
                 raise ResultsFileError(f"{self.csv_path}: is a directory, not a results file")
@@ -312,7 +323,8 @@ class EpisodeRun:
 
     def _load_resume(self) -> None:
         assert self.csv_path is not None
-        rows, self._file_has_header = _read_existing(self.csv_path, repair=True)
+        rows, self._file_has_header, self._truncate_to = _read_existing(self.csv_path)
+        self.truncated_line = self._truncate_to is not None
         self._append = True
         wanted = {e.key: e for e in self.episodes}
         for row in rows:
@@ -346,19 +358,19 @@ class EpisodeRun:
         }
         sink = None
         if self.csv_path is not None:
-            sink = _CsvSink(self.csv_path, append=self._append, header=not self._file_has_header)
-            self._append, self._file_has_header = True, True
+            sink = _CsvSink(self.csv_path, append=self._append, header=not self._file_has_header,
+                            truncate_to=self._truncate_to)
+            self._append, self._file_has_header, self._truncate_to = True, True, None
         bar = tqdm(
             total=len(todo),
             unit="episode",
             desc="episodes",
             disable=None if self.progress else True,  # None: off when stderr is not a terminal
-            dynamic_ncols=True,
         )
+        self._ticks, self._started = 0, time.perf_counter()
         try:
             if self.workers == 1 or len(todo) <= 1:
                 for episode in todo:
-                    bar.set_postfix_str(f"{episode.strategy} on {episode.label}", refresh=False)
                     row = _play(self._sims[(episode.strategy, episode.level)], episode, self.building.name)
                     self._finish(episode, row, results, sink, bar)
             else:
@@ -376,6 +388,10 @@ class EpisodeRun:
         self.done[episode.key] = row
         if sink is not None:
             sink.write(row)
+        # simulated ticks per second of wall time, over all workers
+        self._ticks += round(row["duration_s"] / (self.config or SimConfig()).dt_s)
+        rate = self._ticks / max(time.perf_counter() - self._started, 1e-9)
+        bar.set_postfix_str(f"{episode.strategy} on {episode.label}, {rate:,.0f} ticks/s", refresh=False)
         bar.update(1)
 
     def _run_parallel(self, todo: list[_Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
@@ -385,7 +401,7 @@ class EpisodeRun:
             max_workers=min(self.workers, len(todo)),
             mp_context=context,
             initializer=_worker.init_worker,
-            initargs=(self.building, self.population, self.config),
+            initargs=(self.building, _worker.writeable_flags(self.building), self.population, self.config),
         ) as pool:
             futures = {pool.submit(_worker.play, episode): episode for episode in todo}
             try:

@@ -39,7 +39,8 @@ class SimConfig:
     follow_distance_m: float = 1.5
     leader_grace_s: float = 3.0
     think_interval_s: float = 0.2  # how often a person re-perceives and decides
-    door_preference: float = 0.05  # chance an explorer picks an unvisited door over an open direction
+    door_preference: float = 0.05  # in a corridor or hall: chance an explorer takes an unvisited door
+    room_door_preference: float = 0.9  # in a room: chance an explorer makes for an unvisited door
     stuck_time_s: float = 4.0
     flame_avoid_radius_m: float = 1.5
     spawn_fire_clearance_m: float = 2.0
@@ -74,7 +75,7 @@ class SimConfig:
         for name in ["n_rays", "memory_size"]:
             if getattr(self, name) < 1:
                 raise ConfigError(f"sim config key '{name}': expected >= 1, got {getattr(self, name)}")
-        for name in ["door_preference", "trust_probability"]:
+        for name in ["door_preference", "room_door_preference", "trust_probability"]:
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ConfigError(f"sim config key '{name}': expected a value in [0, 1]")
         if self.fire_sources < 0:

@@ -44,6 +44,7 @@ T_EXIT = 3
 T_STAIR_DOWN = 4
 T_STAIR_UP = 5
 T_LEADER = 6
+T_LEADER_LAST = 7
 # Command
 C_EXIT = 0
 C_DOWN = 1
@@ -338,14 +339,15 @@ def spread_fire(cells, burning, floor_on_fire, seed, tick, p_ignite, new_burning
 @njit(cache=True)
 def think(
     tick, t_s, seed, think_every, cs,
-    cells, burning, signs,
+    cells, main_area, burning, signs,
     pos, floor, status, mode, heading,
     leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
     target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
     old_mode, old_team, old_status, old_floor, old_leader_kind, old_leader_id,
     robot_pos, robot_alive, robot_cmd,
     cell_start, cell_items,
-    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
+    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference,
+    room_door_preference, stuck_time_s,
     trust_probability,
 ):
     """Perception (ray casting, seeing leaders) and mode/target decisions for people due this tick.
@@ -385,7 +387,7 @@ def think(
         n_cones = 1
         if mode[i] == EXPLORER:
             tk = target_kind[i]
-            if tk == T_NONE or tk == T_LEADER:
+            if tk == T_NONE or tk == T_LEADER or tk == T_LEADER_LAST:
                 n_cones = 3
             elif tk == T_WAYPOINT or tk == T_DOOR:
                 tc = target_cell[i]
@@ -441,6 +443,29 @@ def think(
                         best_old_door_d = d
                         best_old_door = cell
 
+        if n_cones == 1:
+            # glances to either side: exit and stair signs in the corner of one's eye
+            for g in range(2):
+                a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
+                cast_ray(cells_f, burning_f, signs[f], x, y, a, sign_range_m, cs, hits)
+                flame_d = hits[1, 0]
+                d = hits[EXIT, 0]
+                if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
+                    best_exit_d = d
+                    best_exit = int(hits[EXIT, 1])
+                d = hits[STAIR_DOWN, 0]
+                if d >= 0 and (flame_d < 0 or d < flame_d):
+                    cell = int(hits[STAIR_DOWN, 1])
+                    if not in_memory(memory, i, cell) and d < best_down_d:
+                        best_down_d = d
+                        best_down = cell
+                d = hits[STAIR_UP, 0]
+                if d >= 0 and (flame_d < 0 or d < flame_d):
+                    cell = int(hits[STAIR_UP, 1])
+                    if not in_memory(memory, i, cell) and d < best_up_d:
+                        best_up_d = d
+                        best_up = cell
+
         if mode[i] == FOLLOWER:
             # --- follower: keep sight of the leader, obey the team's command ----------------
             r = team_robot[i]
@@ -488,20 +513,28 @@ def think(
                     lx = pos[j, 0]
                     ly = pos[j, 1]
                     team_robot[i] = old_team[j]
+            seen = False
             if valid:
                 dl = math.hypot(lx - x, ly - y)
                 if dl <= view_range_m and line_of_sight(cells_f, x, y, lx, ly, cs):
+                    seen = True
                     leader_seen_t[i] = t_s
                     leader_last[i, 0] = lx
                     leader_last[i, 1] = ly
-            if t_s - leader_seen_t[i] > leader_grace_s:
+            # the grace period runs once the follower stands where the leader was last seen
+            # (or after three grace periods of pursuit, if it cannot get there)
+            lost_for = t_s - leader_seen_t[i]
+            if seen or math.hypot(leader_last[i, 0] - x, leader_last[i, 1] - y) >= 0.5:
+                progress_t[i] = t_s  # still on the leader's trail
+            if t_s - max(leader_seen_t[i], progress_t[i]) > leader_grace_s or lost_for > 3.0 * leader_grace_s:
                 mode[i] = EXPLORER
                 leader_kind[i] = L_NONE
                 leader_id[i] = -1
                 team_robot[i] = -1
                 target_kind[i] = T_NONE
             else:
-                target_kind[i] = T_LEADER
+                # in sight: keep a little behind; out of sight: walk to where it was last seen
+                target_kind[i] = T_LEADER if seen else T_LEADER_LAST
                 target[i, 0] = leader_last[i, 0]
                 target[i, 1] = leader_last[i, 1]
                 heading[i] = math.atan2(leader_last[i, 1] - y, leader_last[i, 0] - x)
@@ -633,8 +666,8 @@ def think(
                         chosen = k
                         break
                     pick -= 1
-        # in an enclosed space (a room) a person makes for a door; in the open, for the open
-        p_door = 0.9 if longest_new < 6.0 else door_preference
+        # in a room one looks for the door out; in a corridor or hall, side doors lead into rooms
+        p_door = room_door_preference if not main_area[f, int(y / cs), int(x / cs)] else door_preference
         if best_door >= 0 and uniform(seed, tick, i, P_DOOR_OR_DIR) < p_door:
             target_kind[i] = T_DOOR
             target_cell[i] = best_door
@@ -761,10 +794,11 @@ def move_people(
         pred[i, 0] = x + ux * step
         pred[i, 1] = y + uy * step
         heading[i] = math.atan2(uy, ux)
-    # body separation (two Jacobi passes over predicted positions, using the old cell index)
+    # bodies: Jacobi passes of pairwise separation over predicted positions (neighbours from the
+    # old cell index), each followed by pushing bodies out of walls, which are hard
     min_d = 2.0 * radius
     disp = np.zeros((n, 2))
-    for _ in range(2):
+    for _ in range(3):
         disp[:] = 0.0
         for i in range(n):
             if status[i] != ACTIVE:
@@ -796,43 +830,47 @@ def move_people(
                             disp[i, 0] += ddx * push
                             disp[i, 1] += ddy * push
         for i in range(n):
-            pred[i, 0] += disp[i, 0]
-            pred[i, 1] += disp[i, 1]
-    # walls are hard: push each body out of wall cells around it
+            if status[i] != ACTIVE:
+                continue
+            x, y = push_out_of_walls(cells[floor[i]], pred[i, 0] + disp[i, 0], pred[i, 1] + disp[i, 1], radius, cs)
+            pred[i, 0] = x
+            pred[i, 1] = y
     for i in range(n):
-        if status[i] != ACTIVE:
-            new_pos[i, 0] = pos[i, 0]
-            new_pos[i, 1] = pos[i, 1]
-            continue
-        f = floor[i]
         x = pred[i, 0]
         y = pred[i, 1]
-        for _ in range(3):
+        if status[i] == ACTIVE:
             pc = int(math.floor(x / cs))
             pr = int(math.floor(y / cs))
-            for rr in range(pr - 1, pr + 2):
-                for cc in range(pc - 1, pc + 2):
-                    solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
-                    if not solid:
-                        solid = cells[f, rr, cc] == WALL
-                    if not solid:
-                        continue
-                    qx = min(max(x, cc * cs), (cc + 1) * cs)
-                    qy = min(max(y, rr * cs), (rr + 1) * cs)
-                    ddx = x - qx
-                    ddy = y - qy
-                    d = math.hypot(ddx, ddy)
-                    if d < radius:
-                        if d > 1e-9:
-                            x += ddx / d * (radius - d)
-                            y += ddy / d * (radius - d)
-        pc = int(math.floor(x / cs))
-        pr = int(math.floor(y / cs))
-        if pc < 0 or pr < 0 or pc >= cols or pr >= rows or cells[f, pr, pc] == WALL:
-            x = pos[i, 0]
-            y = pos[i, 1]
+            if pc < 0 or pr < 0 or pc >= cols or pr >= rows or cells[floor[i], pr, pc] == WALL:
+                x = pos[i, 0]
+                y = pos[i, 1]
         new_pos[i, 0] = x
         new_pos[i, 1] = y
+
+
+@njit(cache=True)
+def push_out_of_walls(cells_f, x, y, radius, cs):
+    """Move a body of ``radius`` at (x, y) out of the wall cells (and the grid's edge) around it."""
+    rows, cols = cells_f.shape
+    for _ in range(3):
+        pc = int(math.floor(x / cs))
+        pr = int(math.floor(y / cs))
+        for rr in range(pr - 1, pr + 2):
+            for cc in range(pc - 1, pc + 2):
+                solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
+                if not solid:
+                    solid = cells_f[rr, cc] == WALL
+                if not solid:
+                    continue
+                qx = min(max(x, cc * cs), (cc + 1) * cs)
+                qy = min(max(y, rr * cs), (rr + 1) * cs)
+                ddx = x - qx
+                ddy = y - qy
+                d = math.hypot(ddx, ddy)
+                if d < radius and d > 1e-9:
+                    x += ddx / d * (radius - d)
+                    y += ddy / d * (radius - d)
+    return x, y
 
 
 # ----------------------------------------------------------------------------------------------
@@ -1124,7 +1162,8 @@ def tick(
     robot_pos, robot_alive, robot_cmd, robot_goal, robot_field, robot_dirty, robot_near_fire,
     robot_reached_prev, ev_reached, ev_fire, ev_destroyed,
     cell_start, cell_items, scratch,
-    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
+    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference,
+    room_door_preference, stuck_time_s,
     trust_probability, radius, follow_distance_m, rho_max, gamma, flame_radius_m,
     smoke_damage, robot_speed, robot_fire_radius_m, robot_reach_m,
 ):
@@ -1144,13 +1183,14 @@ def tick(
     old_status = status.copy()
     old_floor = floor.copy()
     think(
-        tick_index, t_s, seed, think_every, cs, cells, burning, signs,
+        tick_index, t_s, seed, think_every, cs, cells, main_area, burning, signs,
         pos, floor, status, mode, heading, leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
         target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
         old_mode, old_team, old_status, old_floor, leader_kind.copy(), leader_id.copy(),
         robot_pos, robot_alive, robot_cmd,
         cell_start, cell_items,
-        fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference, stuck_time_s,
+        fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference,
+    room_door_preference, stuck_time_s,
         trust_probability,
     )
     move_people(

@@ -353,6 +353,8 @@ class Simulation:
     def _nearest_main_cell(self, floor: int, x_m: float, y_m: float) -> tuple[int, int]:
         cs = self.building.cell_size_m
         rr, cc = self._main_cells(floor)
+        if len(rr) == 0:
+            raise ValueError(f"floor {floor + 1} of building '{self.building.name}' has no main area (':') for its robot")
         k = int(np.argmin(((cc + 0.5) * cs - x_m) ** 2 + ((rr + 0.5) * cs - y_m) ** 2))
         return int(rr[k]), int(cc[k])
 
@@ -498,7 +500,7 @@ class Simulation:
         self._events_cache = None
         self._handle_scheduled_fire()
         cs = b.cell_size_m
-        t_end = self.t_s + cfg.dt_s
+        t_end = (self.tick + 1) * cfg.dt_s
         K.tick(
             self.tick, self.t_s, t_end, cfg.dt_s, self._kernel_seed, self._fire_seed, cfg.think_every_ticks, cs,
             self._cells, self._main, self._signs, self._burning, self._floor_on_fire, self._new_burning, self._p_ignite, self._spread,
@@ -516,7 +518,7 @@ class Simulation:
             self._ev_reached, self._ev_fire, self._ev_destroyed,
             self._cell_start, self._cell_items, self._scratch,
             math.radians(cfg.fov_deg), cfg.n_rays, cfg.view_range_m, max(cfg.view_range_m, cfg.sign_range_m), cfg.follow_radius_m, cfg.leader_grace_s,
-            cfg.door_preference, cfg.stuck_time_s, cfg.trust_probability, cfg.body_radius_m,
+            cfg.door_preference, cfg.room_door_preference, cfg.stuck_time_s, cfg.trust_probability, cfg.body_radius_m,
             cfg.follow_distance_m, cfg.max_density_per_m2, cfg.weidmann_gamma, cfg.flame_avoid_radius_m,
             cfg.smoke_damage_per_s * cfg.dt_s, cfg.robot_speed_mps, cfg.robot_fire_radius_m, cfg.robot_reach_m,
         )

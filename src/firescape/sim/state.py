@@ -37,7 +37,8 @@ class TargetKind(IntEnum):
     EXIT = 3
     STAIR_DOWN = 4
     STAIR_UP = 5
-    LEADER = 6
+    LEADER = 6  # a leader in sight: keep the follow distance
+    LEADER_LAST = 7  # the leader out of sight: walk to where it was last seen
 
 
 class Command(IntEnum):
