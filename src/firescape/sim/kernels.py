@@ -391,7 +391,8 @@ def think(
                 n_cones = 3
             elif tk == T_WAYPOINT or tk == T_DOOR:
                 tc = target_cell[i]
-                if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= stuck_time_s:
+                patience = stuck_time_s * (3.0 if tk == T_DOOR else 1.0)  # queueing at a door takes time
+                if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
                     n_cones = 3
         n_all = n_rays * n_cones
         for k in range(n_all):
@@ -435,12 +436,14 @@ def think(
             if d >= 0 and (flame_d < 0 or d < flame_d):
                 cell = int(hits[DOOR, 1])
                 if d > 0.6 and d <= view_range_m:
+                    # the door with the longest view through it (a corridor rather than a cupboard)
+                    beyond = d - free
                     if not in_memory(memory, i, cell):
-                        if d < best_door_d:
-                            best_door_d = d
+                        if beyond < best_door_d:
+                            best_door_d = beyond
                             best_door = cell
-                    elif d < best_old_door_d:
-                        best_old_door_d = d
+                    elif beyond < best_old_door_d:
+                        best_old_door_d = beyond
                         best_old_door = cell
 
         if n_cones == 1:
@@ -628,7 +631,8 @@ def think(
         # explore: keep a current waypoint/door unless reached, burnt or stalled
         if target_kind[i] == T_WAYPOINT or target_kind[i] == T_DOOR:
             tc = target_cell[i]
-            if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
+            patience = stuck_time_s * (3.0 if target_kind[i] == T_DOOR else 1.0)
+            if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < patience:
                 continue
         # open directions whose end is not remembered, ahead rather than back where one came
         # from; if every one is remembered, memory is ignored
@@ -742,7 +746,26 @@ def move_people(
         if tk == T_WAYPOINT or tk == T_DOOR:
             if dist < 0.45 * cs:
                 push_memory(memory, memory_head, i, target_cell[i])
-                target_kind[i] = T_NONE
+                if tk == T_DOOR:
+                    # walk on through the doorway instead of stopping in it
+                    ahead = 1.2 * cs
+                    target_kind[i] = T_WAYPOINT
+                    hx = math.cos(heading[i])
+                    hy = math.sin(heading[i])
+                    nx = target[i, 0] + hx * ahead
+                    ny = target[i, 1] + hy * ahead
+                    nc = int(nx / cs)
+                    nr = int(ny / cs)
+                    if 0 <= nr < rows and 0 <= nc < cols and cells[f, nr, nc] != WALL:
+                        target[i, 0] = nx
+                        target[i, 1] = ny
+                        target_cell[i] = nr * cols + nc
+                        progress_dist[i] = INF
+                        progress_t[i] = t_s
+                    else:
+                        target_kind[i] = T_NONE
+                else:
+                    target_kind[i] = T_NONE
                 continue
         if dist + 0.25 < progress_dist[i]:
             progress_dist[i] = dist
