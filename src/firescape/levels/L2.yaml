@@ -2,12 +2,12 @@
 firescape_level: 1
 name: L2
 building: default
-description: "Five sources, one on floor 1 away from the exit route."
-spread_rate_per_s: 0.03
+description: "Five sources, three on floor 1."
+spread_rate_per_s: 0.055
 spread_seed: 202
 sources:
   - {time_s: 0, floor: 3, x: 36.5, y: 12.5}
-  - {time_s: 10, floor: 3, x: 15.5, y: 18.5}
-  - {time_s: 20, floor: 2, x: 29.5, y: 21.5}
-  - {time_s: 30, floor: 2, x: 3.5, y: 22.5}
+  - {time_s: 10, floor: 2, x: 48.5, y: 18.5}
+  - {time_s: 20, floor: 1, x: 20.5, y: 21.5}
+  - {time_s: 30, floor: 1, x: 48.5, y: 22.5}
   - {time_s: 40, floor: 1, x: 40.5, y: 15.5}

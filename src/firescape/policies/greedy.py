@@ -39,6 +39,7 @@ class GreedySettings:
     arrive_m: float = 1.5
     give_up_s: float = 4.0  # a fetched person who has not joined after this long is skipped ...
     skip_s: float = 20.0  # ... for this long
+    fire_margin_cells: int = 2  # people this close to flames are not fetched (the team would follow)
 
 
 class GreedyStrategy:
@@ -199,6 +200,18 @@ class GreedyStrategy:
                 best, best_d = k, d
         return best
 
+    def _near_fire(self, sim: Simulation, robot: int) -> np.ndarray:
+        """Cells within ``fire_margin_cells`` of a flame on the robot's floor: no fetching there."""
+        near = sim.burning[robot].copy()
+        for _ in range(self.settings.fire_margin_cells):
+            grown = near.copy()
+            grown[1:, :] |= near[:-1, :]
+            grown[:-1, :] |= near[1:, :]
+            grown[:, 1:] |= near[:, :-1]
+            grown[:, :-1] |= near[:, 1:]
+            near = grown
+        return near
+
     @staticmethod
     def _evacuating_kinds(robot: int) -> list[int]:
         """People already making for a way out need no fetching."""
@@ -221,7 +234,7 @@ class GreedyStrategy:
         rows = np.clip((pos[:, 1] / cs).astype(int), 0, b.rows - 1)
         cols = np.clip((pos[:, 0] / cs).astype(int), 0, b.cols - 1)
         cells = self._nearest_main[robot][rows, cols]
-        ok = cells >= 0
+        ok = (cells >= 0) & ~self._near_fire(sim, robot)[rows, cols]
         dist = np.where(ok, self._field[np.maximum(cells, 0) // b.cols, np.maximum(cells, 0) % b.cols], -1)
         reach = dist >= 0
         if not reach.any():

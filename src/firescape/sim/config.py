@@ -52,6 +52,7 @@ class SimConfig:
     snap_radius_m: float = 5.0
     robot_fire_radius_m: float = 1.0
     robot_reach_m: float = 0.3
+    robot_fire_clearance_cells: int = 1  # robots keep this many cells from flames where they can
     # fire (§1.3)
     spread_rate_per_s: float = 0.05  # ignition hazard per burning neighbour per second
     fire_sources: int = 8

@@ -1024,18 +1024,34 @@ def bfs_field(passable, start_r, start_c, field):
 
 
 @njit(cache=True)
-def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, field, scratch):
+def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearance, field, scratch):
     """Distance field towards the goal cell over fire-free main-area cells.
 
+    Cells within ``clearance`` cells of a flame are avoided too while that still reaches the goal.
     If the goal cannot be reached from the robot's cell, the goal becomes the reachable cell
     nearest to it. Returns the flat index of the goal actually used (-1 if the robot is boxed in).
     """
     rows, cols = main_f.shape
-    passable = main_f & ~burning_f
     rr = min(rows - 1, max(0, int(robot_y / cs)))
     rc = min(cols - 1, max(0, int(robot_x / cs)))
+    danger = burning_f.copy()
+    for _ in range(clearance):
+        grown = danger.copy()
+        for r in range(rows):
+            for c in range(cols):
+                if danger[r, c]:
+                    for dr in range(-1, 2):
+                        for dc in range(-1, 2):
+                            if 0 <= r + dr < rows and 0 <= c + dc < cols:
+                                grown[r + dr, c + dc] = True
+        danger = grown
+    passable = main_f & ~danger
     passable[rr, rc] = True
     bfs_field(passable, rr, rc, scratch)
+    if clearance > 0 and not (passable[goal_r, goal_c] and scratch[goal_r, goal_c] >= 0):
+        passable = main_f & ~burning_f
+        passable[rr, rc] = True
+        bfs_field(passable, rr, rc, scratch)
     if not (passable[goal_r, goal_c] and scratch[goal_r, goal_c] >= 0):
         best = -1
         best_d = INF
@@ -1058,7 +1074,7 @@ def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, field, s
 @njit(cache=True)
 def move_robots(
     dt, cs, cells, main_area, burning, robot_pos, robot_alive, robot_goal, robot_field, robot_dirty,
-    robot_near_fire, robot_reached_prev, speed, fire_radius_m, reach_m, fire_changed,
+    robot_near_fire, robot_reached_prev, speed, fire_radius_m, reach_m, clearance, fire_changed,
     ev_reached, ev_fire, ev_destroyed, scratch,
 ):
     """Move each live robot one tick along its distance field and raise its events."""
@@ -1097,7 +1113,9 @@ def move_robots(
             continue
         if robot_dirty[r] or fire_changed[f]:
             goal = robot_goal[r]
-            plan_robot(main_area[f], burning[f], x, y, goal // cols, goal % cols, cs, robot_field[r], scratch)
+            plan_robot(
+                main_area[f], burning[f], x, y, goal // cols, goal % cols, cs, clearance, robot_field[r], scratch
+            )
             robot_dirty[r] = False
         field = robot_field[r]
         goal_x = x
@@ -1188,7 +1206,7 @@ def tick(
     fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference,
     room_door_preference, stuck_time_s,
     trust_probability, radius, follow_distance_m, rho_max, gamma, flame_radius_m,
-    smoke_damage, robot_speed, robot_fire_radius_m, robot_reach_m,
+    smoke_damage, robot_speed, robot_fire_radius_m, robot_reach_m, robot_fire_clearance,
 ):
     """Advance the world by one tick: fire spread, perception and decisions, movement, then health,
     exits and stairs, then robots. Each phase reads the state from before the tick."""
@@ -1227,8 +1245,8 @@ def tick(
     # robots plan round the fire as it now stands
     move_robots(
         dt, cs, cells, main_area, burning, robot_pos, robot_alive, robot_goal, robot_field, robot_dirty,
-        robot_near_fire, robot_reached_prev, robot_speed, robot_fire_radius_m, robot_reach_m, fire_changed,
-        ev_reached, ev_fire, ev_destroyed, scratch,
+        robot_near_fire, robot_reached_prev, robot_speed, robot_fire_radius_m, robot_reach_m,
+        robot_fire_clearance, fire_changed, ev_reached, ev_fire, ev_destroyed, scratch,
     )
     update_people(
         t_end, dt, cs, cells, burning, door_index, door_partner, door_floor, door_row, door_col,

@@ -521,6 +521,7 @@ class Simulation:
             cfg.door_preference, cfg.room_door_preference, cfg.stuck_time_s, cfg.trust_probability, cfg.body_radius_m,
             cfg.follow_distance_m, cfg.max_density_per_m2, cfg.weidmann_gamma, cfg.flame_avoid_radius_m,
             cfg.smoke_damage_per_s * cfg.dt_s, cfg.robot_speed_mps, cfg.robot_fire_radius_m, cfg.robot_reach_m,
+            cfg.robot_fire_clearance_cells,
         )
         self.t_s = t_end
         self.tick += 1
