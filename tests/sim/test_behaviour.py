@@ -333,7 +333,8 @@ def _stair_run(flow: float, n: int, seed: int = 0) -> tuple[Simulation, dict[int
             arrived[int(i)] = sim.t_s
             assert sim.people_floor[i] == 0
             # on the landing cell beside the partner stair door (floor 1, row 1, col 3)
-            assert tuple(sim.people_pos[i]) == (4.5, 1.5)
+            x, y = sim.people_pos[i]
+            assert (int(x), int(y)) == (4, 1)  # somewhere on the landing cell next to the door
         prev = st.copy()
     return sim, entered, arrived
 

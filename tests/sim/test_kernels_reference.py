@@ -8,7 +8,6 @@
 
 from __future__ import annotations
 
-import inspect
 import math
 
 import numpy as np
@@ -206,12 +205,13 @@ def test_uniform_matches_pure_integer_splitmix() -> None:
 
 
 def call_spread_fire(cells, burning, seed, tick, p_ignite, new_burning, spread_count):
-    """``kernels.spread_fire``, passing the per-floor "has fire" mask if its signature takes one."""
-    params = list(inspect.signature(K.spread_fire.py_func).parameters)
-    if "floor_on_fire" in params:
-        return K.spread_fire(cells, burning, burning.any(axis=(1, 2)), seed, tick, p_ignite, new_burning,
-                             spread_count)
-    return K.spread_fire(cells, burning, seed, tick, p_ignite, new_burning, spread_count)
+    """``kernels.spread_fire`` with the per-floor "has fire" mask and a zeroed exposure scratch,
+    which must come back all zero."""
+    exposure = np.zeros(cells.shape, dtype=np.int8)
+    made = K.spread_fire(cells, burning, burning.any(axis=(1, 2)), seed, tick, p_ignite, new_burning,
+                         spread_count, exposure)
+    assert not exposure.any()
+    return made
 
 
 def reference_spread(cells, burning, seed, tick, p_ignite):

@@ -253,7 +253,9 @@ def link_stairs(
             if well < 0:
                 raise StairLinkError(
                     f"stair door at floor {f + 1}, row {r + 1}, column {c + 1} lies in no stairwell",
-                    f, r, c,
+                    f,
+                    r,
+                    c,
                 )
             raw.append((f, r, c, CellType(int(cells[f, r, c])), well))
     partners = [-1] * len(raw)
@@ -272,7 +274,9 @@ def link_stairs(
                 f"{f + 1}, row {r + 1}, column {c + 1} (stairwell '{stairwells[well][0]}') has no "
                 f"partner: expected one {other} door of the same stairwell on the floor {direction} "
                 f"({where})",
-                f, r, c,
+                f,
+                r,
+                c,
             )
         partners[i] = cands[0]
     doors = tuple(

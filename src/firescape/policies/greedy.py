@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from enum import Enum
 
 import numpy as np
+from numba import njit
 
 from firescape.building.model import CellType
 from firescape.sim.kernels import bfs_field
@@ -32,7 +33,7 @@ class Phase(Enum):
 class GreedySettings:
     """Knobs of the scripted robots (ours)."""
 
-    act_every_ticks: int = 5
+    act_every_ticks: int = 10
     team_size_to_lead: int = 6
     max_gather_s: float = 40.0
     max_hold_s: float = 8.0
@@ -117,6 +118,7 @@ class GreedyStrategy:
         self._tick += 1
         if (self._tick - 1) % self.settings.act_every_ticks:
             return
+        self._teams = sim.team_sizes()
         for robot in range(sim.n_robots):
             if sim.robot_alive[robot]:
                 self._act_robot(sim, robot)
@@ -130,13 +132,15 @@ class GreedyStrategy:
         passable = passable.copy()
         passable[r0, c0] = True
         bfs_field(passable, r0, c0, self._field)
-        team = int(sim.team_sizes()[robot])
+        team = int(self._teams[robot])
         phase = self._phase[robot]
         elapsed = sim.t_s - self._since[robot]
 
         if phase == Phase.GATHER:
             person, person_cell = self._nearest_unteamed(sim, robot)
-            if team >= s.team_size_to_lead or (team > 0 and (elapsed > s.max_gather_s or person_cell is None)):
+            if team >= s.team_size_to_lead or (
+                team > 0 and (elapsed > s.max_gather_s or person_cell is None)
+            ):
                 phase = self._switch(robot, Phase.LEAD, sim)
             elif person_cell is not None:
                 self._chase(sim, robot, person, person_cell)
@@ -203,6 +207,8 @@ class GreedyStrategy:
     def _near_fire(self, sim: Simulation, robot: int) -> np.ndarray:
         """Cells within ``fire_margin_cells`` of a flame on the robot's floor: no fetching there."""
         near = sim.burning[robot].copy()
+        if not near.any():
+            return near
         for _ in range(self.settings.fire_margin_cells):
             grown = near.copy()
             grown[1:, :] |= near[:-1, :]
@@ -212,32 +218,48 @@ class GreedyStrategy:
             near = grown
         return near
 
-    @staticmethod
-    def _evacuating_kinds(robot: int) -> list[int]:
-        """People already making for a way out need no fetching."""
-        return [TargetKind.EXIT] if robot == 0 else [TargetKind.EXIT, TargetKind.STAIR_DOWN]
-
     def _nearest_unteamed(self, sim: Simulation, robot: int) -> tuple[int, int | None]:
-        b = sim.building
-        cs = b.cell_size_m
-        free = (
-            (sim.people_status == PersonStatus.ACTIVE)
-            & (sim.people_floor == robot)
-            & (sim.people_mode == PersonMode.EXPLORER)
-            & (self._skip_until <= sim.t_s)
-            & ~np.isin(sim.people_target_kind, self._evacuating_kinds(robot))
+        """The unteamed person on the robot's floor nearest by the robot's route, and the main-area
+        cell to drive to for them (-1, None if there is none to fetch)."""
+        person, cell = _pick_person(
+            sim.people_status,
+            sim.people_floor,
+            sim.people_mode,
+            sim.people_target_kind,
+            sim.people_pos,
+            self._skip_until,
+            sim.t_s,
+            robot,
+            sim.building.cell_size_m,
+            self._nearest_main[robot],
+            self._field,
+            self._near_fire(sim, robot),
         )
-        idx = np.nonzero(free)[0]
-        if len(idx) == 0:
-            return -1, None
-        pos = sim.people_pos[idx]
-        rows = np.clip((pos[:, 1] / cs).astype(int), 0, b.rows - 1)
-        cols = np.clip((pos[:, 0] / cs).astype(int), 0, b.cols - 1)
-        cells = self._nearest_main[robot][rows, cols]
-        ok = (cells >= 0) & ~self._near_fire(sim, robot)[rows, cols]
-        dist = np.where(ok, self._field[np.maximum(cells, 0) // b.cols, np.maximum(cells, 0) % b.cols], -1)
-        reach = dist >= 0
-        if not reach.any():
-            return -1, None
-        k = int(np.argmin(np.where(reach, dist, np.iinfo(np.int32).max)))
-        return int(idx[k]), int(cells[k])
+        return (int(person), int(cell)) if person >= 0 else (-1, None)
+
+
+@njit(cache=True)
+def _pick_person(
+    status, floor, mode, target_kind, pos, skip_until, t_s, robot, cs, nearest_main, field, near_fire
+):
+    rows, cols = field.shape
+    best, best_cell, best_d = -1, -1, np.iinfo(np.int32).max
+    for i in range(status.shape[0]):
+        if status[i] != PersonStatus.ACTIVE or floor[i] != robot or mode[i] != PersonMode.EXPLORER:
+            continue
+        if skip_until[i] > t_s:
+            continue
+        tk = target_kind[i]
+        if tk == TargetKind.EXIT or (robot > 0 and tk == TargetKind.STAIR_DOWN):
+            continue  # already making for a way out
+        r = min(rows - 1, max(0, int(pos[i, 1] / cs)))
+        c = min(cols - 1, max(0, int(pos[i, 0] / cs)))
+        if near_fire[r, c]:
+            continue
+        k = nearest_main[r, c]
+        if k < 0:
+            continue
+        d = field[k // cols, k % cols]
+        if 0 <= d < best_d:
+            best, best_cell, best_d = i, k, d
+    return best, best_cell

@@ -30,7 +30,7 @@ class SimConfig:
     max_density_per_m2: float = 5.4  # Weidmann's jam density
     weidmann_gamma: float = 1.913
     fov_deg: float = 120.0
-    n_rays: int = 17
+    n_rays: int = 15
     view_range_m: float = 20.0
     sign_range_m: float = 40.0  # exits and stair doors are recognised this far (their signs)
     sign_reach_cells: int = 2  # a sign is read from cells this close to its door or landing
@@ -38,7 +38,7 @@ class SimConfig:
     follow_radius_m: float = 6.0
     follow_distance_m: float = 1.5
     leader_grace_s: float = 3.0
-    think_interval_s: float = 0.2  # how often a person re-perceives and decides
+    think_interval_s: float = 0.3  # how often a person re-perceives and decides
     door_preference: float = 0.05  # in a corridor or hall: chance an explorer takes an unvisited door
     room_door_preference: float = 0.9  # in a room: chance an explorer makes for an unvisited door
     stuck_time_s: float = 4.0
@@ -68,8 +68,18 @@ class SimConfig:
                 if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                     raise ConfigError(f"sim config key '{f.name}': expected a finite number, got {value!r}")
                 object.__setattr__(self, f.name, float(value))
-        positive = ["dt_s", "max_duration_s", "initial_health", "walk_speed_mean_mps", "body_radius_m",
-                    "fov_deg", "view_range_m", "robot_speed_mps", "think_interval_s", "stair_flow_per_s"]
+        positive = [
+            "dt_s",
+            "max_duration_s",
+            "initial_health",
+            "walk_speed_mean_mps",
+            "body_radius_m",
+            "fov_deg",
+            "view_range_m",
+            "robot_speed_mps",
+            "think_interval_s",
+            "stair_flow_per_s",
+        ]
         for name in positive:
             if getattr(self, name) <= 0:
                 raise ConfigError(f"sim config key '{name}': expected > 0, got {getattr(self, name)}")

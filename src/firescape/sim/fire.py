@@ -122,7 +122,15 @@ class FireScenario:
         return self.level.name if self.level is not None else self.mode.value
 
 
-_LEVEL_KEYS = {"firescape_level", "name", "building", "description", "spread_rate_per_s", "spread_seed", "sources"}
+_LEVEL_KEYS = {
+    "firescape_level",
+    "name",
+    "building",
+    "description",
+    "spread_rate_per_s",
+    "spread_seed",
+    "sources",
+}
 _SOURCE_KEYS = {"time_s", "floor", "x", "y"}
 
 
@@ -169,7 +177,9 @@ def parse_level(data: Any, source: str) -> Level:
             raise fail(f"{where}.floor: expected a floor number >= 1, got {item['floor']!r}")
         if item["time_s"] < 0:
             raise fail(f"{where}.time_s: expected >= 0, got {item['time_s']!r}")
-        sources.append(FireSource(float(item["time_s"]), int(item["floor"]) - 1, float(item["x"]), float(item["y"])))
+        sources.append(
+            FireSource(float(item["time_s"]), int(item["floor"]) - 1, float(item["x"]), float(item["y"]))
+        )
     sources.sort(key=lambda s: s.time_s)
     return Level(
         name=str(data["name"]),
@@ -207,7 +217,9 @@ def shipped_level(name: str) -> Level:
 def check_level_fits(level: Level, building: Building) -> None:
     """A level names its building; its sources must lie on that building's floors."""
     for k, s in enumerate(level.sources):
-        if s.floor >= building.n_floors or not (0 <= s.x_m < building.width_m and 0 <= s.y_m < building.depth_m):
+        if s.floor >= building.n_floors or not (
+            0 <= s.x_m < building.width_m and 0 <= s.y_m < building.depth_m
+        ):
             raise LevelError(
                 f"{level.source_file}: sources[{k}] (floor {s.floor + 1}, x {s.x_m}, y {s.y_m}) lies outside "
                 f"building '{building.name}' ({building.n_floors} floors, {building.width_m} x "

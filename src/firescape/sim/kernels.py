@@ -60,6 +60,8 @@ P_DOOR_OR_DIR = 2
 P_DIRECTION = 3
 P_TURN = 4
 P_TRUST = 5
+P_ARRIVE_X = 6
+P_ARRIVE_Y = 7
 
 INF = 1e18
 
@@ -76,7 +78,8 @@ def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
     rows DOOR, STAIR_UP, STAIR_DOWN, EXIT as their CellType, row 1 = first flame; -1 when none.
     Stairwells and exits are signposted: ``sign_f[r, c, k]`` for k = 0, 1, 2 gives the stair-down
     door, stair-up door or exit whose sign is seen from cell (r, c) (-1 if none); a ray through
-    such a cell reports a sighting of that door.
+    such a cell reports a sighting of that door. ``sign_f[r, c, 3] == 1`` marks plain floor (no door,
+    no sign), which lets the march skip the other checks there.
     """
     rows, cols = cells_f.shape
     for k in range(6):
@@ -127,6 +130,12 @@ def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
             return max_dist
         if cx < 0 or cy < 0 or cx >= cols or cy >= rows:
             return t * cs
+        if sign_f[cy, cx, 3] == 1:
+            # plain floor with no sign: only a flame can be reported here
+            if burning_f[cy, cx] and hits[1, 0] < 0:
+                hits[1, 0] = t * cs
+                hits[1, 1] = cy * cols + cx
+            continue
         ct = cells_f[cy, cx]
         if ct == WALL:
             return t * cs
@@ -210,25 +219,32 @@ def line_of_sight(cells_f, x0, y0, x1, y1, cs):
 def build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items):
     """Counting sort of ACTIVE people into grid cells: ``cell_items[cell_start[k]:cell_start[k+1]]``."""
     n_cells = n_floors * rows * cols
-    counts = np.zeros(n_cells + 1, dtype=np.int32)
-    key = np.full(pos.shape[0], -1, dtype=np.int32)
-    for i in range(pos.shape[0]):
+    n = pos.shape[0]
+    cell_start[:] = 0
+    key = np.full(n, -1, dtype=np.int32)
+    for i in range(n):
         if status[i] != ACTIVE:
             continue
         c = min(cols - 1, max(0, int(pos[i, 0] / cs)))
         r = min(rows - 1, max(0, int(pos[i, 1] / cs)))
         k = (floor[i] * rows + r) * cols + c
         key[i] = k
-        counts[k + 1] += 1
-    cell_start[0] = 0
+        cell_start[k + 1] += 1
     for k in range(n_cells):
-        cell_start[k + 1] = cell_start[k] + counts[k + 1]
-    fill = cell_start[:n_cells].copy()
-    for i in range(pos.shape[0]):
+        cell_start[k + 1] += cell_start[k]
+    # place each person at the end of its cell's run, walking backwards to keep index order
+    for i in range(n - 1, -1, -1):
         k = key[i]
         if k >= 0:
-            cell_items[fill[k]] = i
-            fill[k] += 1
+            cell_start[k + 1] -= 1
+            cell_items[cell_start[k + 1]] = i
+    # cell_start[k + 1] now holds the start of cell k; shift back by one cell
+    for k in range(n_cells):
+        cell_start[k] = cell_start[k + 1]
+    cell_start[n_cells] = 0
+    for i in range(n):
+        if key[i] >= 0:
+            cell_start[n_cells] += 1
 
 
 @njit(cache=True)
@@ -298,38 +314,50 @@ def angle_diff(a, b):
 # fire
 # ----------------------------------------------------------------------------------------------
 @njit(cache=True)
-def spread_fire(cells, burning, floor_on_fire, seed, tick, p_ignite, new_burning, spread_count):
+def spread_fire(cells, burning, floor_on_fire, seed, tick, p_ignite, new_burning, spread_count, exposure):
     """Stochastic CA: each burning cell ignites each 4-neighbour FLOOR/DOOR cell with prob p_ignite.
 
-    Floors without fire (``floor_on_fire`` False) are skipped. Reads ``burning`` only; writes ``new_burning`` (a copy with the new cells set) and adds the
+    A cell with n burning neighbours ignites with 1 - (1 - p_ignite)^n, drawn from the counter RNG
+    keyed by (tick, cell), so the result does not depend on the order cells are visited. Work is
+    proportional to the burning cells: ``exposure`` (int8, same shape, all zero) counts burning
+    neighbours of candidate cells and is left all zero again. Floors without fire are skipped.
+    Reads ``burning`` only; writes ``new_burning`` (a copy with the new cells set) and adds the
     number of spread fires per floor to ``spread_count``. Returns the number of new cells.
     """
     n_floors, rows, cols = cells.shape
     new_burning[:] = burning
     made = 0
+    cand = np.empty(4 * rows * cols, dtype=np.int32)
     for f in range(n_floors):
         if not floor_on_fire[f]:
             continue
+        n_cand = 0
         for r in range(rows):
             for c in range(cols):
-                if burning[f, r, c] or (cells[f, r, c] != FLOOR and cells[f, r, c] != DOOR):
+                if not burning[f, r, c]:
                     continue
-                n_burning = 0
-                if r > 0 and burning[f, r - 1, c]:
-                    n_burning += 1
-                if r < rows - 1 and burning[f, r + 1, c]:
-                    n_burning += 1
-                if c > 0 and burning[f, r, c - 1]:
-                    n_burning += 1
-                if c < cols - 1 and burning[f, r, c + 1]:
-                    n_burning += 1
-                if n_burning == 0:
-                    continue
-                p = 1.0 - (1.0 - p_ignite) ** n_burning
-                if uniform(seed, tick, (f * rows + r) * cols + c, P_FIRE) < p:
-                    new_burning[f, r, c] = True
-                    spread_count[f] += 1
-                    made += 1
+                for m in range(4):
+                    rr = r + (1 if m == 0 else -1 if m == 1 else 0)
+                    cc = c + (1 if m == 2 else -1 if m == 3 else 0)
+                    if rr < 0 or cc < 0 or rr >= rows or cc >= cols or burning[f, rr, cc]:
+                        continue
+                    t = cells[f, rr, cc]
+                    if t != FLOOR and t != DOOR:
+                        continue
+                    if exposure[f, rr, cc] == 0:
+                        cand[n_cand] = rr * cols + cc
+                        n_cand += 1
+                    exposure[f, rr, cc] += 1
+        for q in range(n_cand):
+            k = cand[q]
+            r = k // cols
+            c = k % cols
+            p = 1.0 - (1.0 - p_ignite) ** exposure[f, r, c]
+            exposure[f, r, c] = 0
+            if uniform(seed, tick, (f * rows + r) * cols + c, P_FIRE) < p:
+                new_burning[f, r, c] = True
+                spread_count[f] += 1
+                made += 1
     return made
 
 
@@ -338,16 +366,54 @@ def spread_fire(cells, burning, floor_on_fire, seed, tick, p_ignite, new_burning
 # ----------------------------------------------------------------------------------------------
 @njit(cache=True)
 def think(
-    tick, t_s, seed, think_every, cs,
-    cells, main_area, burning, signs,
-    pos, floor, status, mode, heading,
-    leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
-    target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
-    old_mode, old_team, old_status, old_floor, old_leader_kind, old_leader_id,
-    robot_pos, robot_alive, robot_cmd,
-    cell_start, cell_items,
-    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference,
-    room_door_preference, stuck_time_s,
+    tick,
+    t_s,
+    seed,
+    think_every,
+    cs,
+    cells,
+    main_area,
+    burning,
+    signs,
+    floor_has_exit,
+    pos,
+    floor,
+    status,
+    mode,
+    heading,
+    leader_kind,
+    leader_id,
+    team_robot,
+    leader_seen_t,
+    leader_last,
+    target,
+    target_kind,
+    target_cell,
+    memory,
+    memory_head,
+    progress_dist,
+    progress_t,
+    nav_robot,
+    old_mode,
+    old_team,
+    old_status,
+    old_floor,
+    old_leader_kind,
+    old_leader_id,
+    robot_pos,
+    robot_alive,
+    robot_cmd,
+    cell_start,
+    cell_items,
+    fov_rad,
+    n_rays,
+    view_range_m,
+    sign_range_m,
+    follow_radius_m,
+    leader_grace_s,
+    door_preference,
+    room_door_preference,
+    stuck_time_s,
     trust_probability,
 ):
     """Perception (ray casting, seeing leaders) and mode/target decisions for people due this tick.
@@ -370,6 +436,14 @@ def think(
         burning_f = burning[f]
         x = pos[i, 0]
         y = pos[i, 1]
+        if mode[i] == EXPLORER and (
+            target_kind[i] == T_EXIT or (target_kind[i] == T_STAIR_DOWN and not floor_has_exit[f])
+        ):
+            # heading for an exit (or for the stairs down on a floor with no exit): nothing in
+            # view would change that while the door stays clear
+            tc = target_cell[i]
+            if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
+                continue
         # --- rays: what lies in the field of view --------------------------------------------
         best_exit_d = INF
         best_exit = -1
@@ -509,7 +583,10 @@ def think(
                     ly = robot_pos[j, 1]
             elif leader_kind[i] == L_HUMAN:
                 if (
-                    old_status[j] == ACTIVE and old_mode[j] == FOLLOWER and old_team[j] >= 0 and old_floor[j] == f
+                    old_status[j] == ACTIVE
+                    and old_mode[j] == FOLLOWER
+                    and old_team[j] >= 0
+                    and old_floor[j] == f
                     and chain_reaches_robot(old_leader_kind, old_leader_id, j, i)
                 ):
                     valid = True
@@ -652,7 +729,10 @@ def think(
             if ray_new[k]:
                 if ray_free[k] > longest_new:
                     longest_new = ray_free[k]
-                if abs(angle_diff(ray_angle[k], heading[i])) <= 0.55 * math.pi and ray_free[k] > longest_new_ahead:
+                if (
+                    abs(angle_diff(ray_angle[k], heading[i])) <= 0.55 * math.pi
+                    and ray_free[k] > longest_new_ahead
+                ):
                     longest_new_ahead = ray_free[k]
         # 0: ahead and new, 1: new, 2: anything open
         tier = 0 if longest_new_ahead > 0.0 else (1 if longest_new > 0.0 else 2)
@@ -719,11 +799,31 @@ def think(
 # ----------------------------------------------------------------------------------------------
 @njit(cache=True)
 def move_people(
-    dt, t_s, cs, cells, burning,
-    pos, floor, status, heading, speed_free, target, target_kind, target_cell,
-    memory, memory_head, progress_dist, progress_t,
-    cell_start, cell_items,
-    radius, follow_distance_m, rho_max, gamma, flame_radius_m, new_pos,
+    dt,
+    t_s,
+    cs,
+    cells,
+    burning,
+    pos,
+    floor,
+    status,
+    heading,
+    speed_free,
+    target,
+    target_kind,
+    target_cell,
+    memory,
+    memory_head,
+    progress_dist,
+    progress_t,
+    cell_start,
+    cell_items,
+    radius,
+    follow_distance_m,
+    rho_max,
+    gamma,
+    flame_radius_m,
+    new_pos,
 ):
     """Walk every active person towards its target (density-reduced speed, flame avoidance), then
     separate bodies and push them out of walls. Reads ``pos``; writes ``new_pos``."""
@@ -855,7 +955,9 @@ def move_people(
         for i in range(n):
             if status[i] != ACTIVE:
                 continue
-            x, y = push_out_of_walls(cells[floor[i]], pred[i, 0] + disp[i, 0], pred[i, 1] + disp[i, 1], radius, cs)
+            x, y = push_out_of_walls(
+                cells[floor[i]], pred[i, 0] + disp[i, 0], pred[i, 1] + disp[i, 1], radius, cs
+            )
             pred[i, 0] = x
             pred[i, 1] = y
     for i in range(n):
@@ -901,12 +1003,49 @@ def push_out_of_walls(cells_f, x, y, radius, cs):
 # ----------------------------------------------------------------------------------------------
 @njit(cache=True)
 def update_people(
-    t_s, dt, cs, cells, burning, door_index, door_partner, door_floor, door_row, door_col,
-    door_land_row, door_land_col,
-    door_well, well_down_cell, well_next_free, stair_flow_per_s, stair_transit_s,
-    pos, floor, status, health, mode, heading, leader_kind, leader_id, team_robot,
-    target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
-    stair_door, stair_arrive_t, event_time, smoke_damage, person_event, nav_event_robot, arrived,
+    tick_index,
+    seed,
+    t_s,
+    dt,
+    cs,
+    cells,
+    burning,
+    door_index,
+    door_partner,
+    door_floor,
+    door_row,
+    door_col,
+    door_land_row,
+    door_land_col,
+    door_well,
+    well_down_cell,
+    well_next_free,
+    stair_flow_per_s,
+    stair_transit_s,
+    pos,
+    floor,
+    status,
+    health,
+    mode,
+    heading,
+    leader_kind,
+    leader_id,
+    team_robot,
+    target,
+    target_kind,
+    target_cell,
+    memory,
+    memory_head,
+    progress_dist,
+    progress_t,
+    nav_robot,
+    stair_door,
+    stair_arrive_t,
+    event_time,
+    smoke_damage,
+    person_event,
+    nav_event_robot,
+    arrived,
 ):
     """Apply smoke damage and deaths, evacuations, stair entries and arrivals for one tick."""
     n = pos.shape[0]
@@ -949,8 +1088,9 @@ def update_people(
                 went_down = door_floor[d] < f
                 status[i] = ACTIVE
                 floor[i] = door_floor[d]
-                pos[i, 0] = (door_land_col[d] + 0.5) * cs
-                pos[i, 1] = (door_land_row[d] + 0.5) * cs
+                # somewhere on the landing cell, so that arrivals do not stand on one another
+                pos[i, 0] = (door_land_col[d] + 0.25 + 0.5 * uniform(seed, tick_index, i, P_ARRIVE_X)) * cs
+                pos[i, 1] = (door_land_row[d] + 0.25 + 0.5 * uniform(seed, tick_index, i, P_ARRIVE_Y)) * cs
                 heading[i] = math.atan2(door_land_row[d] - door_row[d], door_land_col[d] - door_col[d])
                 mode[i] = EXPLORER
                 target_kind[i] = T_NONE
@@ -1073,9 +1213,28 @@ def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearanc
 
 @njit(cache=True)
 def move_robots(
-    dt, cs, cells, main_area, burning, robot_pos, robot_alive, robot_goal, robot_field, robot_dirty,
-    robot_near_fire, robot_reached_prev, speed, fire_radius_m, reach_m, clearance, fire_changed,
-    ev_reached, ev_fire, ev_destroyed, scratch,
+    dt,
+    cs,
+    cells,
+    main_area,
+    burning,
+    robot_pos,
+    robot_alive,
+    robot_goal,
+    robot_field,
+    robot_dirty,
+    robot_plan_wait,
+    robot_near_fire,
+    robot_reached_prev,
+    speed,
+    fire_radius_m,
+    reach_m,
+    clearance,
+    fire_changed,
+    ev_reached,
+    ev_fire,
+    ev_destroyed,
+    scratch,
 ):
     """Move each live robot one tick along its distance field and raise its events."""
     n_robots = robot_pos.shape[0]
@@ -1111,10 +1270,29 @@ def move_robots(
             robot_alive[r] = False
             ev_destroyed[r] = True
             continue
-        if robot_dirty[r] or fire_changed[f]:
+        # a new target plans at once; new flames replan within a few ticks, at once if close by
+        if fire_changed[f] and robot_plan_wait[r] < 0:
+            robot_plan_wait[r] = 4
+        if robot_plan_wait[r] > 0:
+            robot_plan_wait[r] -= 1
+            for dr in range(-1, 2):
+                for dc in range(-1, 2):
+                    if 0 <= pr + dr < rows and 0 <= pc + dc < cols and burning[f, pr + dr, pc + dc]:
+                        robot_plan_wait[r] = 0
+        if robot_dirty[r] or robot_plan_wait[r] == 0:
+            robot_plan_wait[r] = -1
             goal = robot_goal[r]
             plan_robot(
-                main_area[f], burning[f], x, y, goal // cols, goal % cols, cs, clearance, robot_field[r], scratch
+                main_area[f],
+                burning[f],
+                x,
+                y,
+                goal // cols,
+                goal % cols,
+                cs,
+                clearance,
+                robot_field[r],
+                scratch,
             )
             robot_dirty[r] = False
         field = robot_field[r]
@@ -1192,29 +1370,110 @@ def move_robots(
 # ----------------------------------------------------------------------------------------------
 @njit(cache=True)
 def tick(
-    tick_index, t_s, t_end, dt, seed, fire_seed, think_every, cs,
-    cells, main_area, signs, burning, floor_on_fire, new_burning, p_ignite, spread_count, fire_changed,
-    door_index, door_partner, door_floor, door_row, door_col, door_land_row, door_land_col, door_well,
-    well_down_cell, well_next_free, stair_flow_per_s, stair_transit_s,
-    pos, new_pos, floor, status, health, mode, heading, speed_free, leader_kind, leader_id, team_robot,
-    leader_seen_t, leader_last, target, target_kind, target_cell, memory, memory_head,
-    progress_dist, progress_t, nav_robot, stair_door, stair_arrive_t, event_time, person_event,
-    nav_event_robot, arrived,
-    robot_pos, robot_alive, robot_cmd, robot_goal, robot_field, robot_dirty, robot_near_fire,
-    robot_reached_prev, ev_reached, ev_fire, ev_destroyed,
-    cell_start, cell_items, scratch,
-    fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference,
-    room_door_preference, stuck_time_s,
-    trust_probability, radius, follow_distance_m, rho_max, gamma, flame_radius_m,
-    smoke_damage, robot_speed, robot_fire_radius_m, robot_reach_m, robot_fire_clearance,
+    tick_index,
+    t_s,
+    t_end,
+    dt,
+    seed,
+    fire_seed,
+    think_every,
+    cs,
+    cells,
+    main_area,
+    signs,
+    floor_has_exit,
+    burning,
+    floor_on_fire,
+    new_burning,
+    exposure,
+    p_ignite,
+    spread_count,
+    fire_changed,
+    door_index,
+    door_partner,
+    door_floor,
+    door_row,
+    door_col,
+    door_land_row,
+    door_land_col,
+    door_well,
+    well_down_cell,
+    well_next_free,
+    stair_flow_per_s,
+    stair_transit_s,
+    pos,
+    new_pos,
+    floor,
+    status,
+    health,
+    mode,
+    heading,
+    speed_free,
+    leader_kind,
+    leader_id,
+    team_robot,
+    leader_seen_t,
+    leader_last,
+    target,
+    target_kind,
+    target_cell,
+    memory,
+    memory_head,
+    progress_dist,
+    progress_t,
+    nav_robot,
+    stair_door,
+    stair_arrive_t,
+    event_time,
+    person_event,
+    nav_event_robot,
+    arrived,
+    robot_pos,
+    robot_alive,
+    robot_cmd,
+    robot_goal,
+    robot_field,
+    robot_dirty,
+    robot_plan_wait,
+    robot_near_fire,
+    robot_reached_prev,
+    ev_reached,
+    ev_fire,
+    ev_destroyed,
+    cell_start,
+    cell_items,
+    scratch,
+    fov_rad,
+    n_rays,
+    view_range_m,
+    sign_range_m,
+    follow_radius_m,
+    leader_grace_s,
+    door_preference,
+    room_door_preference,
+    stuck_time_s,
+    trust_probability,
+    radius,
+    follow_distance_m,
+    rho_max,
+    gamma,
+    flame_radius_m,
+    smoke_damage,
+    robot_speed,
+    robot_fire_radius_m,
+    robot_reach_m,
+    robot_fire_clearance,
 ):
-    """Advance the world by one tick: fire spread, perception and decisions, movement, then health,
-    exits and stairs, then robots. Each phase reads the state from before the tick."""
+    """Advance the world by one tick: fire spread, perception and decisions, movement, then robots,
+    then health, exits and stairs. Each phase reads the state from before the tick. Returns the
+    number of people still inside (walking or on the stairs)."""
     n_floors, rows, cols = cells.shape
     build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items)
     # fire: the next front, from the old one
     before = spread_count.copy()
-    spread_fire(cells, burning, floor_on_fire, fire_seed, tick_index, p_ignite, new_burning, spread_count)
+    spread_fire(
+        cells, burning, floor_on_fire, fire_seed, tick_index, p_ignite, new_burning, spread_count, exposure
+    )
     for f in range(n_floors):
         if spread_count[f] != before[f]:
             fire_changed[f] = True
@@ -1224,35 +1483,159 @@ def tick(
     old_status = status.copy()
     old_floor = floor.copy()
     think(
-        tick_index, t_s, seed, think_every, cs, cells, main_area, burning, signs,
-        pos, floor, status, mode, heading, leader_kind, leader_id, team_robot, leader_seen_t, leader_last,
-        target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
-        old_mode, old_team, old_status, old_floor, leader_kind.copy(), leader_id.copy(),
-        robot_pos, robot_alive, robot_cmd,
-        cell_start, cell_items,
-        fov_rad, n_rays, view_range_m, sign_range_m, follow_radius_m, leader_grace_s, door_preference,
-    room_door_preference, stuck_time_s,
+        tick_index,
+        t_s,
+        seed,
+        think_every,
+        cs,
+        cells,
+        main_area,
+        burning,
+        signs,
+        floor_has_exit,
+        pos,
+        floor,
+        status,
+        mode,
+        heading,
+        leader_kind,
+        leader_id,
+        team_robot,
+        leader_seen_t,
+        leader_last,
+        target,
+        target_kind,
+        target_cell,
+        memory,
+        memory_head,
+        progress_dist,
+        progress_t,
+        nav_robot,
+        old_mode,
+        old_team,
+        old_status,
+        old_floor,
+        leader_kind.copy(),
+        leader_id.copy(),
+        robot_pos,
+        robot_alive,
+        robot_cmd,
+        cell_start,
+        cell_items,
+        fov_rad,
+        n_rays,
+        view_range_m,
+        sign_range_m,
+        follow_radius_m,
+        leader_grace_s,
+        door_preference,
+        room_door_preference,
+        stuck_time_s,
         trust_probability,
     )
     move_people(
-        dt, t_s, cs, cells, burning, pos, floor, status, heading, speed_free, target, target_kind,
-        target_cell, memory, memory_head, progress_dist, progress_t, cell_start, cell_items,
-        radius, follow_distance_m, rho_max, gamma, flame_radius_m, new_pos,
+        dt,
+        t_s,
+        cs,
+        cells,
+        burning,
+        pos,
+        floor,
+        status,
+        heading,
+        speed_free,
+        target,
+        target_kind,
+        target_cell,
+        memory,
+        memory_head,
+        progress_dist,
+        progress_t,
+        cell_start,
+        cell_items,
+        radius,
+        follow_distance_m,
+        rho_max,
+        gamma,
+        flame_radius_m,
+        new_pos,
     )
     # apply
     pos[:] = new_pos
     burning[:] = new_burning
     # robots plan round the fire as it now stands
     move_robots(
-        dt, cs, cells, main_area, burning, robot_pos, robot_alive, robot_goal, robot_field, robot_dirty,
-        robot_near_fire, robot_reached_prev, robot_speed, robot_fire_radius_m, robot_reach_m,
-        robot_fire_clearance, fire_changed, ev_reached, ev_fire, ev_destroyed, scratch,
+        dt,
+        cs,
+        cells,
+        main_area,
+        burning,
+        robot_pos,
+        robot_alive,
+        robot_goal,
+        robot_field,
+        robot_dirty,
+        robot_plan_wait,
+        robot_near_fire,
+        robot_reached_prev,
+        robot_speed,
+        robot_fire_radius_m,
+        robot_reach_m,
+        robot_fire_clearance,
+        fire_changed,
+        ev_reached,
+        ev_fire,
+        ev_destroyed,
+        scratch,
     )
     update_people(
-        t_end, dt, cs, cells, burning, door_index, door_partner, door_floor, door_row, door_col,
-        door_land_row, door_land_col, door_well, well_down_cell, well_next_free, stair_flow_per_s,
-        stair_transit_s, pos, floor, status, health, mode, heading, leader_kind, leader_id, team_robot,
-        target, target_kind, target_cell, memory, memory_head, progress_dist, progress_t, nav_robot,
-        stair_door, stair_arrive_t, event_time, smoke_damage, person_event, nav_event_robot, arrived,
+        tick_index,
+        seed,
+        t_end,
+        dt,
+        cs,
+        cells,
+        burning,
+        door_index,
+        door_partner,
+        door_floor,
+        door_row,
+        door_col,
+        door_land_row,
+        door_land_col,
+        door_well,
+        well_down_cell,
+        well_next_free,
+        stair_flow_per_s,
+        stair_transit_s,
+        pos,
+        floor,
+        status,
+        health,
+        mode,
+        heading,
+        leader_kind,
+        leader_id,
+        team_robot,
+        target,
+        target_kind,
+        target_cell,
+        memory,
+        memory_head,
+        progress_dist,
+        progress_t,
+        nav_robot,
+        stair_door,
+        stair_arrive_t,
+        event_time,
+        smoke_damage,
+        person_event,
+        nav_event_robot,
+        arrived,
     )
     fire_changed[:] = False
+    inside = 0
+    for i in range(status.shape[0]):
+        if status[i] == ACTIVE or status[i] == IN_STAIRS:
+            inside += 1
+    return inside

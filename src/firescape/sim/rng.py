@@ -30,5 +30,7 @@ def splitmix64(x: np.uint64) -> np.uint64:
 @njit(cache=True, inline="always")
 def uniform(seed: int, a: int, b: int, c: int) -> float:
     """A uniform draw in [0, 1) determined by ``seed`` and three non-negative counters."""
-    h = splitmix64(np.uint64(seed) ^ splitmix64(np.uint64(a) ^ splitmix64(np.uint64(b) ^ splitmix64(np.uint64(c)))))
+    h = splitmix64(
+        np.uint64(seed) ^ splitmix64(np.uint64(a) ^ splitmix64(np.uint64(b) ^ splitmix64(np.uint64(c))))
+    )
     return float(h >> _S11) * _INV53

@@ -127,7 +127,9 @@ class Simulation:
             if population < 0:
                 raise ValueError(f"population must be >= 0, got {population}")
             base, extra = divmod(int(population), building.n_floors)
-            self.population_per_floor = tuple(base + (1 if f < extra else 0) for f in range(building.n_floors))
+            self.population_per_floor = tuple(
+                base + (1 if f < extra else 0) for f in range(building.n_floors)
+            )
         else:
             self.population_per_floor = building.population_per_floor
         for f, n in enumerate(self.population_per_floor):
@@ -157,14 +159,22 @@ class Simulation:
         self._door_land_row = np.array(land_r, dtype=np.int32)
         self._door_land_col = np.array(land_c, dtype=np.int32)
         if not doors:
-            for name in ("_door_partner", "_door_floor", "_door_row", "_door_col", "_door_well",
-                         "_door_land_row", "_door_land_col"):
+            for name in (
+                "_door_partner",
+                "_door_floor",
+                "_door_row",
+                "_door_col",
+                "_door_well",
+                "_door_land_row",
+                "_door_land_col",
+            ):
                 setattr(self, name, np.zeros(1, dtype=np.int32))
         self._well_down_cell = np.full((max(1, len(b.stairwells)), b.n_floors), -1, dtype=np.int32)
         for d in doors:
             if d.kind == CellType.STAIR_DOWN:
                 self._well_down_cell[d.stairwell, d.floor] = d.row * b.cols + d.col
         self._signs = _sign_grid(b, self.config.sign_reach_cells)
+        self._floor_has_exit = (b.cells == CellType.EXIT).any(axis=(1, 2))
         self._fire_ok = b.cells == CellType.FLOOR
         self.n_people = int(sum(self.population_per_floor))
         self.n_robots = b.n_floors
@@ -192,6 +202,7 @@ class Simulation:
         self.tick = 0
         self._burning = np.zeros((nf, rows, cols), dtype=np.bool_)
         self._new_burning = np.zeros_like(self._burning)
+        self._exposure = np.zeros((nf, rows, cols), dtype=np.int8)
         self._spread = np.zeros(nf, dtype=np.int64)
         self._fire_changed = np.zeros(nf, dtype=np.bool_)
         self._floor_on_fire = np.zeros(nf, dtype=np.bool_)
@@ -201,7 +212,9 @@ class Simulation:
         self._invalid_placements = 0
         level = self.fire.level
         self._spread_rate = level.spread_rate_per_s if level is not None else cfg.spread_rate_per_s
-        self._fire_seed = (level.spread_seed if level is not None else int(self._rng.integers(2**62))) & (2**63 - 1)
+        self._fire_seed = (level.spread_seed if level is not None else int(self._rng.integers(2**62))) & (
+            2**63 - 1
+        )
         self._kernel_seed = int(self._rng.integers(2**62))
         self._p_ignite = 1.0 - math.exp(-self._spread_rate * cfg.dt_s)
         # robots
@@ -211,6 +224,7 @@ class Simulation:
         self._robot_target_xy = np.zeros((self.n_robots, 2))
         self._robot_field = np.full((self.n_robots, rows, cols), -1, dtype=np.int32)
         self._robot_dirty = np.ones(self.n_robots, dtype=np.bool_)
+        self._robot_plan_wait = np.full(self.n_robots, -1, dtype=np.int32)
         self._robot_near_fire = np.zeros(self.n_robots, dtype=np.bool_)
         self._robot_reached_prev = np.zeros(self.n_robots, dtype=np.bool_)
         self._robot_cmd = np.zeros(self.n_robots, dtype=np.int8)
@@ -258,6 +272,105 @@ class Simulation:
         self._spawn_people()
         self._views()
         self._events_cache: TickEvents | None = None
+        self._tick_args = self._kernel_args()
+        self._n_inside = self.n_people
+
+    def _kernel_args(self) -> tuple:
+        """Everything ``kernels.tick`` takes after (tick, t_s, t_end): the state arrays (updated in
+        place, so the tuple stays valid for the episode) and the settings."""
+        cfg = self.config
+        return (
+            cfg.dt_s,
+            self._kernel_seed,
+            self._fire_seed,
+            cfg.think_every_ticks,
+            self.building.cell_size_m,
+            self._cells,
+            self._main,
+            self._signs,
+            self._floor_has_exit,
+            self._burning,
+            self._floor_on_fire,
+            self._new_burning,
+            self._exposure,
+            self._p_ignite,
+            self._spread,
+            self._fire_changed,
+            self._door_index,
+            self._door_partner,
+            self._door_floor,
+            self._door_row,
+            self._door_col,
+            self._door_land_row,
+            self._door_land_col,
+            self._door_well,
+            self._well_down_cell,
+            self._well_next_free,
+            cfg.stair_flow_per_s,
+            cfg.stair_transit_s,
+            self._pos,
+            self._new_pos,
+            self._floor,
+            self._status,
+            self._health,
+            self._mode,
+            self._heading,
+            self._speed,
+            self._leader_kind,
+            self._leader_id,
+            self._team,
+            self._leader_seen,
+            self._leader_last,
+            self._target,
+            self._target_kind,
+            self._target_cell,
+            self._memory,
+            self._memory_head,
+            self._progress_dist,
+            self._progress_t,
+            self._nav_robot,
+            self._stair_door,
+            self._stair_arrive,
+            self._event_time,
+            self._person_event,
+            self._nav_event,
+            self._arrived,
+            self._robot_pos,
+            self._robot_alive,
+            self._robot_cmd,
+            self._robot_goal,
+            self._robot_field,
+            self._robot_dirty,
+            self._robot_plan_wait,
+            self._robot_near_fire,
+            self._robot_reached_prev,
+            self._ev_reached,
+            self._ev_fire,
+            self._ev_destroyed,
+            self._cell_start,
+            self._cell_items,
+            self._scratch,
+            math.radians(cfg.fov_deg),
+            cfg.n_rays,
+            cfg.view_range_m,
+            max(cfg.view_range_m, cfg.sign_range_m),
+            cfg.follow_radius_m,
+            cfg.leader_grace_s,
+            cfg.door_preference,
+            cfg.room_door_preference,
+            cfg.stuck_time_s,
+            cfg.trust_probability,
+            cfg.body_radius_m,
+            cfg.follow_distance_m,
+            cfg.max_density_per_m2,
+            cfg.weidmann_gamma,
+            cfg.flame_avoid_radius_m,
+            cfg.smoke_damage_per_s * cfg.dt_s,
+            cfg.robot_speed_mps,
+            cfg.robot_fire_radius_m,
+            cfg.robot_reach_m,
+            cfg.robot_fire_clearance_cells,
+        )
 
     def _spawn_people(self) -> None:
         cfg, b = self.config, self.building
@@ -278,11 +391,16 @@ class Simulation:
                 mask[rr[too_close], cc[too_close]] = False
             rr, cc = np.nonzero(mask)
             if len(rr) < count:
-                raise ValueError(f"floor {f + 1}: only {len(rr)} spawn cells clear of fire for {count} people")
+                raise ValueError(
+                    f"floor {f + 1}: only {len(rr)} spawn cells clear of fire for {count} people"
+                )
             pick = self._rng.choice(len(rr), size=count, replace=False)
             jitter = self._rng.uniform(-0.2, 0.2, size=(count, 2)) * cs
             for k in range(count):
-                self._pos[i] = ((cc[pick[k]] + 0.5) * cs + jitter[k, 0], (rr[pick[k]] + 0.5) * cs + jitter[k, 1])
+                self._pos[i] = (
+                    (cc[pick[k]] + 0.5) * cs + jitter[k, 0],
+                    (rr[pick[k]] + 0.5) * cs + jitter[k, 1],
+                )
                 self._floor[i] = f
                 i += 1
         self._status[:] = PersonStatus.ACTIVE
@@ -354,14 +472,18 @@ class Simulation:
         cs = self.building.cell_size_m
         rr, cc = self._main_cells(floor)
         if len(rr) == 0:
-            raise ValueError(f"floor {floor + 1} of building '{self.building.name}' has no main area (':') for its robot")
+            raise ValueError(
+                f"floor {floor + 1} of building '{self.building.name}' has no main area (':') for its robot"
+            )
         k = int(np.argmin(((cc + 0.5) * cs - x_m) ** 2 + ((rr + 0.5) * cs - y_m) ** 2))
         return int(rr[k]), int(cc[k])
 
     def _main_cells(self, floor: int) -> tuple[np.ndarray, np.ndarray]:
         cache = getattr(self, "_main_cells_cache", None)
         if cache is None:
-            cache = self._main_cells_cache = [np.nonzero(self._main[f]) for f in range(self.building.n_floors)]
+            cache = self._main_cells_cache = [
+                np.nonzero(self._main[f]) for f in range(self.building.n_floors)
+            ]
         return cache[floor]
 
     # ------------------------------------------------------------------ fire
@@ -387,7 +509,9 @@ class Simulation:
         """In EXTERNAL mode: a source is due now and waits for ``place_fire``."""
         return self.fire.mode == FireMode.EXTERNAL and self.t_s + 1e-9 >= self.next_fire_time()
 
-    def place_fire(self, floor: int, x_m: float, y_m: float, *, relocate_invalid: bool | None = None) -> Placement:
+    def place_fire(
+        self, floor: int, x_m: float, y_m: float, *, relocate_invalid: bool | None = None
+    ) -> Placement:
         """Place the due source at (floor, x, y), snapped to the cell centre (eq. 8-9).
 
         An invalid request makes no fire in training and goes to a random valid cell otherwise.
@@ -436,7 +560,9 @@ class Simulation:
 
     def _place(self, floor: int, x_m: float, y_m: float, relocate: bool) -> Placement:
         cs = self.building.cell_size_m
-        sx, sy = snap_to_cell_centre(x_m, y_m, cs) if math.isfinite(x_m) and math.isfinite(y_m) else (x_m, y_m)
+        sx, sy = (
+            snap_to_cell_centre(x_m, y_m, cs) if math.isfinite(x_m) and math.isfinite(y_m) else (x_m, y_m)
+        )
         outcome = self.placement_outcome(floor, sx, sy)
         if outcome != PlacementOutcome.PLACED and relocate:
             found = self._random_valid_cell()
@@ -488,41 +614,18 @@ class Simulation:
     @property
     def done(self) -> bool:
         """All people evacuated or dead, or the time limit reached."""
-        inside = np.any((self._status == PersonStatus.ACTIVE) | (self._status == PersonStatus.IN_STAIRS))
-        return (not inside) or self.t_s >= self.config.max_duration_s - 1e-9
+        return self._n_inside == 0 or self.t_s >= self.config.max_duration_s - 1e-9
 
     def step(self) -> None:
         """Advance one tick of ``config.dt_s``."""
         if self._seed is None:
             raise RuntimeError("call reset(seed) before step()")
-        cfg, b = self.config, self.building
+        cfg = self.config
         self._placements = []
         self._events_cache = None
         self._handle_scheduled_fire()
-        cs = b.cell_size_m
         t_end = (self.tick + 1) * cfg.dt_s
-        K.tick(
-            self.tick, self.t_s, t_end, cfg.dt_s, self._kernel_seed, self._fire_seed, cfg.think_every_ticks, cs,
-            self._cells, self._main, self._signs, self._burning, self._floor_on_fire, self._new_burning, self._p_ignite, self._spread,
-            self._fire_changed,
-            self._door_index, self._door_partner, self._door_floor, self._door_row, self._door_col,
-            self._door_land_row, self._door_land_col, self._door_well, self._well_down_cell, self._well_next_free,
-            cfg.stair_flow_per_s, cfg.stair_transit_s,
-            self._pos, self._new_pos, self._floor, self._status, self._health, self._mode, self._heading,
-            self._speed, self._leader_kind, self._leader_id, self._team, self._leader_seen, self._leader_last,
-            self._target, self._target_kind, self._target_cell, self._memory, self._memory_head,
-            self._progress_dist, self._progress_t, self._nav_robot, self._stair_door, self._stair_arrive,
-            self._event_time, self._person_event, self._nav_event, self._arrived,
-            self._robot_pos, self._robot_alive, self._robot_cmd, self._robot_goal, self._robot_field,
-            self._robot_dirty, self._robot_near_fire, self._robot_reached_prev,
-            self._ev_reached, self._ev_fire, self._ev_destroyed,
-            self._cell_start, self._cell_items, self._scratch,
-            math.radians(cfg.fov_deg), cfg.n_rays, cfg.view_range_m, max(cfg.view_range_m, cfg.sign_range_m), cfg.follow_radius_m, cfg.leader_grace_s,
-            cfg.door_preference, cfg.room_door_preference, cfg.stuck_time_s, cfg.trust_probability, cfg.body_radius_m,
-            cfg.follow_distance_m, cfg.max_density_per_m2, cfg.weidmann_gamma, cfg.flame_avoid_radius_m,
-            cfg.smoke_damage_per_s * cfg.dt_s, cfg.robot_speed_mps, cfg.robot_fire_radius_m, cfg.robot_reach_m,
-            cfg.robot_fire_clearance_cells,
-        )
+        self._n_inside = K.tick(self.tick, self.t_s, t_end, *self._tick_args)
         self.t_s = t_end
         self.tick += 1
 
@@ -605,7 +708,9 @@ def _landing_cell(b: Building, floor: int, row: int, col: int) -> tuple[int, int
             if best is None and t != CellType.WALL and t not in (CellType.STAIR_UP, CellType.STAIR_DOWN):
                 best = (r, c)
     if best is None:
-        raise ValueError(f"stair door at floor {floor + 1}, row {row + 1}, column {col + 1} has no walkable neighbour")
+        raise ValueError(
+            f"stair door at floor {floor + 1}, row {row + 1}, column {col + 1} has no walkable neighbour"
+        )
     return best
 
 
@@ -614,8 +719,9 @@ def _sign_grid(b: Building, reach: int) -> np.ndarray:
 
     A stair door signs its stairwell's landing; every door and exit also signs the walkable cells
     within ``reach`` cells of it or of its landing, so a sign is seen from the corridor in front.
+    Channel 3 marks plain floor cells (1) that carry no sign at all.
     """
-    signs = np.full((b.n_floors, b.rows, b.cols, 3), -1, dtype=np.int32)
+    signs = np.full((b.n_floors, b.rows, b.cols, 4), -1, dtype=np.int32)
     walk = b.cells != CellType.WALL
 
     def mark(f: int, k: int, cells: np.ndarray, value: int) -> None:
@@ -643,4 +749,6 @@ def _sign_grid(b: Building, reach: int) -> np.ndarray:
             one = np.zeros((b.rows, b.cols), dtype=bool)
             one[r, c] = True
             mark(f, 2, one, int(r) * b.cols + int(c))
+    plain = (b.cells == CellType.FLOOR) & (signs[..., :3] < 0).all(axis=-1)
+    signs[..., 3] = np.where(plain, 1, 0)
     return signs
