@@ -1,3 +1,45 @@
-from firescape.building import default_building, generate_building, load_building
+"""firescape: building-fire evacuation with guidance robots (see README.md).
 
-__all__ = ["default_building", "generate_building", "load_building"]
+The simulator (``firescape.building``, ``firescape.sim``) needs only NumPy and Numba; the learning
+interface (``parallel_env``, ``env``, ``vector_env``) is loaded on first use and brings PettingZoo.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from firescape.building import default_building, generate_building, load_building
+from firescape.sim.config import SimConfig
+from firescape.sim.simulation import Simulation
+
+__version__ = "0.1.0"
+
+_LAZY = {
+    "parallel_env": ("firescape.env", "parallel_env"),
+    "vector_env": ("firescape.env.vector", "vector_env"),
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name == "env":  # the package firescape.env, callable as PettingZoo's env(**config)
+        import importlib
+
+        return importlib.import_module("firescape.env")
+    if name in _LAZY:
+        import importlib
+
+        module, attr = _LAZY[name]
+        return getattr(importlib.import_module(module), attr)
+    raise AttributeError(f"module 'firescape' has no attribute '{name}'")
+
+
+__all__ = [
+    "SimConfig",
+    "Simulation",
+    "default_building",
+    "env",
+    "generate_building",
+    "load_building",
+    "parallel_env",
+    "vector_env",
+]

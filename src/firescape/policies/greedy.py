@@ -73,17 +73,20 @@ class GreedyStrategy:
         self._nearest_main = [self._nearest_main_cells(b, f) for f in range(b.n_floors)]
         self._goals_down: list[list[int]] = []
         self._goals_up: list[list[int]] = []
+        self._goal_well: dict[tuple[int, int], int] = {}
         for f in range(b.n_floors):
             down, up = [], []
-            for well in b.stairwells:
+            for w, well in enumerate(b.stairwells):
                 cell = well.interior_cells[f]
                 if cell is None:
                     continue
-                kinds = {d.kind for d in b.stair_doors if d.floor == f and b.stairwells[d.stairwell] is well}
+                kinds = {d.kind for d in b.stair_doors if d.floor == f and d.stairwell == w}
+                k = cell[0] * b.cols + cell[1]
                 if CellType.STAIR_DOWN in kinds:
-                    down.append(cell[0] * b.cols + cell[1])
+                    down.append(k)
+                    self._goal_well[(f, k)] = w
                 if CellType.STAIR_UP in kinds:
-                    up.append(cell[0] * b.cols + cell[1])
+                    up.append(k)
             if f == 0:
                 exits = []
                 for r, c in zip(*np.nonzero(b.cells[0] == CellType.EXIT), strict=True):
@@ -93,6 +96,22 @@ class GreedyStrategy:
                 down = sorted(set(exits))
             self._goals_down.append(down)
             self._goals_up.append(up)
+        exits = np.argwhere(b.cells[0] == CellType.EXIT)
+        self._exit_cell = (int(exits[0][0]), int(exits[0][1])) if len(exits) else None
+        self._ground_field = np.full((b.rows, b.cols), -1, dtype=np.int32)
+
+    def _wells_leading_out(self, sim: Simulation) -> np.ndarray:
+        """Which stairwells' ground-floor landings still have a fire-free walk to an exit."""
+        b = sim.building
+        out = np.zeros(len(b.stairwells), dtype=bool)
+        if self._exit_cell is None:
+            return out
+        passable = (b.cells[0] != CellType.WALL) & ~sim.burning[0]
+        bfs_field(passable, self._exit_cell[0], self._exit_cell[1], self._ground_field)
+        for w, well in enumerate(b.stairwells):
+            cell = well.interior_cells[0]
+            out[w] = cell is not None and self._ground_field[cell] >= 0
+        return out
 
     @staticmethod
     def _nearest_main_cells(b, f: int) -> np.ndarray:
@@ -119,6 +138,7 @@ class GreedyStrategy:
         if (self._tick - 1) % self.settings.act_every_ticks:
             return
         self._teams = sim.team_sizes()
+        self._leads_out = self._wells_leading_out(sim)
         for robot in range(sim.n_robots):
             if sim.robot_alive[robot]:
                 self._act_robot(sim, robot)
@@ -187,7 +207,12 @@ class GreedyStrategy:
         sim.set_robot_command(robot, command)
 
     def _lead_command(self, sim: Simulation, robot: int) -> tuple[Command, int | None]:
-        goal = self._closest(self._goals_down[robot])
+        goals = self._goals_down[robot]
+        if robot > 0:
+            # full knowledge: prefer stairs that come down where the way to the exit is clear
+            good = [k for k in goals if self._leads_out[self._goal_well[(robot, k)]]]
+            goals = good or goals
+        goal = self._closest(goals)
         if goal is not None:
             return (Command.EXIT if robot == 0 else Command.DOWNSTAIRS), goal
         goal = self._closest(self._goals_up[robot]) if robot == 0 else None

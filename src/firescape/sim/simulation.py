@@ -208,6 +208,7 @@ class Simulation:
         self._floor_on_fire = np.zeros(nf, dtype=np.bool_)
         self.sources: list[Placement] = []
         self._placements: list[Placement] = []
+        self._last_placements: list[Placement] = []
         self._slots_done = 0
         self._invalid_placements = 0
         level = self.fire.level
@@ -621,11 +622,12 @@ class Simulation:
         if self._seed is None:
             raise RuntimeError("call reset(seed) before step()")
         cfg = self.config
-        self._placements = []
         self._events_cache = None
         self._handle_scheduled_fire()
         t_end = (self.tick + 1) * cfg.dt_s
         self._n_inside = K.tick(self.tick, self.t_s, t_end, *self._tick_args)
+        # placements requested since the last tick (scheduled or by place_fire) belong to this one
+        self._last_placements, self._placements = self._placements, []
         self.t_s = t_end
         self.tick += 1
 
@@ -645,7 +647,7 @@ class Simulation:
                 robot_reached_target=np.nonzero(self._ev_reached)[0],
                 robot_encountered_fire=np.nonzero(self._ev_fire)[0],
                 robot_destroyed=np.nonzero(self._ev_destroyed)[0],
-                placements=list(self._placements),
+                placements=list(self._last_placements),
             )
         return self._events_cache
 

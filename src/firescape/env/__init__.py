@@ -1,0 +1,27 @@
+"""The learning interface: a PettingZoo ParallelEnv over the simulator (see ``firescape_env``)."""
+
+from firescape.env.config import EnvConfig, FireControl, RewardVariant, RewardWeights, RobotCommandMode
+from firescape.env.firescape_env import FirescapeEnv, env, parallel_env, render_frame
+
+__all__ = [
+    "EnvConfig",
+    "FireControl",
+    "FirescapeEnv",
+    "RewardVariant",
+    "RewardWeights",
+    "RobotCommandMode",
+    "env",
+    "parallel_env",
+    "render_frame",
+]
+
+
+class _CallableModule(__import__("types").ModuleType):
+    """``firescape.env`` is this package and, called, PettingZoo's AEC constructor ``env(**config)``
+    (the package name and the PettingZoo convention ``module.env()`` coincide)."""
+
+    def __call__(self, **config):
+        return env(**config)
+
+
+__import__("sys").modules[__name__].__class__ = _CallableModule

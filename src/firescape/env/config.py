@@ -1,0 +1,126 @@
+"""Typed, strict configuration of the learning environment (unknown keys are errors that name them)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any
+
+from firescape.sim.config import ConfigError, SimConfig
+
+
+class FireControl(Enum):
+    """Who places the fire sources (SPEC §2.5)."""
+
+    ADVERSARY = "adversary"  # the `fire` agent (ARLR training)
+    RANDOM = "random"  # uniformly random valid cells (RLR training, Experiment 1)
+    LEVEL = "level"  # a level file (Experiment 2)
+
+
+class RewardVariant(Enum):
+    """ARLR-B/RLR-B (eq. 3-4) or ARLR-O/RLR-O (eq. 5-6)."""
+
+    BASIC = "basic"
+    OPTIMIZED = "optimized"
+
+
+class RobotCommandMode(Enum):
+    """Whether the policy chooses the robot's command or it is set automatically (ours)."""
+
+    LEARNED = "learned"
+    AUTO = "auto"  # exit on floor 1, downstairs above
+
+
+@dataclass(frozen=True)
+class RewardWeights:
+    """Every weight of eq. 3-6 and 10. ``None`` fields take the variant's value."""
+
+    evacuated_bonus: float | None = None  # B: 300 (eq. 3; the text says 200), O: 200
+    death_penalty: float | None = None  # B: -200, O: -300
+    navigation_group: float | None = None  # O: +1 x health of the navigated person, B: 0
+    rate_per_frame: float = 0.01  # per human still on the robot's floor, per 0.02 s frame
+    encounter_fire: float = -100.0
+    destroyed: float | None = None  # O: -20, B: 0
+    navigation_individual: float | None = None  # O: +10 x health x followers, B: 0
+    fire_invalid: float = -200.0
+    fire_death: float = -200.0
+    fire_low_health_slope: float = 5.0  # evacuated with 0 < health <= 20: +5 x health
+    fire_high_health_slope: float = 1.25  # evacuated with 20 < health <= 100: +1.25 x (100 - health)
+    fire_peak_health: float = 20.0
+
+    def resolved(self, variant: RewardVariant) -> RewardWeights:
+        basic = variant == RewardVariant.BASIC
+        defaults = {
+            "evacuated_bonus": 300.0 if basic else 200.0,
+            "death_penalty": -200.0 if basic else -300.0,
+            "navigation_group": 0.0 if basic else 1.0,
+            "destroyed": 0.0 if basic else -20.0,
+            "navigation_individual": 0.0 if basic else 10.0,
+        }
+        return dataclasses.replace(self, **{k: v for k, v in defaults.items() if getattr(self, k) is None})
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Arguments of ``firescape.parallel_env`` (see the env module docstring)."""
+
+    building: str | None = None  # a building file; None = the shipped default building
+    fire: FireControl = FireControl.RANDOM
+    level: str = "L3"  # with fire="level": L1..L5 or a level file
+    reward: RewardVariant = RewardVariant.OPTIMIZED
+    robot_command: RobotCommandMode = RobotCommandMode.LEARNED
+    training: bool = True
+    population: int | None = None
+    render_mode: str | None = None
+    max_decision_interval_s: float = 10.0
+    grid_size: int = 40
+    rewards: RewardWeights = field(default_factory=RewardWeights)
+    sim: SimConfig = field(default_factory=SimConfig)
+
+    @classmethod
+    def from_kwargs(cls, **kwargs: Any) -> EnvConfig:
+        """Build from keyword arguments, converting strings to enums; strict about keys and values."""
+        known = {f.name for f in dataclasses.fields(cls)}
+        for key in kwargs:
+            if key not in known:
+                raise ConfigError(f"env config: unknown key '{key}'; allowed keys: {', '.join(sorted(known))}")
+        data = dict(kwargs)
+        for key, enum in (("fire", FireControl), ("reward", RewardVariant), ("robot_command", RobotCommandMode)):
+            if key in data and not isinstance(data[key], enum):
+                try:
+                    data[key] = enum(data[key])
+                except ValueError:
+                    allowed = ", ".join(repr(e.value) for e in enum)
+                    raise ConfigError(f"env config key '{key}': got {data[key]!r}, expected one of {allowed}") from None
+        if "rewards" in data and isinstance(data["rewards"], dict):
+            names = {f.name for f in dataclasses.fields(RewardWeights)}
+            for k in data["rewards"]:
+                if k not in names:
+                    raise ConfigError(f"env config key 'rewards': unknown weight '{k}'; allowed: {', '.join(sorted(names))}")
+            data["rewards"] = RewardWeights(**data["rewards"])
+        if "sim" in data and isinstance(data["sim"], dict):
+            data["sim"] = SimConfig.from_dict(data["sim"], where="env config key 'sim'")
+        cfg = cls(**data)
+        cfg.validate()
+        return cfg
+
+    def validate(self) -> None:
+        if self.render_mode not in (None, "rgb_array"):
+            raise ConfigError(f"env config key 'render_mode': got {self.render_mode!r}, expected None or 'rgb_array'")
+        if not isinstance(self.training, bool):
+            raise ConfigError(f"env config key 'training': expected True or False, got {self.training!r}")
+        if self.population is not None and (not isinstance(self.population, int) or self.population < 1):
+            raise ConfigError(f"env config key 'population': expected a positive integer, got {self.population!r}")
+        if not (isinstance(self.max_decision_interval_s, (int, float)) and math.isfinite(self.max_decision_interval_s)
+                and self.max_decision_interval_s > 0):
+            raise ConfigError("env config key 'max_decision_interval_s': expected a positive number")
+        if not isinstance(self.grid_size, int) or self.grid_size < 8:
+            raise ConfigError(f"env config key 'grid_size': expected an integer >= 8, got {self.grid_size!r}")
+
+    def to_dict(self) -> dict[str, Any]:
+        out = dataclasses.asdict(self)
+        for key in ("fire", "reward", "robot_command"):
+            out[key] = getattr(self, key).value
+        return out

@@ -1,0 +1,430 @@
+"""firescape: guidance robots against a building fire, as a PettingZoo ``ParallelEnv``.
+
+======================  ==================================================================
+Import                  ``firescape.parallel_env(**config)`` / ``firescape.env(**config)`` (AEC)
+Agents                  ``robot_0``, ``robot_1``, ``robot_2`` (+ ``fire`` with fire="adversary")
+Robot action space      ``Dict(target=Box(-1, 1, (2,)), command=Discrete(3))``
+Fire action space       ``Dict(floor=Discrete(F), position=Box(-1, 1, (2,)))``
+Observation space       ``Dict(grid=Box(0, 1, (F, 3, G, G)), vector=Box(-1, 1, (D,)))``
+State space             ``Box(-1, 1, (D_state,))``
+======================  ==================================================================
+
+A building burns (SPEC §1); its people, who do not know the building, look for the way out. One
+robot per floor (``robot_k`` on floor k + 1) can lead them: people who see it follow it, and leave
+it for a door that matches its command. The robots share the group reward; an optional
+adversarial ``fire`` agent places the fire sources.
+
+Decisions are event-driven (SPEC §2.1): ``step()`` advances the simulator tick by tick until some
+robot reaches its target or comes within 1 m of fire, a robot has gone ``max_decision_interval_s``
+without a decision, a robot is destroyed, a fire source is due (fire="adversary"), or the episode
+ends. Every live robot acts at every step (``infos[agent]["needs_action"]`` is True); the fire
+agent's action is used only when a source is due (``needs_action`` True), otherwise ignored.
+Rewards that arrive between an agent's decisions are summed into the reward of its next decision
+(or of the episode's end).
+
+Actions
+    Robots: ``target`` is the point (x, y) on the robot's floor, scaled from [-1, 1] to the floor's
+    extent; a target near a stairwell's centre goes into the stairwell (eq. 2), then to the nearest
+    cell of the robot's area. ``command`` is 0 exit, 1 downstairs, 2 upstairs (ignored with
+    robot_command="auto": exit on floor 1, downstairs above). Fire: ``floor`` (0-based) and
+    ``position`` (x, y) in [-1, 1] over the floor; the source snaps to the cell centre (eq. 8-9).
+    An action outside its space (missing key, wrong shape, NaN, out of range) raises ``ValueError``
+    naming the agent.
+
+Observations
+    ``grid``: per floor three G x G channels covering the whole floor: walls, flames, exits (a cell
+    of the grid is set if any building cell it covers is). ``vector`` (values in [-1, 1]): for every
+    person (x, y, floor, inside), for every robot (x, y, floor, alive), the team size of each robot
+    (/ population), elapsed time (/ 300 s), for every fire source slot (x, y, floor, placed), the
+    burning fraction of each floor; robots add a one-hot of their own floor (all robots see the
+    same world). Positions map the floor's extent to [-1, 1], floors 1..F to [-1, 1]; absent things
+    are zeros. ``state()`` is the fire agent's vector plus every floor's flame grid, flattened.
+
+Rewards (all weights in ``RewardWeights``; per-frame terms are scaled by dt / 0.02)
+    Group, every robot: basic (eq. 3) evacuated +health+300, died -200; optimized (eq. 5)
+    evacuated +health+200, died -300, successful navigation +health. Individual, robot of floor f:
+    -0.01 per frame per person still on floor f; encounters fire -100; optimized (eq. 6) also
+    destroyed by fire -20 and successful navigation +10 x health x followers. ``rewards[agent]`` is
+    group + individual; ``infos[agent]`` has ``group_reward`` and ``individual_reward`` apart.
+    Fire agent (eq. 10): invalid placement -200, death -200, evacuation +5 x health for
+    0 < health <= 20, +1.25 x (100 - health) above.
+
+Termination
+    When everyone is out or dead, every agent terminates; at the 300 s limit every agent is
+    truncated; a robot destroyed by fire terminates alone and leaves ``agents``. At the end each
+    agent's info carries ``episode``: the episode's metrics (SPEC §5) and ``group_return`` R.
+
+Arguments (``EnvConfig``)
+    building=None (file; None = default), fire="random"|"adversary"|"level", level="L3",
+    reward="optimized"|"basic", robot_command="learned"|"auto", training=True (an invalid fire
+    placement is penalised and makes no fire; False relocates it), population=None,
+    render_mode=None|"rgb_array", max_decision_interval_s=10.0, grid_size=40, rewards=RewardWeights
+    (or a dict), sim=SimConfig (or a dict).
+
+Version history
+    v0: first release.
+"""
+
+from __future__ import annotations
+
+import functools
+from typing import Any
+
+import gymnasium
+import numpy as np
+from pettingzoo import ParallelEnv
+
+from firescape.building import default_building, load_building
+from firescape.building.model import CellType
+from firescape.env.config import EnvConfig, FireControl, RobotCommandMode
+from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
+from firescape.sim.simulation import Simulation
+from firescape.sim.state import Command, PersonStatus
+
+FRAME_S = 0.02  # the paper's frame
+
+
+class FirescapeEnv(ParallelEnv):
+    """The parallel environment; see the module docstring."""
+
+    metadata = {"name": "firescape_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
+
+    def __init__(self, config: EnvConfig | None = None, **kwargs: Any) -> None:
+        if config is not None and kwargs:
+            raise ValueError("pass either an EnvConfig or keyword arguments, not both")
+        self.config = config if config is not None else EnvConfig.from_kwargs(**kwargs)
+        cfg = self.config
+        self.render_mode = cfg.render_mode
+        self.building = load_building(cfg.building) if cfg.building else default_building()
+        self.weights = cfg.rewards.resolved(cfg.reward)
+        mode = {FireControl.ADVERSARY: FireScenario(FireMode.EXTERNAL), FireControl.RANDOM: FireScenario(FireMode.RANDOM),
+                FireControl.LEVEL: FireScenario.from_name(cfg.level)}[cfg.fire]
+        self.sim = Simulation(self.building, config=cfg.sim, fire=mode, robots=True, population=cfg.population,
+                              training=cfg.training)
+        b = self.building
+        self.n_floors = b.n_floors
+        self.robot_agents = [f"robot_{k}" for k in range(self.sim.n_robots)]
+        self.possible_agents = self.robot_agents + (["fire"] if cfg.fire == FireControl.ADVERSARY else [])
+        self.agents: list[str] = []
+        self._grid_index, self._static_grid = self._grid_mapping()
+        n, r, s = self.sim.n_people, self.sim.n_robots, self.sim.fire_slots
+        self._world_dim = 4 * n + 4 * r + r + 1 + 4 * s + self.n_floors
+        grid_shape = (self.n_floors, 3, cfg.grid_size, cfg.grid_size)
+        grid_box = gymnasium.spaces.Box(0.0, 1.0, grid_shape, np.float32)
+        self._obs_spaces = {
+            a: gymnasium.spaces.Dict({
+                "grid": grid_box,
+                "vector": gymnasium.spaces.Box(-1.0, 1.0, (self._world_dim + (self.n_floors if a != "fire" else 0),),
+                                               np.float32),
+            })
+            for a in self.possible_agents
+        }
+        robot_action = gymnasium.spaces.Dict({
+            "target": gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32),
+            "command": gymnasium.spaces.Discrete(3),
+        })
+        self._act_spaces: dict[str, gymnasium.Space] = {a: robot_action for a in self.robot_agents}
+        if "fire" in self.possible_agents:
+            self._act_spaces["fire"] = gymnasium.spaces.Dict({
+                "floor": gymnasium.spaces.Discrete(self.n_floors),
+                "position": gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32),
+            })
+        self.state_space = gymnasium.spaces.Box(
+            -1.0, 1.0, (self._world_dim + self.n_floors * cfg.grid_size * cfg.grid_size,), np.float32
+        )
+        self._scale = np.array([b.width_m, b.depth_m])
+
+    # ------------------------------------------------------------------ spaces
+    @functools.lru_cache(maxsize=None)  # noqa: B019 - the env owns its spaces for its lifetime
+    def observation_space(self, agent: str) -> gymnasium.Space:
+        return self._obs_spaces[agent]
+
+    @functools.lru_cache(maxsize=None)  # noqa: B019
+    def action_space(self, agent: str) -> gymnasium.Space:
+        return self._act_spaces[agent]
+
+    # ------------------------------------------------------------------ episode
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        if seed is None:
+            seed = int(np.random.SeedSequence().entropy % (2**31))
+        self._seed = int(seed)
+        self.sim.reset(self._seed)
+        self.agents = list(self.possible_agents)
+        self._last_decision_t = np.zeros(self.sim.n_robots)
+        self._pending = {a: [0.0, 0.0] for a in self.possible_agents}  # [group, individual]
+        self._group_return = 0.0
+        if self.config.robot_command == RobotCommandMode.AUTO:
+            for r in range(self.sim.n_robots):
+                self.sim.set_robot_command(r, Command.EXIT if r == 0 else Command.DOWNSTAIRS)
+        obs = self._observations()
+        infos = {a: self._info(a, 0.0, 0.0) for a in self.agents}
+        return obs, infos
+
+    def step(self, actions: dict[str, Any]):
+        if not self.agents:
+            raise RuntimeError("step() after the episode ended: call reset()")
+        sim = self.sim
+        for agent in self.agents:
+            if agent not in actions:
+                raise ValueError(f"{agent}: no action given (every live agent must send one, even when unused)")
+        for k, agent in enumerate(self.robot_agents):
+            if agent in self.agents:
+                self._apply_robot_action(k, agent, actions[agent])
+                self._last_decision_t[k] = sim.t_s
+        if "fire" in self.agents and sim.fire_due:
+            self._apply_fire_action(actions["fire"])
+        frame_scale = sim.config.dt_s / FRAME_S
+        while True:
+            sim.step()
+            self._collect_rewards(frame_scale)
+            ev = sim.events
+            if sim.done or sim.fire_due:
+                break
+            if len(ev.robot_reached_target) or len(ev.robot_encountered_fire) or len(ev.robot_destroyed):
+                break
+            live = sim.robot_alive
+            if np.any(live & (sim.t_s - self._last_decision_t >= self.config.max_decision_interval_s - 1e-9)):
+                break
+        ended = sim.done
+        timed_out = ended and sim.t_s >= sim.config.max_duration_s - 1e-9 and np.any(
+            (sim.people_status == PersonStatus.ACTIVE) | (sim.people_status == PersonStatus.IN_STAIRS)
+        )
+        obs = self._observations()
+        rewards, terminations, truncations, infos = {}, {}, {}, {}
+        result = sim.result() if ended else None
+        for agent in self.agents:
+            robot = agent != "fire"
+            destroyed = robot and not sim.robot_alive[int(agent.split("_")[1])]
+            deliver = ended or destroyed or robot or sim.fire_due
+            g, ind = self._pending[agent] if deliver else (0.0, 0.0)
+            if deliver:
+                self._pending[agent] = [0.0, 0.0]
+            rewards[agent] = float(g + ind)
+            terminations[agent] = bool((ended and not timed_out) or destroyed)
+            truncations[agent] = bool(timed_out and not destroyed)
+            infos[agent] = self._info(agent, g, ind)
+            if result is not None or destroyed:
+                episode = sim.result().as_row()
+                episode["group_return"] = self._group_return
+                infos[agent]["episode"] = episode
+        self.agents = [a for a in self.agents if not (terminations[a] or truncations[a])]
+        return obs, rewards, terminations, truncations, infos
+
+    # ------------------------------------------------------------------ actions
+    def _apply_robot_action(self, robot: int, agent: str, action: Any) -> None:
+        target = _vector(agent, action, "target", 2)
+        x, y = (target + 1.0) * 0.5 * self._scale
+        self.sim.set_robot_target(robot, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6)))
+        if self.config.robot_command == RobotCommandMode.LEARNED:
+            self.sim.set_robot_command(robot, _discrete(agent, action, "command", 3))
+
+    def _apply_fire_action(self, action: Any) -> None:
+        floor = _discrete("fire", action, "floor", self.n_floors)
+        pos = _vector("fire", action, "position", 2)
+        x, y = (pos + 1.0) * 0.5 * self._scale
+        x, y = min(x, self._scale[0] - 1e-6), min(y, self._scale[1] - 1e-6)
+        placement = self.sim.place_fire(floor, float(x), float(y))
+        if placement.outcome != PlacementOutcome.PLACED:
+            self._pending["fire"][1] += self.weights.fire_invalid
+
+    # ------------------------------------------------------------------ rewards
+    def _collect_rewards(self, frame_scale: float) -> None:
+        sim, w = self.sim, self.weights
+        ev = sim.events
+        health = sim.people_health
+        group = 0.0
+        fire = 0.0
+        individual = np.zeros(sim.n_robots)
+        for i in ev.evacuated:
+            h = float(health[i])
+            group += h + w.evacuated_bonus
+            fire += self._fire_evacuation_reward(h)
+        deaths = len(ev.died_smoke) + len(ev.died_fire)
+        group += deaths * w.death_penalty
+        fire += deaths * w.fire_death
+        if ev.navigated:
+            teams = sim.team_sizes()
+            for person, robot in ev.navigated:
+                h = float(health[person])
+                group += w.navigation_group * h
+                individual[robot] += w.navigation_individual * h * teams[robot]
+        on_floor = np.bincount(sim.people_floor[sim.people_status == PersonStatus.ACTIVE], minlength=self.n_floors)
+        individual -= w.rate_per_frame * frame_scale * on_floor[: sim.n_robots]
+        for r in ev.robot_encountered_fire:
+            individual[r] += w.encounter_fire
+        for r in ev.robot_destroyed:
+            individual[r] += w.destroyed
+        self._group_return += group
+        for k, agent in enumerate(self.robot_agents):
+            if agent in self.agents:
+                self._pending[agent][0] += group
+                self._pending[agent][1] += individual[k]
+        if "fire" in self.agents:
+            self._pending["fire"][1] += fire
+
+    def _fire_evacuation_reward(self, health: float) -> float:
+        w = self.weights
+        if health <= 0.0:
+            return 0.0
+        if health <= w.fire_peak_health:
+            return w.fire_low_health_slope * health
+        return w.fire_high_health_slope * (self.sim.config.initial_health - health)
+
+    # ------------------------------------------------------------------ observations
+    def _grid_mapping(self) -> tuple[np.ndarray, np.ndarray]:
+        b, g = self.building, self.config.grid_size
+        rows = (np.arange(b.rows) * g) // b.rows
+        cols = (np.arange(b.cols) * g) // b.cols
+        index = (rows[:, None] * g + cols[None, :]).astype(np.int64)
+        static = np.zeros((b.n_floors, 3, g, g), dtype=np.float32)
+        for f in range(b.n_floors):
+            for channel, kind in ((0, CellType.WALL), (2, CellType.EXIT)):
+                hit = np.bincount(index[b.cells[f] == kind], minlength=g * g) > 0
+                static[f, channel] = hit.reshape(g, g)
+        return index, static
+
+    def _flame_grid(self) -> np.ndarray:
+        g = self.config.grid_size
+        out = np.zeros((self.n_floors, g * g), dtype=np.float32)
+        for f in range(self.n_floors):
+            burning = self.sim.burning[f]
+            if burning.any():
+                out[f] = np.bincount(self._grid_index[burning], minlength=g * g) > 0
+        return out.reshape(self.n_floors, g, g)
+
+    def _world_vector(self) -> np.ndarray:
+        sim, b = self.sim, self.building
+        nf = self.n_floors
+        parts = []
+        inside = (sim.people_status == PersonStatus.ACTIVE) | (sim.people_status == PersonStatus.IN_STAIRS)
+        people = np.zeros((sim.n_people, 4))
+        people[:, :2] = sim.people_pos / self._scale * 2.0 - 1.0
+        people[:, 2] = _floor_norm(sim.people_floor, nf)
+        people[:, 3] = 1.0
+        people[~inside] = 0.0
+        parts.append(people.ravel())
+        robots = np.zeros((sim.n_robots, 4))
+        robots[:, :2] = sim.robot_pos / self._scale * 2.0 - 1.0
+        robots[:, 2] = _floor_norm(np.arange(sim.n_robots), nf)
+        robots[:, 3] = 1.0
+        robots[~sim.robot_alive] = 0.0
+        parts.append(robots.ravel())
+        parts.append(sim.team_sizes() / max(1, sim.n_people))
+        parts.append([min(1.0, sim.t_s / sim.config.max_duration_s)])
+        sources = np.zeros((sim.fire_slots, 4))
+        for k, p in enumerate(sim.sources[: sim.fire_slots]):
+            sources[k] = ((p.x_m / self._scale[0]) * 2 - 1, (p.y_m / self._scale[1]) * 2 - 1, _floor_norm(p.floor, nf), 1.0)
+        parts.append(sources.ravel())
+        parts.append(sim.burning.reshape(nf, -1).mean(axis=1))
+        return np.clip(np.concatenate(parts), -1.0, 1.0).astype(np.float32)
+
+    def _observations(self) -> dict[str, dict[str, np.ndarray]]:
+        grid = self._static_grid.copy()
+        grid[:, 1] = self._flame_grid()
+        world = self._world_vector()
+        obs = {}
+        for agent in self.agents:
+            if agent == "fire":
+                vector = world
+            else:
+                onehot = np.zeros(self.n_floors, dtype=np.float32)
+                onehot[int(agent.split("_")[1])] = 1.0
+                vector = np.concatenate([world, onehot])
+            obs[agent] = {"grid": grid, "vector": vector}
+        return obs
+
+    def state(self) -> np.ndarray:
+        return np.concatenate([self._world_vector(), self._flame_grid().ravel()]).astype(np.float32)
+
+    def _info(self, agent: str, group: float, individual: float) -> dict[str, Any]:
+        if agent == "fire":
+            needs = bool(self.sim.fire_due)
+        else:
+            needs = bool(self.sim.robot_alive[int(agent.split("_")[1])])
+        return {"needs_action": needs, "group_reward": float(group), "individual_reward": float(individual),
+                "t_s": float(self.sim.t_s)}
+
+    # ------------------------------------------------------------------ rendering
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            return None
+        return render_frame(self.sim)
+
+    def close(self) -> None:
+        pass
+
+
+def render_frame(sim: Simulation, px: int = 6) -> np.ndarray:
+    """An H x W x 3 uint8 picture of every floor side by side: walls, doors, fire, people, robots."""
+    b = sim.building
+    palette = np.array([
+        (40, 40, 40), (235, 235, 230), (150, 110, 60), (80, 150, 220), (40, 90, 200), (60, 190, 90),
+    ], dtype=np.uint8)
+    gap = 2
+    width = b.n_floors * b.cols + (b.n_floors - 1) * gap
+    img = np.full((b.rows, width, 3), 255, dtype=np.uint8)
+    for f in range(b.n_floors):
+        c0 = f * (b.cols + gap)
+        tile = palette[b.cells[f].astype(int)].copy()
+        tile[b.main_area[f] & (b.cells[f] == CellType.FLOOR)] = (215, 225, 240)
+        tile[sim.burning[f]] = (230, 80, 20)
+        img[:, c0 : c0 + b.cols] = tile
+    img = np.repeat(np.repeat(img, px, axis=0), px, axis=1)
+    cs = b.cell_size_m
+
+    def dot(f: int, x: float, y: float, colour: tuple[int, int, int], radius: int) -> None:
+        cx = int((f * (b.cols + gap) + x / cs) * px)
+        cy = int(y / cs * px)
+        img[max(0, cy - radius) : cy + radius + 1, max(0, cx - radius) : cx + radius + 1] = colour
+
+    for i in np.nonzero(sim.people_status == PersonStatus.ACTIVE)[0]:
+        h = float(sim.people_health[i]) / sim.config.initial_health
+        colour = (int(255 * (1 - h)), int(60 + 120 * h), 230 if sim.people_team[i] >= 0 else 60)
+        dot(int(sim.people_floor[i]), *sim.people_pos[i], colour, max(1, px // 3))
+    for r in np.nonzero(sim.robot_alive)[0]:
+        dot(int(r), *sim.robot_pos[r], (200, 0, 200), max(2, px // 2))
+    return img
+
+
+def _floor_norm(floor, n_floors: int):
+    return (np.asarray(floor, dtype=float) / max(1, n_floors - 1)) * 2.0 - 1.0 if n_floors > 1 else np.zeros_like(
+        np.asarray(floor, dtype=float)
+    )
+
+
+def _vector(agent: str, action: Any, key: str, size: int) -> np.ndarray:
+    if not isinstance(action, dict) or key not in action:
+        raise ValueError(f"{agent}: action must be a dict with key '{key}', got {action!r}")
+    value = np.asarray(action[key], dtype=np.float64)
+    if value.shape != (size,):
+        raise ValueError(f"{agent}: action '{key}' must have shape ({size},), got {value.shape}")
+    if not np.all(np.isfinite(value)):
+        raise ValueError(f"{agent}: action '{key}' is not finite: {value.tolist()}")
+    if np.any(np.abs(value) > 1.0 + 1e-6):
+        raise ValueError(f"{agent}: action '{key}' must lie in [-1, 1], got {value.tolist()}")
+    return np.clip(value, -1.0, 1.0)
+
+
+def _discrete(agent: str, action: Any, key: str, n: int) -> int:
+    if not isinstance(action, dict) or key not in action:
+        raise ValueError(f"{agent}: action must be a dict with key '{key}', got {action!r}")
+    value = np.asarray(action[key])
+    if value.shape not in ((), (1,)) or not np.issubdtype(value.dtype, np.integer):
+        raise ValueError(f"{agent}: action '{key}' must be an integer in 0..{n - 1}, got {action[key]!r}")
+    k = int(value.reshape(()))
+    if not 0 <= k < n:
+        raise ValueError(f"{agent}: action '{key}' must be in 0..{n - 1}, got {k}")
+    return k
+
+
+def parallel_env(**config: Any) -> FirescapeEnv:
+    """The PettingZoo ParallelEnv (see the module docstring for the arguments)."""
+    return FirescapeEnv(**config)
+
+
+def env(**config: Any):
+    """The AEC form, through PettingZoo's converter."""
+    from pettingzoo.utils.conversions import parallel_to_aec
+
+    return parallel_to_aec(parallel_env(**config))
+
