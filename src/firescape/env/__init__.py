@@ -2,6 +2,7 @@
 
 from firescape.env.config import EnvConfig, FireControl, RewardVariant, RewardWeights, RobotCommandMode
 from firescape.env.firescape_env import FirescapeEnv, env, parallel_env, render_frame
+from firescape.env.vector import VectorEnv, vector_env
 
 __all__ = [
     "EnvConfig",

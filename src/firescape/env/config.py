@@ -85,20 +85,30 @@ class EnvConfig:
         known = {f.name for f in dataclasses.fields(cls)}
         for key in kwargs:
             if key not in known:
-                raise ConfigError(f"env config: unknown key '{key}'; allowed keys: {', '.join(sorted(known))}")
+                raise ConfigError(
+                    f"env config: unknown key '{key}'; allowed keys: {', '.join(sorted(known))}"
+                )
         data = dict(kwargs)
-        for key, enum in (("fire", FireControl), ("reward", RewardVariant), ("robot_command", RobotCommandMode)):
+        for key, enum in (
+            ("fire", FireControl),
+            ("reward", RewardVariant),
+            ("robot_command", RobotCommandMode),
+        ):
             if key in data and not isinstance(data[key], enum):
                 try:
                     data[key] = enum(data[key])
                 except ValueError:
                     allowed = ", ".join(repr(e.value) for e in enum)
-                    raise ConfigError(f"env config key '{key}': got {data[key]!r}, expected one of {allowed}") from None
+                    raise ConfigError(
+                        f"env config key '{key}': got {data[key]!r}, expected one of {allowed}"
+                    ) from None
         if "rewards" in data and isinstance(data["rewards"], dict):
             names = {f.name for f in dataclasses.fields(RewardWeights)}
             for k in data["rewards"]:
                 if k not in names:
-                    raise ConfigError(f"env config key 'rewards': unknown weight '{k}'; allowed: {', '.join(sorted(names))}")
+                    raise ConfigError(
+                        f"env config key 'rewards': unknown weight '{k}'; allowed: {', '.join(sorted(names))}"
+                    )
             data["rewards"] = RewardWeights(**data["rewards"])
         if "sim" in data and isinstance(data["sim"], dict):
             data["sim"] = SimConfig.from_dict(data["sim"], where="env config key 'sim'")
@@ -108,13 +118,20 @@ class EnvConfig:
 
     def validate(self) -> None:
         if self.render_mode not in (None, "rgb_array"):
-            raise ConfigError(f"env config key 'render_mode': got {self.render_mode!r}, expected None or 'rgb_array'")
+            raise ConfigError(
+                f"env config key 'render_mode': got {self.render_mode!r}, expected None or 'rgb_array'"
+            )
         if not isinstance(self.training, bool):
             raise ConfigError(f"env config key 'training': expected True or False, got {self.training!r}")
         if self.population is not None and (not isinstance(self.population, int) or self.population < 1):
-            raise ConfigError(f"env config key 'population': expected a positive integer, got {self.population!r}")
-        if not (isinstance(self.max_decision_interval_s, (int, float)) and math.isfinite(self.max_decision_interval_s)
-                and self.max_decision_interval_s > 0):
+            raise ConfigError(
+                f"env config key 'population': expected a positive integer, got {self.population!r}"
+            )
+        if not (
+            isinstance(self.max_decision_interval_s, (int, float))
+            and math.isfinite(self.max_decision_interval_s)
+            and self.max_decision_interval_s > 0
+        ):
             raise ConfigError("env config key 'max_decision_interval_s': expected a positive number")
         if not isinstance(self.grid_size, int) or self.grid_size < 8:
             raise ConfigError(f"env config key 'grid_size': expected an integer >= 8, got {self.grid_size!r}")

@@ -67,7 +67,6 @@ Version history
 
 from __future__ import annotations
 
-import functools
 from typing import Any
 
 import gymnasium
@@ -97,10 +96,19 @@ class FirescapeEnv(ParallelEnv):
         self.render_mode = cfg.render_mode
         self.building = load_building(cfg.building) if cfg.building else default_building()
         self.weights = cfg.rewards.resolved(cfg.reward)
-        mode = {FireControl.ADVERSARY: FireScenario(FireMode.EXTERNAL), FireControl.RANDOM: FireScenario(FireMode.RANDOM),
-                FireControl.LEVEL: FireScenario.from_name(cfg.level)}[cfg.fire]
-        self.sim = Simulation(self.building, config=cfg.sim, fire=mode, robots=True, population=cfg.population,
-                              training=cfg.training)
+        mode = {
+            FireControl.ADVERSARY: FireScenario(FireMode.EXTERNAL),
+            FireControl.RANDOM: FireScenario(FireMode.RANDOM),
+            FireControl.LEVEL: FireScenario.from_name(cfg.level),
+        }[cfg.fire]
+        self.sim = Simulation(
+            self.building,
+            config=cfg.sim,
+            fire=mode,
+            robots=True,
+            population=cfg.population,
+            training=cfg.training,
+        )
         b = self.building
         self.n_floors = b.n_floors
         self.robot_agents = [f"robot_{k}" for k in range(self.sim.n_robots)]
@@ -112,35 +120,42 @@ class FirescapeEnv(ParallelEnv):
         grid_shape = (self.n_floors, 3, cfg.grid_size, cfg.grid_size)
         grid_box = gymnasium.spaces.Box(0.0, 1.0, grid_shape, np.float32)
         self._obs_spaces = {
-            a: gymnasium.spaces.Dict({
-                "grid": grid_box,
-                "vector": gymnasium.spaces.Box(-1.0, 1.0, (self._world_dim + (self.n_floors if a != "fire" else 0),),
-                                               np.float32),
-            })
+            a: gymnasium.spaces.Dict(
+                {
+                    "grid": grid_box,
+                    "vector": gymnasium.spaces.Box(
+                        -1.0, 1.0, (self._world_dim + (self.n_floors if a != "fire" else 0),), np.float32
+                    ),
+                }
+            )
             for a in self.possible_agents
         }
-        robot_action = gymnasium.spaces.Dict({
-            "target": gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32),
-            "command": gymnasium.spaces.Discrete(3),
-        })
+        robot_action = gymnasium.spaces.Dict(
+            {
+                "target": gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32),
+                "command": gymnasium.spaces.Discrete(3),
+            }
+        )
         self._act_spaces: dict[str, gymnasium.Space] = {a: robot_action for a in self.robot_agents}
         if "fire" in self.possible_agents:
-            self._act_spaces["fire"] = gymnasium.spaces.Dict({
-                "floor": gymnasium.spaces.Discrete(self.n_floors),
-                "position": gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32),
-            })
+            self._act_spaces["fire"] = gymnasium.spaces.Dict(
+                {
+                    "floor": gymnasium.spaces.Discrete(self.n_floors),
+                    "position": gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32),
+                }
+            )
         self.state_space = gymnasium.spaces.Box(
             -1.0, 1.0, (self._world_dim + self.n_floors * cfg.grid_size * cfg.grid_size,), np.float32
         )
         self._scale = np.array([b.width_m, b.depth_m])
 
     # ------------------------------------------------------------------ spaces
-    @functools.lru_cache(maxsize=None)  # noqa: B019 - the env owns its spaces for its lifetime
     def observation_space(self, agent: str) -> gymnasium.Space:
+        """The same (cached) space object at every call."""
         return self._obs_spaces[agent]
 
-    @functools.lru_cache(maxsize=None)  # noqa: B019
     def action_space(self, agent: str) -> gymnasium.Space:
+        """The same (cached) space object at every call."""
         return self._act_spaces[agent]
 
     # ------------------------------------------------------------------ episode
@@ -166,7 +181,9 @@ class FirescapeEnv(ParallelEnv):
         sim = self.sim
         for agent in self.agents:
             if agent not in actions:
-                raise ValueError(f"{agent}: no action given (every live agent must send one, even when unused)")
+                raise ValueError(
+                    f"{agent}: no action given (every live agent must send one, even when unused)"
+                )
         for k, agent in enumerate(self.robot_agents):
             if agent in self.agents:
                 self._apply_robot_action(k, agent, actions[agent])
@@ -186,8 +203,12 @@ class FirescapeEnv(ParallelEnv):
             if np.any(live & (sim.t_s - self._last_decision_t >= self.config.max_decision_interval_s - 1e-9)):
                 break
         ended = sim.done
-        timed_out = ended and sim.t_s >= sim.config.max_duration_s - 1e-9 and np.any(
-            (sim.people_status == PersonStatus.ACTIVE) | (sim.people_status == PersonStatus.IN_STAIRS)
+        timed_out = (
+            ended
+            and sim.t_s >= sim.config.max_duration_s - 1e-9
+            and np.any(
+                (sim.people_status == PersonStatus.ACTIVE) | (sim.people_status == PersonStatus.IN_STAIRS)
+            )
         )
         obs = self._observations()
         rewards, terminations, truncations, infos = {}, {}, {}, {}
@@ -214,7 +235,9 @@ class FirescapeEnv(ParallelEnv):
     def _apply_robot_action(self, robot: int, agent: str, action: Any) -> None:
         target = _vector(agent, action, "target", 2)
         x, y = (target + 1.0) * 0.5 * self._scale
-        self.sim.set_robot_target(robot, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6)))
+        self.sim.set_robot_target(
+            robot, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6))
+        )
         if self.config.robot_command == RobotCommandMode.LEARNED:
             self.sim.set_robot_command(robot, _discrete(agent, action, "command", 3))
 
@@ -248,7 +271,9 @@ class FirescapeEnv(ParallelEnv):
                 h = float(health[person])
                 group += w.navigation_group * h
                 individual[robot] += w.navigation_individual * h * teams[robot]
-        on_floor = np.bincount(sim.people_floor[sim.people_status == PersonStatus.ACTIVE], minlength=self.n_floors)
+        on_floor = np.bincount(
+            sim.people_floor[sim.people_status == PersonStatus.ACTIVE], minlength=self.n_floors
+        )
         individual -= w.rate_per_frame * frame_scale * on_floor[: sim.n_robots]
         for r in ev.robot_encountered_fire:
             individual[r] += w.encounter_fire
@@ -293,7 +318,7 @@ class FirescapeEnv(ParallelEnv):
         return out.reshape(self.n_floors, g, g)
 
     def _world_vector(self) -> np.ndarray:
-        sim, b = self.sim, self.building
+        sim = self.sim
         nf = self.n_floors
         parts = []
         inside = (sim.people_status == PersonStatus.ACTIVE) | (sim.people_status == PersonStatus.IN_STAIRS)
@@ -313,7 +338,12 @@ class FirescapeEnv(ParallelEnv):
         parts.append([min(1.0, sim.t_s / sim.config.max_duration_s)])
         sources = np.zeros((sim.fire_slots, 4))
         for k, p in enumerate(sim.sources[: sim.fire_slots]):
-            sources[k] = ((p.x_m / self._scale[0]) * 2 - 1, (p.y_m / self._scale[1]) * 2 - 1, _floor_norm(p.floor, nf), 1.0)
+            sources[k] = (
+                (p.x_m / self._scale[0]) * 2 - 1,
+                (p.y_m / self._scale[1]) * 2 - 1,
+                _floor_norm(p.floor, nf),
+                1.0,
+            )
         parts.append(sources.ravel())
         parts.append(sim.burning.reshape(nf, -1).mean(axis=1))
         return np.clip(np.concatenate(parts), -1.0, 1.0).astype(np.float32)
@@ -341,8 +371,12 @@ class FirescapeEnv(ParallelEnv):
             needs = bool(self.sim.fire_due)
         else:
             needs = bool(self.sim.robot_alive[int(agent.split("_")[1])])
-        return {"needs_action": needs, "group_reward": float(group), "individual_reward": float(individual),
-                "t_s": float(self.sim.t_s)}
+        return {
+            "needs_action": needs,
+            "group_reward": float(group),
+            "individual_reward": float(individual),
+            "t_s": float(self.sim.t_s),
+        }
 
     # ------------------------------------------------------------------ rendering
     def render(self) -> np.ndarray | None:
@@ -357,9 +391,17 @@ class FirescapeEnv(ParallelEnv):
 def render_frame(sim: Simulation, px: int = 6) -> np.ndarray:
     """An H x W x 3 uint8 picture of every floor side by side: walls, doors, fire, people, robots."""
     b = sim.building
-    palette = np.array([
-        (40, 40, 40), (235, 235, 230), (150, 110, 60), (80, 150, 220), (40, 90, 200), (60, 190, 90),
-    ], dtype=np.uint8)
+    palette = np.array(
+        [
+            (40, 40, 40),
+            (235, 235, 230),
+            (150, 110, 60),
+            (80, 150, 220),
+            (40, 90, 200),
+            (60, 190, 90),
+        ],
+        dtype=np.uint8,
+    )
     gap = 2
     width = b.n_floors * b.cols + (b.n_floors - 1) * gap
     img = np.full((b.rows, width, 3), 255, dtype=np.uint8)
@@ -387,8 +429,10 @@ def render_frame(sim: Simulation, px: int = 6) -> np.ndarray:
 
 
 def _floor_norm(floor, n_floors: int):
-    return (np.asarray(floor, dtype=float) / max(1, n_floors - 1)) * 2.0 - 1.0 if n_floors > 1 else np.zeros_like(
-        np.asarray(floor, dtype=float)
+    return (
+        (np.asarray(floor, dtype=float) / max(1, n_floors - 1)) * 2.0 - 1.0
+        if n_floors > 1
+        else np.zeros_like(np.asarray(floor, dtype=float))
     )
 
 
@@ -427,4 +471,3 @@ def env(**config: Any):
     from pettingzoo.utils.conversions import parallel_to_aec
 
     return parallel_to_aec(parallel_env(**config))
-

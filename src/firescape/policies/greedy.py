@@ -34,12 +34,13 @@ class GreedySettings:
     """Knobs of the scripted robots (ours)."""
 
     act_every_ticks: int = 10
-    team_size_to_lead: int = 6
-    max_gather_s: float = 40.0
+    team_size_to_lead: int = 3
+    max_gather_s: float = 20.0
     max_hold_s: float = 8.0
     arrive_m: float = 1.5
     give_up_s: float = 4.0  # a fetched person who has not joined after this long is skipped ...
     skip_s: float = 20.0  # ... for this long
+    up_and_over: bool = True  # with every exit cut off, the first-floor robot leads upstairs
     fire_margin_cells: int = 2  # people this close to flames are not fetched (the team would follow)
 
 
@@ -215,7 +216,7 @@ class GreedyStrategy:
         goal = self._closest(goals)
         if goal is not None:
             return (Command.EXIT if robot == 0 else Command.DOWNSTAIRS), goal
-        goal = self._closest(self._goals_up[robot]) if robot == 0 else None
+        goal = self._closest(self._goals_up[robot]) if robot == 0 and self.settings.up_and_over else None
         if goal is not None:
             return Command.UPSTAIRS, goal
         return (Command.EXIT if robot == 0 else Command.DOWNSTAIRS), None
