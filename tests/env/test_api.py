@@ -134,12 +134,12 @@ def test_vector_env_rejects_a_bad_config_before_starting_workers(config: dict, k
         firescape.vector_env(2, workers=2, **config)
 
 
-@pytest.mark.parametrize(("args", "word"), [((0,), "num_envs"), ((2.0,), "num_envs"),
-                                             ((2,), "workers"), ((2,), "seed")])
-def test_vector_env_rejects_bad_batch_arguments(args: tuple, word: str) -> None:
-    kwargs = {"workers": -1} if word == "workers" else {"seed": "zero"} if word == "seed" else {}
+@pytest.mark.parametrize(("kwargs", "word"), [
+    ({"num_envs": 0}, "num_envs"), ({"num_envs": 2.0}, "num_envs"),
+    ({"num_envs": 2, "workers": -1}, "workers"), ({"num_envs": 2, "seed": "zero"}, "seed")])
+def test_vector_env_rejects_bad_batch_arguments(kwargs: dict, word: str) -> None:
     with pytest.raises(ValueError, match=word):
-        firescape.vector_env(*args, **kwargs)
+        firescape.vector_env(**kwargs)
 
 
 def test_config_and_keywords_together_are_refused() -> None:
@@ -196,6 +196,18 @@ def test_missing_agent_action_raises_value_error_naming_the_agent(agent: str) ->
         env.step(actions)
 
 
+def test_a_refused_step_leaves_the_env_unchanged() -> None:
+    env = firescape.parallel_env(fire="adversary", **SMALL)
+    env.reset(seed=0)
+    targets, commands = env.sim.robot_target.copy(), env.sim.robot_command.copy()
+    actions = {a: {"target": np.array([0.9, 0.9], np.float32), "command": 2} for a in env.robot_agents}
+    actions["fire"] = {"floor": 5, "position": np.zeros(2, np.float32)}
+    with pytest.raises(ValueError, match="fire"):
+        env.step(actions)
+    np.testing.assert_array_equal(env.sim.robot_command, commands)
+    np.testing.assert_array_equal(env.sim.robot_target, targets)
+
+
 def _batched_good(venv) -> dict:
     n = venv.num_envs
     actions = {a: {"target": np.zeros((n, 2), np.float32), "command": np.zeros(n, np.int64)}
@@ -225,7 +237,8 @@ BATCHED_BAD = [("robot_0", "target", "shape"), ("robot_1", "target", "nan"), ("r
 
 
 @pytest.mark.parametrize(("agent", "key", "kind"), BATCHED_BAD, ids=["-".join(b) for b in BATCHED_BAD])
-def test_vector_env_bad_action_raises_naming_the_agent_and_changes_nothing(agent: str, key: str, kind: str) -> None:
+def test_vector_env_bad_action_raises_naming_the_agent_and_changes_nothing(agent: str, key: str,
+                                                                          kind: str) -> None:
     venv = firescape.vector_env(3, seed=5, fire="adversary", **SMALL)
     venv.reset()
     before = venv.state()
@@ -250,6 +263,17 @@ def test_vector_env_missing_or_unknown_agent_raises_naming_it() -> None:
     with pytest.raises(ValueError, match="robot_9"):
         venv.step(actions)
     venv.close()
+
+
+def test_an_error_inside_a_worker_is_raised_here_with_the_workers_traceback() -> None:
+    venv = firescape.vector_env(2, workers=1, **SMALL)
+    try:
+        with pytest.raises(AttributeError, match="no_such_command") as info:
+            venv._call("no_such_command")
+        assert "worker 0" in str(info.value.__cause__) and "Traceback" in str(info.value.__cause__)
+        venv.reset()  # the worker is still serving
+    finally:
+        venv.close()
 
 
 # ----------------------------------------------------------------------------------------------
@@ -309,24 +333,36 @@ def test_vector_env_gives_a_departed_robot_zero_observation_and_reward() -> None
     assert left_early >= 1 and absent_seen >= 1, "no robot left an episode early"
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG firescape_env: with fire='random' or 'level' there is no fire agent, so when the last robot is "
-    "destroyed `agents` empties while people are still inside: the episode stops early, the `episode` "
-    "info holds the metrics of an unfinished episode and the group's later rewards are never computed"))
-def test_episode_whose_robots_all_burn_still_reports_finished_metrics() -> None:
+def test_episode_whose_robots_all_burn_is_played_out_to_its_end() -> None:
+    # with fire="random" there is no fire agent: when the last robot burns nobody is left to act,
+    # and the env plays the rest of the episode out within that last step
     env = firescape.parallel_env(fire="random", sim=FAST_FIRE, **SMALL)
+    sim = env.sim
+    inner = sim.step
+    inside_when_last_robot_burned = []
+
+    def step() -> None:
+        was_alive = sim.robot_alive.any()
+        inner()
+        if was_alive and not sim.robot_alive.any():
+            inside_when_last_robot_burned.append(int(sim.people_inside_per_floor().sum()))
+
+    sim.step = step
     for seed in range(6):
+        inside_when_last_robot_burned.clear()
         env.reset(seed=seed)
         seed_action_spaces(env, seed)
         while env.agents:
             obs, rewards, terminations, truncations, infos = env.step(sample_actions(env))
-        if not env.sim.done:  # the robots all burned before the people were out
+        if inside_when_last_robot_burned and inside_when_last_robot_burned[0] > 0:
             break
     else:
-        raise RuntimeError("every episode tried ended with the world, not with the robots")
+        raise RuntimeError("no episode tried had all its robots burn with people inside")
+    assert sim.done
     episode = next(info["episode"] for info in infos.values())
     accounted = episode["evacuated"] + episode["smoke_deaths"] + episode["fire_deaths"]
     assert accounted == episode["population"] or episode["duration_s"] >= 300.0 - 1e-6
+    assert all(terminations[a] or truncations[a] for a in infos)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -344,8 +380,8 @@ def test_vector_env_arrays_have_the_documented_shapes_and_types() -> None:
         assert list(obs) == agents
         for a in agents:
             space = single.observation_space(a)
-            assert obs[a]["grid"].shape == (n, *space["grid"].shape) and obs[a]["grid"].dtype == np.float32
-            assert obs[a]["vector"].shape == (n, *space["vector"].shape) and obs[a]["vector"].dtype == np.float32
+            for key in ("grid", "vector"):
+                assert obs[a][key].shape == (n, *space[key].shape) and obs[a][key].dtype == np.float32
 
     def check_infos(infos):
         for key in ("needs_action", "alive"):
@@ -357,13 +393,15 @@ def test_vector_env_arrays_have_the_documented_shapes_and_types() -> None:
     check_infos(infos)
     assert infos["alive"].all() and infos["needs_action"].all()  # fire is due at t = 0
     assert venv.state().shape == (n, single.state_space.shape[0]) and venv.state().dtype == np.float32
-    obs, rewards, terminations, truncations, infos = venv.step(batched_random_actions(venv, np.random.default_rng(0)))
+    actions = batched_random_actions(venv, np.random.default_rng(0))
+    obs, rewards, terminations, truncations, infos = venv.step(actions)
     check_obs(obs)
     check_infos(infos)
     assert rewards.shape == (n, len(agents)) and rewards.dtype == np.float32
     assert terminations.dtype == np.bool_ and truncations.shape == (n, len(agents))
     assert len(infos["episode"]) == n and len(infos["final_obs"]) == n
-    np.testing.assert_allclose(rewards, infos["group_reward"] + infos["individual_reward"], rtol=1e-6, atol=1e-3)
+    parts = infos["group_reward"] + infos["individual_reward"]
+    np.testing.assert_allclose(rewards, parts, rtol=1e-6, atol=1e-3)
     venv.close()
     with pytest.raises(RuntimeError, match="closed"):
         venv.reset()

@@ -1,5 +1,8 @@
 """The learning interface: a PettingZoo ParallelEnv over the simulator (see ``firescape_env``)."""
 
+import sys
+import types
+
 from firescape.env.config import EnvConfig, FireControl, RewardVariant, RewardWeights, RobotCommandMode
 from firescape.env.firescape_env import FirescapeEnv, env, parallel_env, render_frame
 from firescape.env.vector import VectorEnv, vector_env
@@ -13,11 +16,13 @@ __all__ = [
     "RobotCommandMode",
     "env",
     "parallel_env",
+    "VectorEnv",
     "render_frame",
+    "vector_env",
 ]
 
 
-class _CallableModule(__import__("types").ModuleType):
+class _CallableModule(types.ModuleType):
     """``firescape.env`` is this package and, called, PettingZoo's AEC constructor ``env(**config)``
     (the package name and the PettingZoo convention ``module.env()`` coincide)."""
 
@@ -25,4 +30,4 @@ class _CallableModule(__import__("types").ModuleType):
         return env(**config)
 
 
-__import__("sys").modules[__name__].__class__ = _CallableModule
+sys.modules[__name__].__class__ = _CallableModule

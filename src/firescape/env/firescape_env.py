@@ -184,24 +184,57 @@ class FirescapeEnv(ParallelEnv):
                 raise ValueError(
                     f"{agent}: no action given (every live agent must send one, even when unused)"
                 )
+        # check every action before any is applied, so a refused step changes nothing
+        learned = self.config.robot_command == RobotCommandMode.LEARNED
+        robot_moves = []
         for k, agent in enumerate(self.robot_agents):
             if agent in self.agents:
-                self._apply_robot_action(k, agent, actions[agent])
-                self._last_decision_t[k] = sim.t_s
-        if "fire" in self.agents and sim.fire_due:
-            self._apply_fire_action(actions["fire"])
+                target = _vector(agent, actions[agent], "target", 2)
+                command = _discrete(agent, actions[agent], "command", 3) if learned else None
+                robot_moves.append((k, target, command))
+        fire_move = None
+        if "fire" in self.agents:
+            fire_move = (
+                _discrete("fire", actions["fire"], "floor", self.n_floors),
+                _vector("fire", actions["fire"], "position", 2),
+            )
+        for k, target, command in robot_moves:
+            x, y = (target + 1.0) * 0.5 * self._scale
+            sim.set_robot_target(k, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6)))
+            if command is not None:
+                sim.set_robot_command(k, command)
+            self._last_decision_t[k] = sim.t_s
+        if fire_move is not None and sim.fire_due:
+            self._place_fire(*fire_move)
         frame_scale = sim.config.dt_s / FRAME_S
+        active_before = sim.active_ticks_per_floor.copy()
         while True:
             sim.step()
-            self._collect_rewards(frame_scale)
-            ev = sim.events
-            if sim.done or sim.fire_due:
-                break
-            if len(ev.robot_reached_target) or len(ev.robot_encountered_fire) or len(ev.robot_destroyed):
-                break
+            if not sim.had_events:
+                if sim.done or sim.fire_due:
+                    break
+            else:
+                self._collect_event_rewards()
+                ev = sim.events
+                if sim.done or sim.fire_due:
+                    break
+                if len(ev.robot_reached_target) or len(ev.robot_encountered_fire) or len(ev.robot_destroyed):
+                    break
             live = sim.robot_alive
             if np.any(live & (sim.t_s - self._last_decision_t >= self.config.max_decision_interval_s - 1e-9)):
                 break
+        # the per-frame term: -rate for every person walking on the robot's floor, every frame
+        walked = sim.active_ticks_per_floor - active_before
+        for k, agent in enumerate(self.robot_agents):
+            if agent in self.agents:
+                self._pending[agent][1] -= self.weights.rate_per_frame * frame_scale * walked[k]
+        if not sim.done and not sim.robot_alive.any() and "fire" not in self.agents:
+            # every robot is gone and no agent is left to act: play the episode out, crediting the
+            # group's later rewards to the robots' last step (posthumous credit)
+            while not sim.done:
+                sim.step()
+                if sim.had_events:
+                    self._collect_event_rewards(group_only=True)
         ended = sim.done
         timed_out = (
             ended
@@ -232,18 +265,7 @@ class FirescapeEnv(ParallelEnv):
         return obs, rewards, terminations, truncations, infos
 
     # ------------------------------------------------------------------ actions
-    def _apply_robot_action(self, robot: int, agent: str, action: Any) -> None:
-        target = _vector(agent, action, "target", 2)
-        x, y = (target + 1.0) * 0.5 * self._scale
-        self.sim.set_robot_target(
-            robot, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6))
-        )
-        if self.config.robot_command == RobotCommandMode.LEARNED:
-            self.sim.set_robot_command(robot, _discrete(agent, action, "command", 3))
-
-    def _apply_fire_action(self, action: Any) -> None:
-        floor = _discrete("fire", action, "floor", self.n_floors)
-        pos = _vector("fire", action, "position", 2)
+    def _place_fire(self, floor: int, pos: np.ndarray) -> None:
         x, y = (pos + 1.0) * 0.5 * self._scale
         x, y = min(x, self._scale[0] - 1e-6), min(y, self._scale[1] - 1e-6)
         placement = self.sim.place_fire(floor, float(x), float(y))
@@ -251,7 +273,8 @@ class FirescapeEnv(ParallelEnv):
             self._pending["fire"][1] += self.weights.fire_invalid
 
     # ------------------------------------------------------------------ rewards
-    def _collect_rewards(self, frame_scale: float) -> None:
+    def _collect_event_rewards(self, group_only: bool = False) -> None:
+        """Add the rewards of the last tick's events to every live agent's pending reward."""
         sim, w = self.sim, self.weights
         ev = sim.events
         health = sim.people_health
@@ -271,10 +294,6 @@ class FirescapeEnv(ParallelEnv):
                 h = float(health[person])
                 group += w.navigation_group * h
                 individual[robot] += w.navigation_individual * h * teams[robot]
-        on_floor = np.bincount(
-            sim.people_floor[sim.people_status == PersonStatus.ACTIVE], minlength=self.n_floors
-        )
-        individual -= w.rate_per_frame * frame_scale * on_floor[: sim.n_robots]
         for r in ev.robot_encountered_fire:
             individual[r] += w.encounter_fire
         for r in ev.robot_destroyed:
@@ -283,7 +302,8 @@ class FirescapeEnv(ParallelEnv):
         for k, agent in enumerate(self.robot_agents):
             if agent in self.agents:
                 self._pending[agent][0] += group
-                self._pending[agent][1] += individual[k]
+                if not group_only:
+                    self._pending[agent][1] += individual[k]
         if "fire" in self.agents:
             self._pending["fire"][1] += fire
 
@@ -439,7 +459,10 @@ def _floor_norm(floor, n_floors: int):
 def _vector(agent: str, action: Any, key: str, size: int) -> np.ndarray:
     if not isinstance(action, dict) or key not in action:
         raise ValueError(f"{agent}: action must be a dict with key '{key}', got {action!r}")
-    value = np.asarray(action[key], dtype=np.float64)
+    try:
+        value = np.asarray(action[key], dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{agent}: action '{key}' must be {size} numbers, got {action[key]!r}") from None
     if value.shape != (size,):
         raise ValueError(f"{agent}: action '{key}' must have shape ({size},), got {value.shape}")
     if not np.all(np.isfinite(value)):

@@ -44,12 +44,14 @@ Workers
     ``workers=0`` steps every env in this process. ``workers=K`` starts K processes ('spawn'
     start method, ``NUMBA_NUM_THREADS=1`` in each, talking over pipes); worker w owns a
     contiguous slice of the envs and steps them when the batch steps. Actions are checked in this
-    process before any env moves, so a bad action changes nothing. Call ``close()`` (or use the
-    batch as a context manager) to stop the workers.
+    process before any env moves, so a bad action changes nothing. ``worker_info()`` lists each
+    slice's process id, env indices and Numba thread count. Call ``close()`` (or use the batch as a
+    context manager) to stop the workers.
 """
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import traceback
@@ -139,6 +141,12 @@ class _Batch:
     def state(self) -> np.ndarray:
         return np.stack([env.state() for env in self.envs]).astype(np.float32, copy=False)
 
+    def describe(self) -> list[dict[str, Any]]:
+        import numba
+
+        threads = int(numba.config.NUMBA_NUM_THREADS)
+        return [{"pid": os.getpid(), "envs": list(self.indices), "numba_threads": threads}]
+
     # ------------------------------------------------------------------ helpers
     def _seed_of(self, j: int) -> int:
         return episode_seed(self.base_seed, self.indices[j], self.episodes[j])
@@ -176,9 +184,10 @@ class _Batch:
         full = {}
         for agent in self.agents:
             if agent in obs:
-                full[agent] = {key: np.asarray(obs[agent][key], np.float32).copy() for key in ("grid", "vector")}
+                full[agent] = {key: np.array(obs[agent][key], np.float32) for key in ("grid", "vector")}
             else:
-                full[agent] = {key: np.zeros(shape, np.float32) for key, shape in self.obs_shapes[agent].items()}
+                shapes = self.obs_shapes[agent]
+                full[agent] = {key: np.zeros(shape, np.float32) for key, shape in shapes.items()}
         return full
 
 
@@ -253,8 +262,13 @@ class _Remote:
         try:
             status, payload = self.conn.recv()
         except (EOFError, OSError) as e:
-            raise WorkerError(f"vector_env worker {worker} (pid {self.process.pid}) died: "
-                              f"exit code {self.process.exitcode}") from e
+            self.process.join(timeout=2.0)
+            raise WorkerError(
+                f"vector_env worker {worker} (pid {self.process.pid}) died, exit code "
+                f"{self.process.exitcode}; its stderr says why. A script that starts workers must keep "
+                "its top level under `if __name__ == '__main__':` (the 'spawn' start method imports "
+                "the script in each worker)"
+            ) from e
         if status == "error":
             _raise_remote(worker, payload)
         return payload
@@ -357,16 +371,20 @@ class VectorEnv:
         self._check_open()
         return self._call("state")
 
+    def worker_info(self) -> list[dict[str, Any]]:
+        """One dict per slice of envs (one per worker; one for workers=0): its process id, the indices of
+        its envs and the number of Numba threads in that process."""
+        self._check_open()
+        return self._call("describe")
+
     def close(self) -> None:
         """Stop the worker processes (if any); the batch cannot be used afterwards."""
         if self._closed:
             return
         self._closed = True
         for remote in self._remotes:
-            try:
+            with contextlib.suppress(OSError, ValueError):
                 remote.send("close")
-            except (OSError, ValueError):
-                pass
         for remote in self._remotes:
             try:
                 if remote.conn.poll(5.0):
@@ -391,10 +409,8 @@ class VectorEnv:
         self.close()
 
     def __del__(self) -> None:
-        try:
+        with contextlib.suppress(Exception):  # at interpreter shutdown
             self.close()
-        except Exception:  # noqa: BLE001 - interpreter shutdown
-            pass
 
     def __repr__(self) -> str:
         return (f"VectorEnv(num_envs={self.num_envs}, workers={self.workers}, seed={self.seed}, "
@@ -434,7 +450,8 @@ class VectorEnv:
                              f"{type(actions).__name__}")
         for agent in actions:
             if agent not in self.agent_index:
-                raise ValueError(f"{agent}: not an agent of this env (agents: {', '.join(self.possible_agents)})")
+                known = ", ".join(self.possible_agents)
+                raise ValueError(f"{agent}: not an agent of this env (agents: {known})")
         n = self.num_envs
         checked: dict[str, dict[str, np.ndarray]] = {}
         for k, agent in enumerate(self.possible_agents):
@@ -468,7 +485,8 @@ class VectorEnv:
         return {key: out[key] for key in keys}
 
 
-def _check_part(agent: str, key: str, space: gymnasium.Space, value: Any, n: int, live: np.ndarray) -> np.ndarray:
+def _check_part(agent: str, key: str, space: gymnasium.Space, value: Any, n: int,
+                live: np.ndarray) -> np.ndarray:
     """One key of one agent's batched action, checked against the single env's subspace."""
     if isinstance(space, gymnasium.spaces.Discrete):
         arr = np.asarray(value)
@@ -495,7 +513,8 @@ def _check_part(agent: str, key: str, space: gymnasium.Space, value: Any, n: int
             i = int(np.nonzero(live)[0][np.nonzero(~finite)[0][0]])
             raise ValueError(f"{agent}: action '{key}' is not finite: {arr[i].tolist()} (env {i})")
         low, high = space.low.astype(np.float64), space.high.astype(np.float64)
-        inside = ((rows >= low - _RANGE_TOLERANCE) & (rows <= high + _RANGE_TOLERANCE)).reshape(len(rows), -1).all(1)
+        inside = (rows >= low - _RANGE_TOLERANCE) & (rows <= high + _RANGE_TOLERANCE)
+        inside = inside.reshape(len(rows), -1).all(axis=1)
         if not inside.all():
             i = int(np.nonzero(live)[0][np.nonzero(~inside)[0][0]])
             raise ValueError(f"{agent}: action '{key}' must lie in [{low.min()}, {high.max()}], got "

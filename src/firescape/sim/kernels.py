@@ -1443,6 +1443,7 @@ def tick(
     cell_start,
     cell_items,
     scratch,
+    active_ticks,
     fov_rad,
     n_rays,
     view_range_m,
@@ -1466,7 +1467,8 @@ def tick(
 ):
     """Advance the world by one tick: fire spread, perception and decisions, movement, then robots,
     then health, exits and stairs. Each phase reads the state from before the tick. Returns the
-    number of people still inside (walking or on the stairs)."""
+    number of people still inside (walking or on the stairs) and the number of events (people and
+    robots) of this tick; adds each floor's count of walking people to ``active_ticks``."""
     n_floors, rows, cols = cells.shape
     build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items)
     # fire: the next front, from the old one
@@ -1635,7 +1637,16 @@ def tick(
     )
     fire_changed[:] = False
     inside = 0
+    n_events = 0
     for i in range(status.shape[0]):
-        if status[i] == ACTIVE or status[i] == IN_STAIRS:
+        st = status[i]
+        if st == ACTIVE or st == IN_STAIRS:
             inside += 1
-    return inside
+        if st == ACTIVE:
+            active_ticks[floor[i]] += 1.0
+        if person_event[i] != E_NONE or nav_event_robot[i] >= 0:
+            n_events += 1
+    for r in range(robot_pos.shape[0]):
+        if ev_reached[r] or ev_fire[r] or ev_destroyed[r]:
+            n_events += 1
+    return inside, n_events

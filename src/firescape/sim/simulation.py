@@ -273,8 +273,10 @@ class Simulation:
         self._spawn_people()
         self._views()
         self._events_cache: TickEvents | None = None
+        self._active_ticks = np.zeros(nf)
         self._tick_args = self._kernel_args()
         self._n_inside = self.n_people
+        self._n_events = 0
 
     def _kernel_args(self) -> tuple:
         """Everything ``kernels.tick`` takes after (tick, t_s, t_end): the state arrays (updated in
@@ -351,6 +353,7 @@ class Simulation:
             self._cell_start,
             self._cell_items,
             self._scratch,
+            self._active_ticks,
             math.radians(cfg.fov_deg),
             cfg.n_rays,
             cfg.view_range_m,
@@ -625,13 +628,23 @@ class Simulation:
         self._events_cache = None
         self._handle_scheduled_fire()
         t_end = (self.tick + 1) * cfg.dt_s
-        self._n_inside = K.tick(self.tick, self.t_s, t_end, *self._tick_args)
+        self._n_inside, self._n_events = K.tick(self.tick, self.t_s, t_end, *self._tick_args)
         # placements requested since the last tick (scheduled or by place_fire) belong to this one
         self._last_placements, self._placements = self._placements, []
         self.t_s = t_end
         self.tick += 1
 
     # ------------------------------------------------------------------ reading
+    @property
+    def had_events(self) -> bool:
+        """Whether the last tick had any person or robot event (cheaper than building ``events``)."""
+        return self._n_events > 0 or bool(self._last_placements)
+
+    @property
+    def active_ticks_per_floor(self) -> np.ndarray:
+        """Per floor, the sum over this episode's ticks of the people walking on it (read-only)."""
+        return _ro(self._active_ticks)
+
     @property
     def events(self) -> TickEvents:
         """The events of the last tick."""
