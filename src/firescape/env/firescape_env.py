@@ -200,7 +200,9 @@ class FirescapeEnv(ParallelEnv):
             )
         for k, target, command in robot_moves:
             x, y = (target + 1.0) * 0.5 * self._scale
-            sim.set_robot_target(k, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6)))
+            sim.set_robot_target(
+                k, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6))
+            )
             if command is not None:
                 sim.set_robot_command(k, command)
             self._last_decision_t[k] = sim.t_s
