@@ -1,0 +1,274 @@
+"""Experiment 2 (§V-B-2, Fig. 6): strategies x levels, mean ± SEM, one-way ANOVA, bar charts, report.
+
+``run_exp2(config, out_dir)`` writes into ``out_dir``: ``episodes.csv`` (one row per episode as it
+finishes; a rerun resumes from it and never repeats or loses a row), ``aggregates.csv`` (mean, SEM
+and n of the six metrics per strategy and level), ``anova.csv``, ``exp2_bars.png`` and ``report.md``,
+plus ``config.yaml``, the resolved configuration.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import os
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from firescape.building import default_building, load_building
+from firescape.evaluation.runner import METRICS, run_episodes
+from firescape.evaluation.statistics import AnovaResult, anova_by_level, mean_sem
+
+ANOVA_METRICS = ("survival_rate", "global_health", "remaining_health", "evacuation_time_s")
+METRIC_TITLES = {
+    "smoke_deaths": "Smoke deaths",
+    "fire_deaths": "Fire deaths",
+    "survival_rate": "Survival rate (%)",
+    "evacuation_time_s": "Evacuation time (s)",
+    "remaining_health": "Remaining health",
+    "global_health": "Global health",
+}
+# The paper's figures, for the report (§V-B-2 text; Fig. 6 itself is a chart).
+PAPER_NOTES = (
+    "No robots at the hardest level: 46.7 % survival; ARLR 64.4 %, RLR 1.7 points lower.",
+    "Average over levels vs Baseline: Greedy +8.4 points survival / +4.18 global health; "
+    "RLR +13.5 / +8.07; ARLR +14.7 / +8.92.",
+    "ANOVA (40 episodes per strategy) survival F: L1 11.56, L2 14.98, L3 23.55, L4 25.24, L5 36.71; "
+    "global health F: 23.79, 20.28, 24.67, 42.74, 35.48 (all p < .001).",
+)
+
+
+class ExperimentConfigError(ValueError):
+    """A malformed experiment file; the message names the file and key."""
+
+
+@dataclass(frozen=True)
+class Exp2Config:
+    """Experiment 2's settings (``configs/experiments/exp2.yaml``)."""
+
+    strategies: tuple[str, ...] = ("none", "greedy")
+    levels: tuple[str, ...] = ("L1", "L2", "L3", "L4", "L5")
+    episodes: int = 200
+    seed: int = 0
+    anova_sample: int = 40
+    anova_seed: int = 0
+    workers: int = 2
+    building: str | None = None
+    population: int | None = None
+    metrics: tuple[str, ...] = field(default=ANOVA_METRICS)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = dataclasses.asdict(self)
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
+
+
+def load_exp2_config(path: str | os.PathLike[str], **overrides: Any) -> Exp2Config:
+    """Read an experiment file strictly (yaml.safe_load); ``overrides`` (not None) win over it."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except OSError as e:
+        raise ExperimentConfigError(f"{path}: cannot read ({e.strerror})") from None
+    except yaml.YAMLError as e:
+        raise ExperimentConfigError(f"{path}: not valid YAML ({e})") from None
+    if not isinstance(data, dict) or data.get("experiment") != "exp2":
+        raise ExperimentConfigError(f"{path}: expected a mapping with 'experiment: exp2'")
+    data = {k: v for k, v in data.items() if k != "experiment"}
+    data.update({k: v for k, v in overrides.items() if v is not None})
+    return exp2_config_from_dict(data, where=str(path))
+
+
+def exp2_config_from_dict(data: dict[str, Any], *, where: str = "exp2 config") -> Exp2Config:
+    fields = {f.name: f for f in dataclasses.fields(Exp2Config)}
+    for key in data:
+        if key not in fields:
+            raise ExperimentConfigError(
+                f"{where}: unknown key '{key}'; allowed keys: {', '.join(sorted(fields))}"
+            )
+    clean: dict[str, Any] = {}
+    for key, value in data.items():
+        if key in ("strategies", "levels", "metrics"):
+            if isinstance(value, str):
+                value = [value]
+            if (
+                not isinstance(value, (list, tuple))
+                or not value
+                or not all(isinstance(v, str) for v in value)
+            ):
+                raise ExperimentConfigError(f"{where}: key '{key}': expected a non-empty list of names")
+            value = tuple(value)
+            if key == "metrics":
+                bad = [m for m in value if m not in METRICS]
+                if bad:
+                    raise ExperimentConfigError(
+                        f"{where}: key 'metrics': unknown {bad}; expected some of {METRICS}"
+                    )
+        elif key in ("episodes", "seed", "anova_sample", "anova_seed", "workers", "population"):
+            if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 0):
+                raise ExperimentConfigError(
+                    f"{where}: key '{key}': expected a non-negative integer, got {value!r}"
+                )
+            if key in ("episodes", "anova_sample", "workers") and value == 0:
+                raise ExperimentConfigError(f"{where}: key '{key}': expected >= 1")
+        elif key == "building" and value is not None and not isinstance(value, str):
+            raise ExperimentConfigError(f"{where}: key 'building': expected a file path")
+        clean[key] = value
+    return Exp2Config(**clean)
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    with os.fdopen(fd, "w") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def aggregate(
+    rows: list[dict[str, Any]], strategies: tuple[str, ...], levels: list[str]
+) -> list[dict[str, Any]]:
+    """Mean, SEM and n of the six metrics per (strategy, level), survival in percent."""
+    out = []
+    for s in strategies:
+        for level in levels:
+            cell = [r for r in rows if r["strategy"] == s and r["level"] == level]
+            entry: dict[str, Any] = {"strategy": s, "level": level, "n": len(cell)}
+            for m in METRICS:
+                scale = 100.0 if m == "survival_rate" else 1.0
+                mean, sem, n = mean_sem(float(r[m]) * scale for r in cell)
+                entry[f"{m}_mean"], entry[f"{m}_sem"], entry[f"{m}_n"] = mean, sem, n
+            out.append(entry)
+    return out
+
+
+def run_exp2(config: Exp2Config, out_dir: str | os.PathLike[str], *, progress: bool = True) -> dict[str, Any]:
+    """Run (or resume) Experiment 2 and write its outputs; returns the aggregates and ANOVA results."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    _write_atomic(
+        out / "config.yaml", yaml.safe_dump({"experiment": "exp2", **config.to_dict()}, sort_keys=False)
+    )
+    building = load_building(config.building) if config.building else default_building()
+    seeds = range(config.seed, config.seed + config.episodes)
+    started = time.perf_counter()
+    rows = run_episodes(
+        building,
+        list(config.strategies),
+        list(config.levels),
+        seeds,
+        population=config.population,
+        csv_path=out / "episodes.csv",
+        resume=True,
+        progress=progress,
+        workers=config.workers,
+    )
+    wall_s = time.perf_counter() - started
+    levels = sorted({r["level"] for r in rows}, key=lambda name: (list(config.levels) + [name]).index(name))
+    table = aggregate(rows, config.strategies, levels)
+    anova = anova_by_level(
+        rows, config.metrics, sample_per_strategy=config.anova_sample, seed=config.anova_seed
+    )
+    _write_csv(out / "aggregates.csv", table)
+    _write_csv(out / "anova.csv", [dataclasses.asdict(a) for a in anova])
+    plot = out / "exp2_bars.png"
+    bar_charts(table, config.strategies, levels, plot)
+    _write_atomic(out / "report.md", report(config, table, anova, wall_s, building.name))
+    return {"aggregates": table, "anova": anova, "rows": rows, "wall_s": wall_s, "plot": plot}
+
+
+def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
+    if not rows:
+        _write_atomic(path, "")
+        return
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    with os.fdopen(fd, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer.writeheader()
+        for r in rows:
+            writer.writerow({k: (list(v) if isinstance(v, tuple) else v) for k, v in r.items()})
+    os.replace(tmp, path)
+
+
+def bar_charts(
+    table: list[dict[str, Any]], strategies: tuple[str, ...], levels: list[str], path: Path
+) -> None:
+    """Fig. 6: one panel per metric, bars per level and strategy with SEM error bars."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8), constrained_layout=True)
+    width = 0.8 / max(1, len(strategies))
+    x = np.arange(len(levels))
+    for ax, metric in zip(axes.ravel(), METRICS, strict=True):
+        for k, s in enumerate(strategies):
+            cells = [next(e for e in table if e["strategy"] == s and e["level"] == lv) for lv in levels]
+            means = [c[f"{metric}_mean"] for c in cells]
+            sems = [0.0 if not np.isfinite(c[f"{metric}_sem"]) else c[f"{metric}_sem"] for c in cells]
+            ax.bar(x + (k - (len(strategies) - 1) / 2) * width, means, width, yerr=sems, capsize=2, label=s)
+        ax.set_xticks(x, levels)
+        ax.set_title(METRIC_TITLES[metric])
+        ax.grid(axis="y", alpha=0.3)
+    axes[0, 0].legend()
+    fig.suptitle("Experiment 2: strategies on levels L1-L5 (mean ± SEM)")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
+    os.close(fd)
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
+def report(
+    config: Exp2Config,
+    table: list[dict[str, Any]],
+    anova: list[AnovaResult],
+    wall_s: float,
+    building_name: str,
+) -> str:
+    """A readable Markdown report of the experiment."""
+    lines = [
+        "# Experiment 2",
+        "",
+        f"Building: {building_name}. Strategies: {', '.join(config.strategies)}. "
+        f"Levels: {', '.join(config.levels)}. "
+        f"{config.episodes} episodes per cell (seeds {config.seed}..{config.seed + config.episodes - 1}). "
+        f"Wall time of this run: {wall_s:.0f} s with {config.workers} worker(s).",
+        "",
+        "## Mean ± SEM",
+        "",
+        "| strategy | level | n | " + " | ".join(METRIC_TITLES[m] for m in METRICS) + " |",
+        "|---|---|---|" + "---|" * len(METRICS),
+    ]
+    for e in table:
+        cells = [f"{e[f'{m}_mean']:.2f} ± {e[f'{m}_sem']:.2f}" for m in METRICS]
+        lines.append(f"| {e['strategy']} | {e['level']} | {e['n']} | " + " | ".join(cells) + " |")
+    base = [e for e in table if e["strategy"] == config.strategies[0]]
+    if len(config.strategies) > 1:
+        lines += ["", f"## Differences from `{config.strategies[0]}` (averaged over levels)", ""]
+        for s in config.strategies[1:]:
+            mine = [e for e in table if e["strategy"] == s]
+            d_surv = sum(
+                m["survival_rate_mean"] - b["survival_rate_mean"] for m, b in zip(mine, base, strict=True)
+            )
+            d_gh = sum(
+                m["global_health_mean"] - b["global_health_mean"] for m, b in zip(mine, base, strict=True)
+            )
+            n = max(1, len(mine))
+            lines.append(f"- {s}: survival {d_surv / n:+.1f} points, global health {d_gh / n:+.2f}")
+    lines += [
+        "",
+        f"## One-way ANOVA ({config.anova_sample} random episodes per strategy and level)",
+        "",
+        "| level | metric | F | p |",
+        "|---|---|---|---|",
+    ]
+    for a in anova:
+        lines.append(f"| {a.level} | {a.metric} | {a.f_statistic:.2f} | {a.p_value:.3g} |")
+    lines += ["", "## The paper's figures", ""] + [f"- {note}" for note in PAPER_NOTES]
+    lines += ["", "![bar charts](exp2_bars.png)", ""]
+    return "\n".join(lines)

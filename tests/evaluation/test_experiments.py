@@ -1,0 +1,82 @@
+"""Experiment 2 end to end on a small building: outputs, resume, strict config."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+from firescape.building import generate_building, save_building
+from firescape.evaluation.experiments import (
+    ExperimentConfigError,
+    exp2_config_from_dict,
+    load_exp2_config,
+    run_exp2,
+)
+
+
+@pytest.fixture(scope="module")
+def small_building(tmp_path_factory) -> str:
+    path = tmp_path_factory.mktemp("b") / "small.yaml"
+    save_building(generate_building(4, rows=20, cols=24, population_per_floor=5), path)
+    return str(path)
+
+
+def _config(building: str, episodes: int):
+    return exp2_config_from_dict(
+        {
+            "strategies": ["none", "greedy"],
+            "levels": ["random"],
+            "episodes": episodes,
+            "workers": 1,
+            "anova_sample": 3,
+            "building": building,
+        }
+    )
+
+
+def _rows(path: Path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return sorted(csv.DictReader(fh), key=lambda r: (r["strategy"], r["level"], int(r["seed"])))
+
+
+def test_exp2_writes_rows_aggregates_anova_plot_and_report(small_building: str, tmp_path: Path) -> None:
+    result = run_exp2(_config(small_building, 4), tmp_path, progress=False)
+    for name in ("episodes.csv", "aggregates.csv", "anova.csv", "exp2_bars.png", "report.md", "config.yaml"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert len(_rows(tmp_path / "episodes.csv")) == 8
+    assert {(e["strategy"], e["n"]) for e in result["aggregates"]} == {("none", 4), ("greedy", 4)}
+    assert len(result["anova"]) == 4 and all(a.group_sizes == (3, 3) for a in result["anova"])
+    report = (tmp_path / "report.md").read_text()
+    assert "| greedy | random | 4 |" in report and "One-way ANOVA" in report
+    assert (tmp_path / "exp2_bars.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_interrupted_exp2_rerun_gives_the_rows_of_an_uninterrupted_run(
+    small_building: str, tmp_path: Path
+) -> None:
+    whole, parts = tmp_path / "whole", tmp_path / "parts"
+    run_exp2(_config(small_building, 4), whole, progress=False)
+    run_exp2(_config(small_building, 2), parts, progress=False)  # "killed" after two seeds per cell
+    run_exp2(_config(small_building, 4), parts, progress=False)  # rerun: resumes, repeats nothing
+    assert _rows(whole / "episodes.csv") == _rows(parts / "episodes.csv")
+
+
+def test_exp2_config_is_strict_and_flags_override_the_file(tmp_path: Path) -> None:
+    path = tmp_path / "exp2.yaml"
+    path.write_text("experiment: exp2\nepisodes: 50\nlevels: [L1]\n")
+    cfg = load_exp2_config(path, episodes=7, levels=None)
+    assert cfg.episodes == 7 and cfg.levels == ("L1",)
+    path.write_text("experiment: exp2\nepisode: 50\n")
+    with pytest.raises(ExperimentConfigError, match="unknown key 'episode'"):
+        load_exp2_config(path)
+    with pytest.raises(ExperimentConfigError, match="'episodes'"):
+        exp2_config_from_dict({"episodes": 0})
+    with pytest.raises(ExperimentConfigError, match="'metrics'"):
+        exp2_config_from_dict({"metrics": ["happiness"]})
+
+
+def test_the_shipped_exp2_config_loads() -> None:
+    cfg = load_exp2_config(Path(__file__).parents[2] / "configs" / "experiments" / "exp2.yaml")
+    assert cfg.episodes == 200 and cfg.anova_sample == 40 and cfg.levels == ("L1", "L2", "L3", "L4", "L5")
