@@ -57,3 +57,17 @@ def play(episode: Any) -> dict[str, Any]:
             _STATE["building"], episode.strategy, episode.level, _STATE["population"], _STATE["config"]
         )
     return _play(sims[pair], episode, _STATE["building"].name)
+
+
+class RayWorker:
+    """A Ray actor that plays episodes like a pool worker (wrapped with ``ray.remote`` by the runner)."""
+
+    def __init__(
+        self, building: Any, writeable: dict[str, bool], population: int | None, config: Any
+    ) -> None:
+        os.environ["NUMBA_NUM_THREADS"] = "1"
+        restore_writeable(building, writeable)
+        _STATE.update(building=building, population=population, config=config, sims={})
+
+    def play(self, episode: Any) -> tuple[int, dict[str, Any]]:
+        return episode.index, play(episode)

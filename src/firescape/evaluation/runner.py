@@ -262,8 +262,16 @@ class EpisodeRun:
         force: bool = False,
         progress: bool = True,
         workers: int = 1,
+        backend: str = "local",
+        address: str | None = None,
     ) -> None:
         strategies = _as_list(strategy_name, "strategies")
+        if backend not in ("local", "ray"):
+            raise ValueError(f"backend must be 'local' or 'ray', got {backend!r}")
+        if address is not None and backend != "ray":
+            raise ValueError("an address is only for backend 'ray'")
+        self.backend = backend
+        self.address = address
         levels = _as_list(level_name, "levels")
         seed_list = [int(s) for s in seeds]
         if not seed_list:
@@ -369,7 +377,9 @@ class EpisodeRun:
         )
         self._ticks, self._started = 0, time.perf_counter()
         try:
-            if self.workers == 1 or len(todo) <= 1:
+            if self.backend == "ray" and todo:
+                self._run_ray(todo, results, sink, bar)
+            elif self.workers == 1 or len(todo) <= 1:
                 for episode in todo:
                     row = _play(self._sims[(episode.strategy, episode.level)], episode, self.building.name)
                     self._finish(episode, row, results, sink, bar)
@@ -412,6 +422,33 @@ class EpisodeRun:
                 raise
 
 
+    def _run_ray(self, todo: list[_Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
+        """Play the episodes on Ray actors (one Numba thread each): a local Ray with ``workers``
+        CPUs, or the cluster at ``address`` (Ray's own conventions, e.g. "auto" or "ray://host:10001")."""
+        import ray
+
+        started_here = not ray.is_initialized()
+        if started_here:
+            kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
+                                      "runtime_env": {"env_vars": {"NUMBA_NUM_THREADS": "1"}}}
+            if self.address is None:
+                kwargs["num_cpus"] = self.workers
+            else:
+                kwargs["address"] = self.address
+            ray.init(**kwargs)
+        try:
+            actor = ray.remote(num_cpus=1)(_worker.RayWorker)
+            n = max(1, min(self.workers, len(todo)))
+            args = (self.building, _worker.writeable_flags(self.building), self.population, self.config)
+            actors = [actor.remote(*args) for _ in range(n)]
+            pool = ray.util.ActorPool(actors)
+            for index, row in pool.map_unordered(lambda a, ep: a.play.remote(ep), todo):
+                self._finish(self.episodes[index], row, results, sink, bar)
+        finally:
+            if started_here:
+                ray.shutdown()
+
+
 def run_episodes(
     building: Building,
     strategy_name: str | Sequence[str],
@@ -425,6 +462,8 @@ def run_episodes(
     force: bool = False,
     progress: bool = True,
     workers: int = 1,
+    backend: str = "local",
+    address: str | None = None,
 ) -> list[dict[str, Any]]:
     """Run every strategy on every level for every seed and return one row per episode.
 
@@ -442,6 +481,8 @@ def run_episodes(
             is an error.
         progress: show a progress bar (on a terminal only).
         workers: processes to run episodes in; the rows are the same as with one.
+        backend: "local" (a process pool on this machine) or "ray" (Ray actors; ``address`` names
+            an existing cluster, else a local Ray with ``workers`` CPUs is started); same rows.
 
     Returns:
         The rows (dicts with the keys of :data:`COLUMNS`) in requested order: strategy, then level,
@@ -449,7 +490,7 @@ def run_episodes(
     """
     return EpisodeRun(
         building, strategy_name, level_name, seeds, population=population, config=config, csv_path=csv_path,
-        resume=resume, force=force, progress=progress, workers=workers,
+        resume=resume, force=force, progress=progress, workers=workers, backend=backend, address=address,
     ).run()
 
 
