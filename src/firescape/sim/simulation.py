@@ -420,6 +420,8 @@ class Simulation:
         self.people_mode = _ro(self._mode)
         self.people_team = _ro(self._team)
         self.people_heading = _ro(self._heading)
+        self.people_leader_kind = _ro(self._leader_kind)
+        self.people_leader_id = _ro(self._leader_id)
         self.people_target = _ro(self._target)
         self.people_target_kind = _ro(self._target_kind)
         self.people_event_time = _ro(self._event_time)

@@ -1,0 +1,1 @@
+"""Replays of recorded episodes: record a trace, draw its frames, write GIF/MP4 (needs the ``viz`` extra)."""

@@ -1,0 +1,44 @@
+"""Run one episode of a strategy on a fire scenario and record it as a ``Trace``."""
+
+from __future__ import annotations
+
+from firescape.building.model import Building
+from firescape.sim.config import SimConfig
+from firescape.sim.fire import FireScenario
+from firescape.sim.recorder import Trace, TraceRecorder
+from firescape.sim.simulation import Simulation
+
+
+def record_episode(
+    building: Building,
+    strategy_name: str,
+    level_name: str,
+    seed: int,
+    *,
+    sample_every_ticks: int = 5,
+    population: int | None = None,
+    config: SimConfig | None = None,
+) -> Trace:
+    """Play ``strategy_name`` on ``level_name`` (L1..L5, random, none or a level file) with ``seed``
+    to the end of the episode and return its trace (the same episode the evaluation runner plays)."""
+    from firescape.policies import make_strategy  # late: policies import the simulator
+
+    strategy = make_strategy(strategy_name)
+    sim = Simulation(
+        building,
+        config=config,
+        fire=FireScenario.from_name(level_name),
+        robots=strategy.robots_present,
+        population=population,
+    )
+    sim.reset(int(seed))
+    strategy.reset(sim)
+    recorder = TraceRecorder(sim, sample_every_ticks=sample_every_ticks)
+    recorder.start()
+    while not sim.done:
+        strategy.act(sim)
+        sim.step()
+        recorder.capture()
+    return recorder.finish(
+        {"strategy": strategy_name, "level": level_name, "seed": int(seed), "building": building.name}
+    )
