@@ -2,6 +2,9 @@
 
 ``firescape run`` plays strategies on levels for a range of seeds, appends one CSV row per finished
 episode (``--out``) and prints the mean ± standard error of the metrics per strategy and level.
+``firescape replay`` records one episode as a self-contained HTML replay (and optionally its trace),
+``firescape view`` serves a replay or a trace on 127.0.0.1, and ``firescape render`` writes one
+episode (recorded now or read from ``--trace``) as a GIF or an MP4.
 Usage errors and bad inputs (a building file, a level, a strategy name, a population) print one line
 ``firescape: error: ...`` to stderr and exit with status 2.
 """
@@ -57,6 +60,42 @@ def _non_negative_int(text: str) -> int:
     return value
 
 
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
+    return value
+
+
+def _port(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a port number 0..65535, got {text!r}") from None
+    if not 0 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"expected a port number 0..65535, got {text!r}")
+    return value
+
+
+def _add_episode_args(parser: argparse.ArgumentParser) -> None:
+    """The arguments naming the one episode to record (``replay`` and ``render``)."""
+    parser.add_argument("--strategy", default="greedy", metavar="NAME",
+                        help="the strategy: none, greedy (default: greedy)")
+    parser.add_argument("--level", default="L3", metavar="LEVEL",
+                        help="L1..L5, random, none, or a level file (default: L3)")
+    parser.add_argument("--seed", type=_non_negative_int, default=0, metavar="N",
+                        help="the seed (default: 0)")
+    parser.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
+    parser.add_argument("--population", type=_positive_int, metavar="N",
+                        help="total number of people, spread evenly over the floors "
+                             "(default: the building's)")
+    parser.add_argument("--sample-every", type=_positive_int, default=5, metavar="K",
+                        help="record every K-th simulation tick (default: 5, i.e. every 0.5 s)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog=PROG,
@@ -93,7 +132,127 @@ def build_parser() -> argparse.ArgumentParser:
                      help="run episodes in K processes (default: 1; the results are the same)")
     run.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     run.set_defaults(handler=_cmd_run)
+
+    replay = sub.add_parser(
+        "replay",
+        help="record one episode as a self-contained HTML replay",
+        description=(
+            "Play one episode and write it as one self-contained HTML page (open it in a browser, no "
+            "network needed); optionally also save the recorded trace."
+        ),
+    )
+    _add_episode_args(replay)
+    replay.add_argument("--out", required=True, metavar="FILE.html", help="the replay page to write")
+    replay.add_argument("--trace", metavar="FILE.json[.gz]", help="also save the trace to this file")
+    replay.set_defaults(handler=_cmd_replay)
+
+    view = sub.add_parser(
+        "view",
+        help="serve a replay page or a trace on 127.0.0.1",
+        description="Serve a replay page (.html) or a trace (.json, .json.gz) on 127.0.0.1 until Ctrl-C.",
+    )
+    view.add_argument("source", metavar="TRACE_OR_HTML", help="a replay page or a trace file")
+    view.add_argument("--port", type=_port, default=0, metavar="P", help="the port (default: any free port)")
+    view.set_defaults(handler=_cmd_view)
+
+    render = sub.add_parser(
+        "render",
+        help="write one episode as a GIF or an MP4",
+        description=(
+            "Record one episode (or read --trace) and write it as an animated GIF or an MP4 video, "
+            "chosen by the suffix of --out."
+        ),
+    )
+    _add_episode_args(render)
+    render.add_argument("--trace", metavar="FILE", help="render this trace file instead of recording")
+    render.add_argument("--out", required=True, metavar="FILE.gif|FILE.mp4", help="the animation to write")
+    render.add_argument("--fps", type=_positive_float, default=10.0, metavar="F",
+                        help="frames per second (default: 10)")
+    render.set_defaults(handler=_cmd_render)
     return parser
+
+
+def _record(args: argparse.Namespace):
+    """Record the episode the ``replay``/``render`` arguments name; bad inputs are usage errors."""
+    from firescape.building import default_building, load_building
+    from firescape.viz.record import record_episode
+
+    try:
+        building = load_building(args.building) if args.building else default_building()
+        return record_episode(building, args.strategy, args.level, args.seed,
+                              sample_every_ticks=args.sample_every, population=args.population)
+    except (ValueError, OSError, KeyError) as exc:  # BuildingError, LevelError, bad names
+        raise UsageError(str(exc).strip("'\"")) from None
+
+
+def _check_suffix(path: str, suffixes: tuple[str, ...], option: str) -> None:
+    if not path.lower().endswith(suffixes):
+        raise UsageError(f"{option} {path!r}: expected a name ending in {' or '.join(suffixes)}")
+
+
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from firescape.viz.replay import write_replay_html
+
+    _check_suffix(args.out, (".html", ".htm"), "--out")
+    if args.trace:
+        _check_suffix(args.trace, (".json", ".json.gz"), "--trace")
+    trace = _record(args)
+    try:
+        out = write_replay_html(trace, args.out)
+        if args.trace:
+            from firescape.sim.recorder import save_trace
+
+            save_trace(trace, args.trace)
+    except (ValueError, OSError) as exc:
+        raise UsageError(str(exc)) from None
+    result = trace.to_dict()["result"]
+    survival = 100 * result["survival_rate"]
+    print(f"{args.strategy} on {args.level}, seed {args.seed}: survival {survival:.1f}%, "
+          f"{trace.n_frames} frames")
+    print(f"replay: {out}")
+    if args.trace:
+        print(f"trace: {args.trace}")
+    return 0
+
+
+def _cmd_view(args: argparse.Namespace) -> int:
+    from firescape.viz.replay import serve
+
+    try:
+        server = serve(args.source, host="127.0.0.1", port=args.port)
+    except (ValueError, OSError) as exc:  # ReplayError, a port in use
+        raise UsageError(str(exc)) from None
+    print(f"serving {args.source} at {server.url} (Ctrl-C to stop)", flush=True)
+    try:
+        server.wait()
+    except KeyboardInterrupt:
+        print(f"{PROG}: stopped", file=sys.stderr)
+    finally:
+        server.close()
+    return 0
+
+
+def _cmd_render(args: argparse.Namespace) -> int:
+    from firescape.viz.frames import write_gif, write_mp4
+
+    suffix = args.out.lower().rsplit(".", 1)[-1] if "." in args.out else ""
+    if suffix not in ("gif", "mp4"):
+        raise UsageError(f"--out {args.out!r}: expected a name ending in .gif or .mp4")
+    if args.trace:
+        from firescape.sim.recorder import load_trace
+
+        try:
+            trace = load_trace(args.trace)
+        except (ValueError, OSError) as exc:  # TraceError
+            raise UsageError(str(exc)) from None
+    else:
+        trace = _record(args)
+    try:
+        out = (write_gif if suffix == "gif" else write_mp4)(trace, args.out, fps=args.fps)
+    except (ValueError, OSError, ImportError) as exc:
+        raise UsageError(str(exc)) from None
+    print(f"{suffix.upper()}: {out} ({trace.n_frames} frames at {args.fps:g} fps)")
+    return 0
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
