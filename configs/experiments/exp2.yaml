@@ -8,7 +8,9 @@ episodes: 200          # per strategy and level (the paper: at least 200)
 seed: 0                # seeds seed .. seed + episodes - 1
 anova_sample: 40       # episodes drawn per strategy for each level's ANOVA (the paper: 40)
 anova_seed: 0
-workers: 2             # local process pool
+workers: 2             # processes (local) or Ray actors
+backend: local         # local | ray
+address: null          # a Ray cluster address; null starts a local Ray
 building: null         # null = the shipped default building
 population: null
 metrics: [survival_rate, global_health, remaining_health, evacuation_time_s]

@@ -15,6 +15,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 from importlib import metadata
+from pathlib import Path
 from typing import NoReturn
 
 PROG = "firescape"
@@ -82,18 +83,29 @@ def _port(text: str) -> int:
 
 def _add_episode_args(parser: argparse.ArgumentParser) -> None:
     """The arguments naming the one episode to record (``replay`` and ``render``)."""
-    parser.add_argument("--strategy", default="greedy", metavar="NAME",
-                        help="the strategy: none, greedy (default: greedy)")
-    parser.add_argument("--level", default="L3", metavar="LEVEL",
-                        help="L1..L5, random, none, or a level file (default: L3)")
-    parser.add_argument("--seed", type=_non_negative_int, default=0, metavar="N",
-                        help="the seed (default: 0)")
+    parser.add_argument(
+        "--strategy", default="greedy", metavar="NAME", help="the strategy: none, greedy (default: greedy)"
+    )
+    parser.add_argument(
+        "--level", default="L3", metavar="LEVEL", help="L1..L5, random, none, or a level file (default: L3)"
+    )
+    parser.add_argument(
+        "--seed", type=_non_negative_int, default=0, metavar="N", help="the seed (default: 0)"
+    )
     parser.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
-    parser.add_argument("--population", type=_positive_int, metavar="N",
-                        help="total number of people, spread evenly over the floors "
-                             "(default: the building's)")
-    parser.add_argument("--sample-every", type=_positive_int, default=5, metavar="K",
-                        help="record every K-th simulation tick (default: 5, i.e. every 0.5 s)")
+    parser.add_argument(
+        "--population",
+        type=_positive_int,
+        metavar="N",
+        help="total number of people, spread evenly over the floors (default: the building's)",
+    )
+    parser.add_argument(
+        "--sample-every",
+        type=_positive_int,
+        default=5,
+        metavar="K",
+        help="record every K-th simulation tick (default: 5, i.e. every 0.5 s)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -112,26 +124,76 @@ def build_parser() -> argparse.ArgumentParser:
             "row per episode to --out, and print mean ± standard error per strategy and level."
         ),
     )
-    run.add_argument("--strategy", nargs="+", default=["greedy"], metavar="NAME",
-                     help="one or more strategies: none, greedy (default: greedy)")
-    run.add_argument("--level", nargs="+", default=["L3"], metavar="LEVEL",
-                     help="one or more of L1..L5, random, none, or a level file (default: L3)")
-    run.add_argument("--episodes", type=_positive_int, default=10, metavar="N",
-                     help="episodes per strategy and level (default: 10)")
-    run.add_argument("--seed", type=_non_negative_int, default=0, metavar="S",
-                     help="first seed (default: 0)")
+    run.add_argument(
+        "--strategy",
+        nargs="+",
+        default=["greedy"],
+        metavar="NAME",
+        help="one or more strategies: none, greedy (default: greedy)",
+    )
+    run.add_argument(
+        "--level",
+        nargs="+",
+        default=["L3"],
+        metavar="LEVEL",
+        help="one or more of L1..L5, random, none, or a level file (default: L3)",
+    )
+    run.add_argument(
+        "--episodes",
+        type=_positive_int,
+        default=10,
+        metavar="N",
+        help="episodes per strategy and level (default: 10)",
+    )
+    run.add_argument("--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)")
     run.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
-    run.add_argument("--population", type=_positive_int, metavar="N",
-                     help="total number of people, spread evenly over the floors (default: the building's)")
+    run.add_argument(
+        "--population",
+        type=_positive_int,
+        metavar="N",
+        help="total number of people, spread evenly over the floors (default: the building's)",
+    )
     run.add_argument("--out", metavar="FILE.csv", help="append one row per finished episode to this CSV")
     again = run.add_mutually_exclusive_group()
-    again.add_argument("--resume", action="store_true",
-                       help="continue an existing --out file, skipping the episodes it already holds")
+    again.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an existing --out file, skipping the episodes it already holds",
+    )
     again.add_argument("--force", action="store_true", help="overwrite an existing --out file")
-    run.add_argument("--workers", type=_positive_int, default=1, metavar="K",
-                     help="run episodes in K processes (default: 1; the results are the same)")
+    run.add_argument(
+        "--workers",
+        type=_positive_int,
+        default=1,
+        metavar="K",
+        help="run episodes in K processes (default: 1; the results are the same)",
+    )
     run.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     run.set_defaults(handler=_cmd_run)
+
+    exp = sub.add_parser(
+        "experiment",
+        help="run one of the paper's experiments from a YAML file",
+        description=(
+            "Run an experiment (exp2: strategies x levels, mean ± SEM, ANOVA, bar charts, report.md) "
+            "into --out; a rerun continues from the rows already saved there."
+        ),
+    )
+    exp.add_argument("name", choices=["exp2"], help="the experiment (exp2 = the paper's Experiment 2)")
+    exp.add_argument(
+        "--config", metavar="FILE", help="experiment file (default: configs/experiments/exp2.yaml)"
+    )
+    exp.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    exp.add_argument("--episodes", type=_positive_int, metavar="N", help="episodes per strategy and level")
+    exp.add_argument("--strategies", nargs="+", metavar="S", help="strategies to compare")
+    exp.add_argument("--levels", nargs="+", metavar="L", help="levels")
+    exp.add_argument("--seed", type=_non_negative_int, metavar="S", help="first seed")
+    exp.add_argument("--workers", type=_positive_int, metavar="N", help="processes or Ray actors")
+    exp.add_argument("--backend", choices=["local", "ray"], help="local process pool (default) or Ray")
+    exp.add_argument("--address", metavar="ADDR", help="Ray cluster address (with --backend ray)")
+    exp.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
+    exp.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
+    exp.set_defaults(handler=_cmd_experiment)
 
     replay = sub.add_parser(
         "replay",
@@ -166,10 +228,43 @@ def build_parser() -> argparse.ArgumentParser:
     _add_episode_args(render)
     render.add_argument("--trace", metavar="FILE", help="render this trace file instead of recording")
     render.add_argument("--out", required=True, metavar="FILE.gif|FILE.mp4", help="the animation to write")
-    render.add_argument("--fps", type=_positive_float, default=10.0, metavar="F",
-                        help="frames per second (default: 10)")
+    render.add_argument(
+        "--fps", type=_positive_float, default=10.0, metavar="F", help="frames per second (default: 10)"
+    )
     render.set_defaults(handler=_cmd_render)
     return parser
+
+
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    from firescape.evaluation.experiments import (
+        ExperimentConfigError,
+        exp2_config_from_dict,
+        load_exp2_config,
+        run_exp2,
+    )
+
+    overrides = {
+        key: getattr(args, key)
+        for key in ("episodes", "strategies", "levels", "seed", "workers", "backend", "address", "building")
+        if getattr(args, key) is not None
+    }
+    try:
+        # without --config: the defaults of configs/experiments/exp2.yaml (the Exp2Config defaults)
+        config = (
+            load_exp2_config(args.config, **overrides) if args.config else exp2_config_from_dict(overrides)
+        )
+        result = run_exp2(config, args.out, progress=not args.no_progress)
+    except (ExperimentConfigError, ValueError, OSError) as exc:
+        raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(
+            f"{PROG}: interrupted; finished episodes are in {args.out}/episodes.csv, rerun to continue",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
+    print((Path(args.out) / "report.md").read_text())
+    print(f"outputs in {args.out} ({result['wall_s']:.0f} s)")
+    return 0
 
 
 def _record(args: argparse.Namespace):
@@ -179,8 +274,14 @@ def _record(args: argparse.Namespace):
 
     try:
         building = load_building(args.building) if args.building else default_building()
-        return record_episode(building, args.strategy, args.level, args.seed,
-                              sample_every_ticks=args.sample_every, population=args.population)
+        return record_episode(
+            building,
+            args.strategy,
+            args.level,
+            args.seed,
+            sample_every_ticks=args.sample_every,
+            population=args.population,
+        )
     except (ValueError, OSError, KeyError) as exc:  # BuildingError, LevelError, bad names
         raise UsageError(str(exc).strip("'\"")) from None
 
@@ -207,8 +308,10 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     result = trace.to_dict()["result"]
     survival = 100 * result["survival_rate"]
-    print(f"{args.strategy} on {args.level}, seed {args.seed}: survival {survival:.1f}%, "
-          f"{trace.n_frames} frames")
+    print(
+        f"{args.strategy} on {args.level}, seed {args.seed}: survival {survival:.1f}%, "
+        f"{trace.n_frames} frames"
+    )
     print(f"replay: {out}")
     if args.trace:
         print(f"trace: {args.trace}")
@@ -278,8 +381,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     except (ValueError, OSError) as exc:  # BuildingError, LevelError, ResultsFileError, bad names
         raise UsageError(str(exc)) from None
     if plan.truncated_line:
-        print(f"{PROG}: {args.out}: dropping its last line, cut short by an interrupted write",
-              file=sys.stderr)
+        print(
+            f"{PROG}: {args.out}: dropping its last line, cut short by an interrupted write", file=sys.stderr
+        )
     skipped = len(plan.episodes) - len(plan.pending)
     if skipped:
         print(f"{PROG}: {args.out}: {skipped} of {len(plan.episodes)} episodes already done", file=sys.stderr)

@@ -60,6 +60,8 @@ class Exp2Config:
     building: str | None = None
     population: int | None = None
     metrics: tuple[str, ...] = field(default=ANOVA_METRICS)
+    backend: str = "local"  # or "ray"
+    address: str | None = None  # a Ray cluster address (Ray's conventions); None: a local Ray
 
     def to_dict(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)
@@ -116,6 +118,10 @@ def exp2_config_from_dict(data: dict[str, Any], *, where: str = "exp2 config") -
                 raise ExperimentConfigError(f"{where}: key '{key}': expected >= 1")
         elif key == "building" and value is not None and not isinstance(value, str):
             raise ExperimentConfigError(f"{where}: key 'building': expected a file path")
+        elif key == "backend" and value not in ("local", "ray"):
+            raise ExperimentConfigError(f"{where}: key 'backend': expected 'local' or 'ray', got {value!r}")
+        elif key == "address" and value is not None and not isinstance(value, str):
+            raise ExperimentConfigError(f"{where}: key 'address': expected a Ray address string")
         clean[key] = value
     return Exp2Config(**clean)
 
