@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import io
 import os
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,6 +19,7 @@ from typing import Any
 
 import yaml
 
+from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape.building import default_building, load_building
 from firescape.evaluation.runner import METRICS, run_episodes
 from firescape.evaluation.statistics import AnovaResult, anova_by_level, mean_sem
@@ -127,10 +128,7 @@ def exp2_config_from_dict(data: dict[str, Any], *, where: str = "exp2 config") -
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    with os.fdopen(fd, "w") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
+    write_text_atomic(path, text)
 
 
 def aggregate(
@@ -186,16 +184,13 @@ def run_exp2(config: Exp2Config, out_dir: str | os.PathLike[str], *, progress: b
 
 
 def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
-    if not rows:
-        _write_atomic(path, "")
-        return
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    with os.fdopen(fd, "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+    buffer = io.StringIO()
+    if rows:
+        writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
         writer.writeheader()
         for r in rows:
             writer.writerow({k: (list(v) if isinstance(v, tuple) else v) for k, v in r.items()})
-    os.replace(tmp, path)
+    write_text_atomic(path, buffer.getvalue())
 
 
 def bar_charts(
@@ -222,11 +217,10 @@ def bar_charts(
         ax.grid(axis="y", alpha=0.3)
     axes[0, 0].legend()
     fig.suptitle("Experiment 2: strategies on levels L1-L5 (mean ± SEM)")
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
-    os.close(fd)
-    fig.savefig(tmp, dpi=110)
+    image = io.BytesIO()
+    fig.savefig(image, format="png", dpi=110)
     plt.close(fig)
-    os.replace(tmp, path)
+    write_bytes_atomic(path, image.getvalue())
 
 
 def report(

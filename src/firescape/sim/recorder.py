@@ -61,18 +61,16 @@ simulated seconds rounded to 1e-6 s.
 
 from __future__ import annotations
 
-import contextlib
 import gzip
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from firescape._atomic import write_bytes_atomic
 from firescape.building.model import CHAR_TO_CELL, MAIN_AREA_CHARS
 from firescape.sim.state import LeaderKind, PersonStatus
 
@@ -671,19 +669,7 @@ def save_trace(trace: Trace, path: str | Path) -> Path:
     data = text.encode("utf-8")
     if _is_gz(path):
         data = gzip.compress(data, compresslevel=6, mtime=0)
-    parent = path.parent if str(path.parent) else Path(".")
-    parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    write_bytes_atomic(path, data)
     return path
 
 

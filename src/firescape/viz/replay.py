@@ -8,11 +8,9 @@ JavaScript drawing on a ``<canvas>``) with the trace embedded as JSON in a
 
 from __future__ import annotations
 
-import contextlib
 import gzip
 import json
 import os
-import tempfile
 import threading
 from collections.abc import Mapping
 from http import HTTPStatus
@@ -20,6 +18,8 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
 from pathlib import Path
 from typing import Any
+
+from firescape._atomic import write_bytes_atomic
 
 TRACE_FORMAT = "firescape-trace"
 TRACE_VERSION = 1
@@ -87,19 +87,7 @@ def replay_html(trace: Any) -> str:
 
 
 def _write_atomic(path: Path, data: bytes) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    write_bytes_atomic(path, data)
 
 
 def write_replay_html(trace_dict: Any, path: str | os.PathLike[str]) -> Path:
