@@ -80,4 +80,26 @@ def test_exp2_bad_input_is_one_line_and_exit_2(tmp_path: Path, capsys) -> None:
     assert main(["experiment", "exp2", "--config", str(bad), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "unknown key 'episodez'" in err[0]
-    assert main(["experiment", "exp1", "--out", str(tmp_path / "o")]) == 2
+    assert main(["experiment", "exp3", "--out", str(tmp_path / "o")]) == 2
+    capsys.readouterr()
+    assert main(["experiment", "exp1", "--strategies", "none", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--strategies is not an option of exp1" in err[0]
+
+
+def test_exp1_and_calibrate_from_the_command_line(building_file: str, tmp_path: Path, capsys) -> None:
+    constants = tmp_path / "constants.yaml"
+    code = main(["calibrate", "--strategy", "greedy", "--episodes", "12", "--candidates", "2",
+                 "--building", building_file, "--out", str(constants), "--no-progress"])
+    assert code == 0
+    printed = capsys.readouterr().out
+    assert "r_best" in printed and "GWC" in printed and constants.exists()
+    out = tmp_path / "exp1"
+    args = ["experiment", "exp1", "--out", str(out), "--episodes", "8", "--workers", "1", "--building",
+            building_file, "--constants", str(constants), "--no-progress"]
+    assert main(args) == 0
+    assert "# Experiment 1" in capsys.readouterr().out
+    assert (out / "exp1.png").exists() and len((out / "episodes.csv").read_text().splitlines()) == 1 + 8
+    assert main(["calibrate", "--strategy", "nobody", "--out", str(tmp_path / "x.yaml")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "unknown strategy" in err[0]

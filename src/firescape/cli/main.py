@@ -4,7 +4,9 @@
 episode (``--out``) and prints the mean ± standard error of the metrics per strategy and level.
 ``firescape replay`` records one episode as a self-contained HTML replay (and optionally its trace),
 ``firescape view`` serves a replay or a trace on 127.0.0.1, and ``firescape render`` writes one
-episode (recorded now or read from ``--trace``) as a GIF or an MP4.
+episode (recorded now or read from ``--trace``) as a GIF or an MP4. ``firescape calibrate`` fits the
+constants of the evaluation function E (eq. 12) and ``firescape experiment exp1|exp2`` runs the
+paper's experiments.
 Usage errors and bad inputs (a building file, a level, a strategy name, a population) print one line
 ``firescape: error: ...`` to stderr and exit with status 2.
 """
@@ -175,18 +177,27 @@ def build_parser() -> argparse.ArgumentParser:
         "experiment",
         help="run one of the paper's experiments from a YAML file",
         description=(
-            "Run an experiment (exp2: strategies x levels, mean ± SEM, ANOVA, bar charts, report.md) "
-            "into --out; a rerun continues from the rows already saved there."
+            "Run an experiment (exp1: E against survival and global health by difficulty band; exp2: "
+            "strategies x levels, mean ± SEM, ANOVA, bar charts, report.md) into --out; a rerun "
+            "continues from the rows already saved there."
         ),
     )
-    exp.add_argument("name", choices=["exp2"], help="the experiment (exp2 = the paper's Experiment 2)")
     exp.add_argument(
-        "--config", metavar="FILE", help="experiment file (default: configs/experiments/exp2.yaml)"
+        "name", choices=["exp1", "exp2"], help="the experiment (the paper's Experiment 1 or 2)"
+    )
+    exp.add_argument(
+        "--config", metavar="FILE",
+        help="experiment file (default: the values of configs/experiments/<name>.yaml)",
     )
     exp.add_argument("--out", required=True, metavar="DIR", help="output folder")
     exp.add_argument("--episodes", type=_positive_int, metavar="N", help="episodes per strategy and level")
-    exp.add_argument("--strategies", nargs="+", metavar="S", help="strategies to compare")
-    exp.add_argument("--levels", nargs="+", metavar="L", help="levels")
+    exp.add_argument("--strategies", nargs="+", metavar="S", help="exp2: strategies to compare")
+    exp.add_argument("--levels", nargs="+", metavar="L", help="exp2: levels")
+    exp.add_argument("--strategy", metavar="S", help="exp1: the strategy (default: greedy)")
+    exp.add_argument("--constants", metavar="FILE", help="exp1: constants from 'firescape calibrate'")
+    exp.add_argument(
+        "--candidates", type=_positive_int, metavar="K", help="exp1: GWC candidates when calibrating"
+    )
     exp.add_argument("--seed", type=_non_negative_int, metavar="S", help="first seed")
     exp.add_argument("--workers", type=_positive_int, metavar="N", help="processes or Ray actors")
     exp.add_argument("--backend", choices=["local", "ray"], help="local process pool (default) or Ray")
@@ -194,6 +205,39 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
     exp.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     exp.set_defaults(handler=_cmd_experiment)
+
+    cal = sub.add_parser(
+        "calibrate",
+        help="fit the constants of the evaluation function E (eq. 12)",
+        description=(
+            "Estimate R_b (eq. 14), R_w (greedy worst case), b and c (the two key points), k (pairs of "
+            "episodes judged equal) and beta for one strategy on a building; print them with how each "
+            "was obtained and save them as YAML."
+        ),
+    )
+    cal.add_argument("--strategy", default="greedy", metavar="NAME", help="none, greedy (default: greedy)")
+    cal.add_argument(
+        "--level", default="random", metavar="LEVEL", help="fire of the k/beta episodes (default: random)"
+    )
+    cal.add_argument(
+        "--episodes", type=_positive_int, default=100, metavar="N",
+        help="episodes for k and beta (default: 100)",
+    )
+    cal.add_argument(
+        "--candidates", type=_positive_int, default=6, metavar="K",
+        help="GWC candidate cells per fire slot (default: 6)",
+    )
+    cal.add_argument("--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)")
+    cal.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
+    cal.add_argument("--population", type=_positive_int, metavar="N", help="total number of people")
+    cal.add_argument(
+        "--reward", choices=["optimized", "basic"], default="optimized",
+        help="weights of R (default: optimized)",
+    )
+    cal.add_argument("--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)")
+    cal.add_argument("--out", required=True, metavar="FILE.yaml", help="where to save the constants")
+    cal.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
+    cal.set_defaults(handler=_cmd_calibrate)
 
     replay = sub.add_parser(
         "replay",
@@ -235,6 +279,35 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _cmd_calibrate(args: argparse.Namespace) -> int:
+    from firescape.building import default_building, load_building
+    from firescape.evaluation.efficiency import calibrate, save_constants
+
+    try:
+        building = load_building(args.building) if args.building else default_building()
+        constants = calibrate(
+            building, args.strategy, episodes=args.episodes, seed=args.seed, level=args.level,
+            candidates=args.candidates, population=args.population, reward=args.reward,
+            workers=args.workers, progress=not args.no_progress,
+        )
+        save_constants(constants, args.out)
+    except (ValueError, OSError) as exc:  # BuildingError, LevelError, ConstantsError, bad names
+        raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted; nothing saved", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    print(f"{building.name}, {args.strategy}:")
+    print(constants.describe())
+    print(f"constants: {args.out}")
+    return 0
+
+
+_EXP_ONLY = {
+    "exp1": ("strategy", "constants", "candidates"),
+    "exp2": ("strategies", "levels", "backend", "address"),
+}
+
+
 def _cmd_experiment(args: argparse.Namespace) -> int:
     from firescape.evaluation.experiments import (
         ExperimentConfigError,
@@ -243,17 +316,22 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
         run_exp2,
     )
 
-    overrides = {
-        key: getattr(args, key)
-        for key in ("episodes", "strategies", "levels", "seed", "workers", "backend", "address", "building")
-        if getattr(args, key) is not None
-    }
+    other = "exp2" if args.name == "exp1" else "exp1"
+    wrong = [key for key in _EXP_ONLY[other] if getattr(args, key) is not None]
+    if wrong:
+        raise UsageError(f"--{wrong[0]} is not an option of {args.name}")
+    keys = ("episodes", "seed", "workers", "building", *_EXP_ONLY[args.name])
+    overrides = {key: getattr(args, key) for key in keys if getattr(args, key) is not None}
     try:
-        # without --config: the defaults of configs/experiments/exp2.yaml (the Exp2Config defaults)
-        config = (
-            load_exp2_config(args.config, **overrides) if args.config else exp2_config_from_dict(overrides)
-        )
-        result = run_exp2(config, args.out, progress=not args.no_progress)
+        if args.name == "exp1":
+            from firescape.evaluation.exp1 import exp1_config_from_dict, load_exp1_config, run_exp1
+
+            load, from_dict, run = load_exp1_config, exp1_config_from_dict, run_exp1
+        else:
+            load, from_dict, run = load_exp2_config, exp2_config_from_dict, run_exp2
+        # without --config: the defaults of configs/experiments/<name>.yaml (the config class defaults)
+        config = load(args.config, **overrides) if args.config else from_dict(overrides)
+        result = run(config, args.out, progress=not args.no_progress)
     except (ExperimentConfigError, ValueError, OSError) as exc:
         raise UsageError(str(exc)) from None
     except KeyboardInterrupt:

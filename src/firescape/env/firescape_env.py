@@ -76,6 +76,7 @@ from pettingzoo import ParallelEnv
 from firescape.building import default_building, load_building
 from firescape.building.model import CellType
 from firescape.env.config import EnvConfig, FireControl, RobotCommandMode
+from firescape.env.rewards import group_reward
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonStatus
@@ -280,22 +281,17 @@ class FirescapeEnv(ParallelEnv):
         sim, w = self.sim, self.weights
         ev = sim.events
         health = sim.people_health
-        group = 0.0
+        group = group_reward(ev, health, w)
         fire = 0.0
         individual = np.zeros(sim.n_robots)
         for i in ev.evacuated:
-            h = float(health[i])
-            group += h + w.evacuated_bonus
-            fire += self._fire_evacuation_reward(h)
+            fire += self._fire_evacuation_reward(float(health[i]))
         deaths = len(ev.died_smoke) + len(ev.died_fire)
-        group += deaths * w.death_penalty
         fire += deaths * w.fire_death
         if ev.navigated:
             teams = sim.team_sizes()
             for person, robot in ev.navigated:
-                h = float(health[person])
-                group += w.navigation_group * h
-                individual[robot] += w.navigation_individual * h * teams[robot]
+                individual[robot] += w.navigation_individual * float(health[person]) * teams[robot]
         for r in ev.robot_encountered_fire:
             individual[r] += w.encounter_fire
         for r in ev.robot_destroyed:

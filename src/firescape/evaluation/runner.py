@@ -4,7 +4,10 @@ One episode is one ``Simulation`` run from ``reset(seed)`` to its end, driven by
 Every (strategy, level) pair gets one ``Simulation`` that is reset for each of its seeds. Each
 finished episode becomes a row (the columns of :data:`COLUMNS`) that is appended to the CSV file at
 once, flushed and fsync'ed, so an interrupted run keeps what it finished and ``resume=True`` picks up
-where it stopped (rows are keyed by seed, strategy and level).
+where it stopped (rows are keyed by seed, strategy and level). ``group_return`` is the episode's
+cumulative group reward R (eq. 3/5, ``firescape.env.rewards.group_reward``) under the optimized
+(ARLR-O) weights unless ``reward="basic"``; results files written before that column existed have
+another header and are refused on resume.
 
 :func:`summarise` turns rows into per-(strategy, level) means and standard errors of the six metrics
 of SPEC §5; :func:`format_summary` prints them as ``mean ± sem``.
@@ -49,6 +52,7 @@ COLUMNS: tuple[str, ...] = (
     "evacuated",
     "population",
     "building",
+    "group_return",
 )
 _INT_COLUMNS = frozenset({"seed", "smoke_deaths", "fire_deaths", "spread_fires", "evacuated", "population"})
 _STR_COLUMNS = frozenset({"strategy", "level", "building"})
@@ -94,6 +98,7 @@ class _Episode:
     level: str  # the level as given (a name or a path)
     label: str  # the level's label as written in the CSV
     seed: int
+    reward: str = "optimized"  # the reward variant of the group_return column
 
     @property
     def key(self) -> tuple[int, str, str]:
@@ -137,14 +142,25 @@ def _new_simulation(
 
 
 def _play(sim: Simulation, episode: _Episode, building_name: str) -> dict[str, Any]:
-    """Run one episode on ``sim`` with a fresh strategy and return its CSV row."""
+    """Run one episode on ``sim`` with a fresh strategy and return its CSV row (with R, the
+    cumulative group reward under ``episode.reward``'s weights, summed after every tick with events)."""
+    from firescape.env.rewards import group_reward, resolved_weights
+
+    weights = resolved_weights(episode.reward)
     strategy = _make_strategy(episode.strategy)
     sim.reset(episode.seed)
     strategy.reset(sim)
-    result = sim.run(strategy)
+    group_return = 0.0
+    while not sim.done:  # Simulation.run, with the group reward summed as it goes
+        strategy.act(sim)
+        sim.step()
+        if sim.had_events:
+            group_return += group_reward(sim.events, sim.people_health, weights)
+    result = sim.result()
     row: dict[str, Any] = {"seed": episode.seed, "strategy": episode.strategy, "level": episode.label}
     row.update(result.as_row())
     row["building"] = building_name
+    row["group_return"] = group_return
     return {column: row[column] for column in COLUMNS}
 
 
@@ -264,8 +280,12 @@ class EpisodeRun:
         workers: int = 1,
         backend: str = "local",
         address: str | None = None,
+        reward: str = "optimized",
     ) -> None:
         strategies = _as_list(strategy_name, "strategies")
+        if reward not in ("optimized", "basic"):
+            raise ValueError(f"reward must be 'optimized' or 'basic', got {reward!r}")
+        self.reward = reward
         if backend not in ("local", "ray"):
             raise ValueError(f"backend must be 'local' or 'ray', got {backend!r}")
         if address is not None and backend != "ray":
@@ -308,7 +328,7 @@ class EpisodeRun:
             for level in levels:
                 self._sims[(strategy, level)] = _new_simulation(building, strategy, level, population, config)
         self.episodes = [
-            _Episode(i, strategy, level, labels[level], seed)
+            _Episode(i, strategy, level, labels[level], seed, reward)
             for i, (strategy, level, seed) in enumerate(
                 (st, lv, sd) for st in strategies for lv in levels for sd in seed_list
             )
@@ -464,6 +484,7 @@ def run_episodes(
     workers: int = 1,
     backend: str = "local",
     address: str | None = None,
+    reward: str = "optimized",
 ) -> list[dict[str, Any]]:
     """Run every strategy on every level for every seed and return one row per episode.
 
@@ -483,6 +504,8 @@ def run_episodes(
         workers: processes to run episodes in; the rows are the same as with one.
         backend: "local" (a process pool on this machine) or "ray" (Ray actors; ``address`` names
             an existing cluster, else a local Ray with ``workers`` CPUs is started); same rows.
+        reward: the weights of the ``group_return`` column: "optimized" (ARLR-O, the default) or
+            "basic" (ARLR-B). Resuming does not recompute the stored rows' column.
 
     Returns:
         The rows (dicts with the keys of :data:`COLUMNS`) in requested order: strategy, then level,
@@ -491,6 +514,7 @@ def run_episodes(
     return EpisodeRun(
         building, strategy_name, level_name, seeds, population=population, config=config, csv_path=csv_path,
         resume=resume, force=force, progress=progress, workers=workers, backend=backend, address=address,
+        reward=reward,
     ).run()
 
 
