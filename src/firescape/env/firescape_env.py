@@ -51,8 +51,11 @@ Rewards (all weights in ``RewardWeights``; per-frame terms are scaled by dt / 0.
 
 Termination
     When everyone is out or dead, every agent terminates; at the 300 s limit every agent is
-    truncated; a robot destroyed by fire terminates alone and leaves ``agents``. At the end each
-    agent's info carries ``episode``: the episode's metrics (SPEC §5) and ``group_return`` R.
+    truncated; a robot destroyed by fire terminates alone and leaves ``agents``. If every robot is
+    destroyed and no fire agent is left, the step plays the episode out and credits the group's later
+    rewards to the robots' last step (posthumous credit). At the end each agent's info carries
+    ``episode``: the episode's metrics (SPEC §5) and ``group_return`` R. ``firescape.vector_env`` steps
+    many of these envs at once (``firescape.env.vector``).
 
 Arguments (``EnvConfig``)
     building=None (file; None = default), fire="random"|"adversary"|"level", level="L3",
