@@ -1,0 +1,1 @@
+"""Learning: networks, returns and losses for the robots (MA-POCA) and the fire agent (PPO)."""
