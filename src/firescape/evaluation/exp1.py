@@ -31,7 +31,7 @@ from firescape.evaluation.efficiency import (
     load_constants,
     save_constants,
 )
-from firescape.evaluation.experiments import ExperimentConfigError, _write_csv
+from firescape.evaluation.experiments import ExperimentConfigError, _write_csv, read_experiment_file
 from firescape.evaluation.runner import run_episodes
 from firescape.evaluation.statistics import mean_sem
 
@@ -68,18 +68,7 @@ class Exp1Config:
 
 def load_exp1_config(path: str | os.PathLike[str], **overrides: Any) -> Exp1Config:
     """Read an experiment file strictly (yaml.safe_load); ``overrides`` (not None) win over it."""
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except OSError as e:
-        raise ExperimentConfigError(f"{path}: cannot read ({e.strerror})") from None
-    except yaml.YAMLError as e:
-        raise ExperimentConfigError(f"{path}: not valid YAML ({e})") from None
-    if not isinstance(data, dict) or data.get("experiment") != "exp1":
-        raise ExperimentConfigError(f"{path}: expected a mapping with 'experiment: exp1'")
-    data = {k: v for k, v in data.items() if k != "experiment"}
-    data.update({k: v for k, v in overrides.items() if v is not None})
-    return exp1_config_from_dict(data, where=str(path))
+    return exp1_config_from_dict(read_experiment_file(path, "exp1", overrides), where=str(path))
 
 
 def exp1_config_from_dict(data: dict[str, Any], *, where: str = "exp1 config") -> Exp1Config:

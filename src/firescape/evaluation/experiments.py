@@ -69,8 +69,11 @@ class Exp2Config:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
 
-def load_exp2_config(path: str | os.PathLike[str], **overrides: Any) -> Exp2Config:
-    """Read an experiment file strictly (yaml.safe_load); ``overrides`` (not None) win over it."""
+def read_experiment_file(
+    path: str | os.PathLike[str], name: str, overrides: dict[str, Any]
+) -> dict[str, Any]:
+    """The settings of experiment file ``path`` (yaml.safe_load), which must say ``experiment: name``,
+    with the ``overrides`` that are not None on top."""
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text()) or {}
@@ -78,11 +81,16 @@ def load_exp2_config(path: str | os.PathLike[str], **overrides: Any) -> Exp2Conf
         raise ExperimentConfigError(f"{path}: cannot read ({e.strerror})") from None
     except yaml.YAMLError as e:
         raise ExperimentConfigError(f"{path}: not valid YAML ({e})") from None
-    if not isinstance(data, dict) or data.get("experiment") != "exp2":
-        raise ExperimentConfigError(f"{path}: expected a mapping with 'experiment: exp2'")
+    if not isinstance(data, dict) or data.get("experiment") != name:
+        raise ExperimentConfigError(f"{path}: expected a mapping with 'experiment: {name}'")
     data = {k: v for k, v in data.items() if k != "experiment"}
     data.update({k: v for k, v in overrides.items() if v is not None})
-    return exp2_config_from_dict(data, where=str(path))
+    return data
+
+
+def load_exp2_config(path: str | os.PathLike[str], **overrides: Any) -> Exp2Config:
+    """Read an experiment file strictly (yaml.safe_load); ``overrides`` (not None) win over it."""
+    return exp2_config_from_dict(read_experiment_file(path, "exp2", overrides), where=str(path))
 
 
 def exp2_config_from_dict(data: dict[str, Any], *, where: str = "exp2 config") -> Exp2Config:
