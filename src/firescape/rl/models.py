@@ -1,0 +1,184 @@
+"""The trainable agents' networks, built from plain settings so a checkpoint can rebuild them.
+
+:class:`NetworkSettings` holds what Table II calls the network settings (hidden units, layers,
+normalisation, memory). :class:`RobotActor` is the robots' shared policy (the part exported and
+run at evaluation time), :class:`RobotCritic` their MA-POCA critic (its own observation encoder
+and the :class:`~firescape.rl.poca_critic.POCACritic`), :class:`FireActorCritic` the adversary's
+PPO actor and value network. Robot actions are ``(target (2,), command)``; fire actions are
+``(position (2,), floor)``: in both the continuous part comes first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import torch
+from torch import nn
+
+from firescape.rl.networks import (
+    HybridAction,
+    HybridDistribution,
+    HybridPolicy,
+    Memory,
+    MemoryState,
+    ObservationEncoder,
+    ValueHead,
+)
+from firescape.rl.poca_critic import POCACritic
+
+__all__ = [
+    "NetworkSettings",
+    "ObsSpec",
+    "RobotActor",
+    "RobotCritic",
+    "FireActorCritic",
+    "robot_action_vector",
+]
+
+ROBOT_COMMANDS = 3
+
+
+@dataclass(frozen=True)
+class NetworkSettings:
+    """Table II's network settings (ML-Agents' ``network_settings``)."""
+
+    hidden_units: int = 256
+    num_layers: int = 3
+    normalize: bool = True
+    memory_size: int = 128  # 0 = no memory
+    sequence_length: int = 16
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class ObsSpec:
+    """Shapes of one agent's observation: grid ``(F, C, G, G)`` and vector length."""
+
+    grid_shape: tuple[int, int, int, int]
+    vector_dim: int
+
+    @property
+    def n_floors(self) -> int:
+        return self.grid_shape[0]
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"grid_shape": list(self.grid_shape), "vector_dim": self.vector_dim}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> ObsSpec:
+        return cls(tuple(int(s) for s in data["grid_shape"]), int(data["vector_dim"]))  # type: ignore[arg-type]
+
+
+def _encoder(spec: ObsSpec, settings: NetworkSettings, normalize: bool, layers: int | None = None):
+    return ObservationEncoder(
+        spec.grid_shape,
+        spec.vector_dim,
+        hidden=settings.hidden_units,
+        layers=settings.num_layers if layers is None else layers,
+        normalize=normalize,
+    )
+
+
+def robot_action_vector(action: HybridAction | tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+    """The critic's view of a robot action: target clipped to [-1, 1] and the command one-hot."""
+    cont, disc = action
+    onehot = torch.nn.functional.one_hot(disc[..., 0].long(), ROBOT_COMMANDS).to(cont.dtype)
+    return torch.cat([cont.clamp(-1.0, 1.0), onehot], dim=-1)
+
+
+class RobotActor(nn.Module):
+    """The robots' shared policy: encoder -> LSTM (if ``memory_size``) -> target Gaussian + command."""
+
+    def __init__(self, spec: ObsSpec, settings: NetworkSettings):
+        super().__init__()
+        self.spec = spec
+        self.settings = settings
+        encoder = _encoder(spec, settings, settings.normalize)
+        memory = Memory(encoder.out_dim, settings.memory_size) if settings.memory_size > 0 else None
+        self.policy = HybridPolicy(encoder, memory, 2, (ROBOT_COMMANDS,))
+
+    @property
+    def memory_size(self) -> int:
+        return self.settings.memory_size
+
+    def initial_state(self, batch: int) -> MemoryState | None:
+        return self.policy.memory.initial_state(batch) if self.policy.memory is not None else None
+
+    def forward(
+        self, obs: Mapping[str, torch.Tensor], state: MemoryState | None = None, starts: torch.Tensor | None = None
+    ) -> tuple[HybridDistribution, MemoryState | None]:
+        return self.policy(obs, state, starts)
+
+    def config(self) -> dict[str, Any]:
+        """What :meth:`from_config` needs to rebuild this actor."""
+        return {"obs": self.spec.as_dict(), "network": self.settings.as_dict()}
+
+    @classmethod
+    def from_config(cls, config: Mapping[str, Any]) -> RobotActor:
+        return cls(ObsSpec.from_dict(config["obs"]), NetworkSettings(**config["network"]))
+
+
+class RobotCritic(nn.Module):
+    """MA-POCA critic: a feed-forward encoder per robot observation, then the group attention.
+
+    ``value(obs (B, N, ...), present (B, N))`` -> (B,), ``baseline(obs, actions (B, N, 5), present)``
+    -> (B, N). The critic has no memory **(ours)**: it sees every robot's observation at once.
+    """
+
+    def __init__(self, spec: ObsSpec, settings: NetworkSettings, max_agents: int = 3):
+        super().__init__()
+        self.encoder = _encoder(spec, settings, settings.normalize, layers=1)
+        self.poca = POCACritic(
+            self.encoder.out_dim,
+            2 + ROBOT_COMMANDS,
+            d=settings.hidden_units // 2,
+            hidden=settings.hidden_units,
+            num_layers=max(1, settings.num_layers - 1),
+            max_agents=max_agents,
+        )
+
+    def encode(self, obs: Mapping[str, torch.Tensor]) -> torch.Tensor:
+        return self.encoder(obs)
+
+    def value(self, obs: Mapping[str, torch.Tensor], present: torch.Tensor) -> torch.Tensor:
+        return self.poca.value(self.encode(obs), present)
+
+    def baseline(
+        self, obs: Mapping[str, torch.Tensor], actions: torch.Tensor, present: torch.Tensor
+    ) -> torch.Tensor:
+        return self.poca.baseline(self.encode(obs), actions, present)
+
+    def value_and_baseline(
+        self, obs: Mapping[str, torch.Tensor], actions: torch.Tensor, present: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        feats = self.encode(obs)
+        return self.poca.value(feats, present), self.poca.baseline(feats, actions, present)
+
+
+class FireActorCritic(nn.Module):
+    """The adversary: PPO actor (position Gaussian + floor categorical) and a separate value net."""
+
+    def __init__(self, spec: ObsSpec, settings: NetworkSettings):
+        super().__init__()
+        self.spec = spec
+        self.settings = settings
+        encoder = _encoder(spec, settings, settings.normalize)
+        memory = Memory(encoder.out_dim, settings.memory_size) if settings.memory_size > 0 else None
+        self.policy = HybridPolicy(encoder, memory, 2, (spec.n_floors,))
+        self.value_encoder = _encoder(spec, settings, settings.normalize)
+        self.value_head = ValueHead(settings.hidden_units)
+
+    def initial_state(self, batch: int) -> MemoryState | None:
+        return self.policy.memory.initial_state(batch) if self.policy.memory is not None else None
+
+    def forward(
+        self, obs: Mapping[str, torch.Tensor], state: MemoryState | None = None, starts: torch.Tensor | None = None
+    ) -> tuple[HybridDistribution, MemoryState | None]:
+        return self.policy(obs, state, starts)
+
+    def value(self, obs: Mapping[str, torch.Tensor]) -> torch.Tensor:
+        return self.value_head(self.value_encoder(obs))
