@@ -109,7 +109,10 @@ class RobotActor(nn.Module):
         return self.policy.memory.initial_state(batch) if self.policy.memory is not None else None
 
     def forward(
-        self, obs: Mapping[str, torch.Tensor], state: MemoryState | None = None, starts: torch.Tensor | None = None
+        self,
+        obs: Mapping[str, torch.Tensor],
+        state: MemoryState | None = None,
+        starts: torch.Tensor | None = None,
     ) -> tuple[HybridDistribution, MemoryState | None]:
         return self.policy(obs, state, starts)
 
@@ -176,7 +179,10 @@ class FireActorCritic(nn.Module):
         return self.policy.memory.initial_state(batch) if self.policy.memory is not None else None
 
     def forward(
-        self, obs: Mapping[str, torch.Tensor], state: MemoryState | None = None, starts: torch.Tensor | None = None
+        self,
+        obs: Mapping[str, torch.Tensor],
+        state: MemoryState | None = None,
+        starts: torch.Tensor | None = None,
     ) -> tuple[HybridDistribution, MemoryState | None]:
         return self.policy(obs, state, starts)
 
