@@ -1,0 +1,260 @@
+"""Training configuration: a strict, typed schema read from YAML (``configs/train/*.yaml``).
+
+Layout (every section and key optional except where noted; unknown keys are errors naming the file
+and the key path)::
+
+    env: {...}                 # firescape.parallel_env keyword arguments (EnvConfig)
+    robots: {...}              # MA-POCA hyperparameters (TrainerSettings)
+    fire: {...}                # PPO hyperparameters of the adversary (only used with env.fire: adversary)
+    adversarial:
+      solver_updates_per_generator_update: 4
+    num_envs: 16               # envs stepped together (firescape.vector_env)
+    workers: 2                 # env worker processes (0 = in the trainer's process)
+    max_steps: 500000          # env steps summed over envs (one step = one decision of every live robot)
+    checkpoint_interval: 20000 # steps between checkpoints (taken at the next update)
+    keep_checkpoints: 5
+    summary_freq: 5000         # steps between TensorBoard summaries
+    seed: 0
+    torch_threads: 1
+
+Values the paper's Table II gives are the defaults here; everything else is marked (ours) in the
+README. ``TrainConfig.to_dict()`` is what is saved as ``results/ID/config.yaml``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from firescape.env.config import EnvConfig, FireControl
+from firescape.rl.models import NetworkSettings
+from firescape.sim.config import ConfigError
+
+__all__ = ["TrainerSettings", "AdversarialSettings", "TrainConfig", "load_train_config"]
+
+
+@dataclass(frozen=True)
+class TrainerSettings:
+    """One behaviour's hyperparameters, named as in ML-Agents' trainer config."""
+
+    batch_size: int = 1024
+    buffer_size: int = 20480
+    learning_rate: float = 1.0e-4
+    learning_rate_schedule: str = "linear"  # linear | constant
+    beta: float = 0.005
+    beta_schedule: str = "linear"
+    epsilon: float = 0.2
+    epsilon_schedule: str = "linear"
+    lambd: float = 0.95
+    num_epoch: int = 3
+    gamma: float = 0.90
+    strength: float = 0.01  # reward scale seen by the learner (ours; logs show unscaled rewards)
+    time_horizon: int = 64
+    max_grad_norm: float = 0.5  # (ours)
+    network: NetworkSettings = field(default_factory=NetworkSettings)
+
+    def validate(self, where: str) -> None:
+        def need(cond: bool, key: str, what: str) -> None:
+            if not cond:
+                raise ConfigError(f"{where}.{key}: expected {what}, got {getattr(self, key)!r}")
+
+        need(_int(self.batch_size) and self.batch_size >= 1, "batch_size", "a positive integer")
+        need(_int(self.buffer_size) and self.buffer_size >= 1, "buffer_size", "a positive integer")
+        need(_num(self.learning_rate) and self.learning_rate > 0, "learning_rate", "a positive number")
+        for key in ("learning_rate_schedule", "beta_schedule", "epsilon_schedule"):
+            need(getattr(self, key) in ("linear", "constant"), key, "'linear' or 'constant'")
+        need(_num(self.beta) and self.beta >= 0, "beta", "a number >= 0")
+        need(_num(self.epsilon) and 0 < self.epsilon < 1, "epsilon", "a number in (0, 1)")
+        need(_num(self.lambd) and 0 <= self.lambd <= 1, "lambd", "a number in [0, 1]")
+        need(_num(self.gamma) and 0 <= self.gamma <= 1, "gamma", "a number in [0, 1]")
+        need(_int(self.num_epoch) and self.num_epoch >= 1, "num_epoch", "a positive integer")
+        need(_num(self.strength) and self.strength > 0, "strength", "a positive number")
+        need(_int(self.time_horizon) and self.time_horizon >= 1, "time_horizon", "a positive integer")
+        need(_num(self.max_grad_norm) and self.max_grad_norm > 0, "max_grad_norm", "a positive number")
+        n = self.network
+        for key in ("hidden_units", "num_layers", "sequence_length"):
+            if not (_int(getattr(n, key)) and getattr(n, key) >= 1):
+                raise ConfigError(f"{where}.network.{key}: expected a positive integer, got {getattr(n, key)!r}")
+        if not (_int(n.memory_size) and n.memory_size >= 0):
+            raise ConfigError(f"{where}.network.memory_size: expected an integer >= 0, got {n.memory_size!r}")
+        if not isinstance(n.normalize, bool):
+            raise ConfigError(f"{where}.network.normalize: expected true or false, got {n.normalize!r}")
+        if n.hidden_units % 8:
+            raise ConfigError(f"{where}.network.hidden_units: expected a multiple of 8, got {n.hidden_units}")
+
+
+def _int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _num(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+@dataclass(frozen=True)
+class AdversarialSettings:
+    """The solver (robots) is updated this many times for each generator (fire) update (ours: 4)."""
+
+    solver_updates_per_generator_update: int = 4
+
+
+ROBOT_DEFAULTS = TrainerSettings()
+FIRE_DEFAULTS = TrainerSettings(
+    buffer_size=10240,
+    learning_rate=3.0e-4,
+    gamma=0.99,
+    network=NetworkSettings(normalize=False, memory_size=0),
+)
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything a training run needs; see the module docstring."""
+
+    env: EnvConfig = field(default_factory=EnvConfig)
+    robots: TrainerSettings = ROBOT_DEFAULTS
+    fire: TrainerSettings = FIRE_DEFAULTS
+    adversarial: AdversarialSettings = field(default_factory=AdversarialSettings)
+    num_envs: int = 16
+    workers: int = 2
+    max_steps: int = 500_000
+    checkpoint_interval: int = 20_000
+    keep_checkpoints: int = 5
+    summary_freq: int = 5_000
+    seed: int = 0
+    torch_threads: int = 1
+
+    @property
+    def adversary(self) -> bool:
+        return self.env.fire == FireControl.ADVERSARY
+
+    def validate(self, where: str = "train config") -> None:
+        self.robots.validate(f"{where}: robots")
+        self.fire.validate(f"{where}: fire")
+        for key, low in (
+            ("num_envs", 1),
+            ("workers", 0),
+            ("max_steps", 1),
+            ("checkpoint_interval", 1),
+            ("keep_checkpoints", 1),
+            ("summary_freq", 1),
+            ("seed", 0),
+            ("torch_threads", 1),
+        ):
+            v = getattr(self, key)
+            if not (_int(v) and v >= low):
+                raise ConfigError(f"{where}: {key}: expected an integer >= {low}, got {v!r}")
+        k = self.adversarial.solver_updates_per_generator_update
+        if not (_int(k) and k >= 1):
+            raise ConfigError(
+                f"{where}: adversarial.solver_updates_per_generator_update: expected a positive integer, got {k!r}"
+            )
+        if self.workers > self.num_envs:
+            raise ConfigError(f"{where}: workers ({self.workers}) exceeds num_envs ({self.num_envs})")
+        if self.env.render_mode is not None:
+            raise ConfigError(f"{where}: env.render_mode: training does not render; leave it unset")
+
+    def replace(self, **changes: Any) -> TrainConfig:
+        cfg = dataclasses.replace(self, **changes)
+        cfg.validate()
+        return cfg
+
+    def to_dict(self) -> dict[str, Any]:
+        env = self.env.to_dict()
+        env.pop("render_mode", None)
+        return {
+            "env": env,
+            "robots": _settings_dict(self.robots),
+            "fire": _settings_dict(self.fire),
+            "adversarial": dataclasses.asdict(self.adversarial),
+            "num_envs": self.num_envs,
+            "workers": self.workers,
+            "max_steps": self.max_steps,
+            "checkpoint_interval": self.checkpoint_interval,
+            "keep_checkpoints": self.keep_checkpoints,
+            "summary_freq": self.summary_freq,
+            "seed": self.seed,
+            "torch_threads": self.torch_threads,
+        }
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "train config") -> TrainConfig:
+        if data is None:
+            data = {}
+        if not isinstance(data, dict):
+            raise ConfigError(f"{where}: expected a mapping at the top level, got {type(data).__name__}")
+        _check_keys(data, {f.name for f in dataclasses.fields(cls)}, where, "")
+        kwargs: dict[str, Any] = {}
+        for key, value in data.items():
+            if key == "env":
+                if not isinstance(value, dict):
+                    raise ConfigError(f"{where}: env: expected a mapping")
+                try:
+                    kwargs["env"] = EnvConfig.from_kwargs(**value)
+                except ConfigError as exc:
+                    raise ConfigError(f"{where}: {exc}") from None
+                except TypeError as exc:
+                    raise ConfigError(f"{where}: env: {exc}") from None
+            elif key in ("robots", "fire"):
+                base = ROBOT_DEFAULTS if key == "robots" else FIRE_DEFAULTS
+                kwargs[key] = _settings_from(value, base, where, key)
+            elif key == "adversarial":
+                if not isinstance(value, dict):
+                    raise ConfigError(f"{where}: adversarial: expected a mapping")
+                _check_keys(value, {f.name for f in dataclasses.fields(AdversarialSettings)}, where, "adversarial.")
+                kwargs[key] = AdversarialSettings(**value)
+            else:
+                kwargs[key] = value
+        cfg = cls(**kwargs)
+        cfg.validate(where)
+        return cfg
+
+
+def _settings_dict(s: TrainerSettings) -> dict[str, Any]:
+    out = dataclasses.asdict(s)
+    out["network"] = s.network.as_dict()
+    return out
+
+
+def _settings_from(value: Any, base: TrainerSettings, where: str, section: str) -> TrainerSettings:
+    if not isinstance(value, dict):
+        raise ConfigError(f"{where}: {section}: expected a mapping")
+    _check_keys(value, {f.name for f in dataclasses.fields(TrainerSettings)}, where, f"{section}.")
+    changes = dict(value)
+    if "network" in changes:
+        net = changes["network"]
+        if not isinstance(net, dict):
+            raise ConfigError(f"{where}: {section}.network: expected a mapping")
+        _check_keys(net, {f.name for f in dataclasses.fields(NetworkSettings)}, where, f"{section}.network.")
+        changes["network"] = dataclasses.replace(base.network, **net)
+    for key in ("learning_rate", "beta", "epsilon", "lambd", "gamma", "strength", "max_grad_norm"):
+        if _int(changes.get(key)):
+            changes[key] = float(changes[key])
+    return dataclasses.replace(base, **changes)
+
+
+def _check_keys(data: dict, allowed: set[str], where: str, prefix: str) -> None:
+    for key in data:
+        if key not in allowed:
+            raise ConfigError(
+                f"{where}: unknown key '{prefix}{key}'; allowed keys: {', '.join(sorted(allowed))}"
+            )
+
+
+def load_train_config(path: str | os.PathLike[str]) -> TrainConfig:
+    """Read a training config YAML (``yaml.safe_load``); errors name the file and the key."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read the training config ({exc.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML ({exc})") from None
+    return TrainConfig.from_dict(data, where=str(path))

@@ -1,0 +1,140 @@
+"""MA-POCA for the robot group (Cohen et al. 2021, as ML-Agents builds it).
+
+One shared :class:`~firescape.rl.models.RobotActor` for every robot; a :class:`RobotCritic` gives the
+centralised value ``V(s)`` of the group (residual self-attention over the present robots'
+encoded observations) and each robot's counterfactual baseline from its own observation and the
+other robots' observation-action pairs. The TD(lambda) return computed from ``V`` (see
+:mod:`firescape.rl.buffer`) is the target of both the value and the baselines; the advantage of a
+robot's action is ``return - baseline``. The loss is ML-Agents': ``policy + 0.5 (value + 0.5
+baseline) - beta entropy``, value and baseline clipped around their old estimates by epsilon.
+Advantages are normalised over the buffer; gradient norms are clipped per network (ours).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from firescape.rl.buffer import RobotBuffer, SequenceBatch
+from firescape.rl.config import TrainerSettings
+from firescape.rl.models import RobotActor, RobotCritic, robot_action_vector
+from firescape.rl.networks import HybridAction, MemoryState
+from firescape.rl.ppo_loss import LinearSchedule, clipped_surrogate, masked_mean, value_loss
+
+__all__ = ["POCAOptimizer", "UpdateStats"]
+
+
+@dataclass
+class UpdateStats:
+    policy_loss: float
+    value_loss: float
+    baseline_loss: float
+    entropy: float
+    learning_rate: float
+    beta: float
+    epsilon: float
+
+
+def schedule(kind: str, initial: float, total_steps: int, final: float | None = None) -> LinearSchedule:
+    """ML-Agents' schedules: 'linear' decays to ``final`` (1e-10 for the learning rate) at max_steps."""
+    if kind == "constant":
+        return LinearSchedule(initial, initial, total_steps)
+    return LinearSchedule(initial, 1e-10 if final is None else final, total_steps)
+
+
+def _obs(grid: torch.Tensor, vector: torch.Tensor) -> dict[str, torch.Tensor]:
+    return {"grid": grid, "vector": vector}
+
+
+class POCAOptimizer:
+    """Holds the robots' networks and their optimiser; :meth:`update` runs the epochs on a buffer."""
+
+    def __init__(
+        self, actor: RobotActor, critic: RobotCritic, settings: TrainerSettings, max_steps: int
+    ) -> None:
+        self.actor = actor
+        self.critic = critic
+        self.settings = settings
+        params = list(actor.parameters()) + list(critic.parameters())
+        self.optimizer = torch.optim.Adam(params, lr=settings.learning_rate)
+        self.lr = schedule(settings.learning_rate_schedule, settings.learning_rate, max_steps)
+        self.beta = schedule(settings.beta_schedule, settings.beta, max_steps, final=1e-5)
+        self.epsilon = schedule(settings.epsilon_schedule, settings.epsilon, max_steps, final=0.1)
+
+    def update_normalizers(self, buffer: RobotBuffer) -> None:
+        """Merge the buffer's live robot vectors into the running normalisation (ML-Agents does this
+        as trajectories arrive, before the update)."""
+        vecs = [s.vector[s.alive] for s in buffer.segments]
+        if not vecs:
+            return
+        data = torch.from_numpy(np.concatenate(vecs))
+        for encoder in (self.actor.policy.encoder, self.critic.encoder):
+            if encoder.normalizer is not None:
+                encoder.normalizer.update(data)
+
+    def update(self, buffer: RobotBuffer, step: int, generator: torch.Generator) -> UpdateStats:
+        s = self.settings
+        lr, beta, eps = self.lr(step), self.beta(step), self.epsilon(step)
+        for group in self.optimizer.param_groups:
+            group["lr"] = lr
+        self.update_normalizers(buffer)
+        columns = buffer.columns()
+        alive = columns["alive"]
+        adv = columns["advantages"]
+        mean, std = adv[alive].mean(), adv[alive].std()
+        columns["advantages"] = np.where(alive, (adv - mean) / (std + 1e-8), 0.0).astype(np.float32)
+        seq_len, n_agents = alive.shape[0], alive.shape[2]
+        per_batch = max(1, s.batch_size // (seq_len * n_agents))
+        totals = np.zeros(4)
+        count = 0
+        for _ in range(s.num_epoch):
+            for batch in RobotBuffer.minibatches(columns, per_batch, generator):
+                losses = self._losses(batch, eps)
+                policy, value, baseline, entropy = losses
+                loss = policy + 0.5 * (value + 0.5 * baseline) - beta * entropy
+                self.optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                torch.nn.utils.clip_grad_norm_(self.actor.parameters(), s.max_grad_norm)
+                torch.nn.utils.clip_grad_norm_(self.critic.parameters(), s.max_grad_norm)
+                self.optimizer.step()
+                totals += [float(x.detach()) for x in losses]
+                count += 1
+        p, v, b, e = totals / max(1, count)
+        return UpdateStats(p, v, b, e, lr, beta, eps)
+
+    def _losses(self, batch: SequenceBatch, epsilon: float) -> tuple[torch.Tensor, ...]:
+        seq, b, a = batch.alive.shape
+        flat = seq * b
+        # actor: sequences of every robot, memory started from the state it had when it acted
+        grid = batch.grid.unsqueeze(2).expand(seq, b, a, *batch.grid.shape[2:])
+        obs_seq = _obs(grid.reshape(seq, b * a, *grid.shape[3:]), batch.vector.reshape(seq, b * a, -1))
+        starts = batch.starts.unsqueeze(-1).expand(seq, b, a).reshape(seq, b * a)
+        if self.actor.policy.memory is not None:
+            state = MemoryState(batch.h0.reshape(b * a, -1), batch.c0.reshape(b * a, -1))
+            dist, _ = self.actor(obs_seq, state, starts)
+        else:
+            dist, _ = self.actor(obs_seq)
+        action = HybridAction(batch.cont.reshape(seq, b * a, 2), batch.disc.reshape(seq, b * a, 1))
+        logp = dist.log_prob(action).reshape(seq, b, a)
+        entropy = dist.entropy().reshape(seq, b, a)
+        mask = batch.alive
+        policy = clipped_surrogate(logp, batch.logp, batch.advantages, epsilon, mask)
+        # critic: the group at each step
+        obs_group = _obs(grid.reshape(flat, a, *grid.shape[3:]), batch.vector.reshape(flat, a, -1))
+        present = mask.reshape(flat, a)
+        act_vec = robot_action_vector(HybridAction(batch.cont.reshape(flat, a, 2), batch.disc.reshape(flat, a, 1)))
+        value, baseline = self.critic.value_and_baseline(obs_group, act_vec, present)
+        value = value.reshape(seq, b, 1).expand(seq, b, a)
+        baseline = baseline.reshape(seq, b, a)
+        old_value = batch.value.unsqueeze(-1).expand(seq, b, a)
+        v_loss = value_loss(value, batch.returns, old_value, epsilon, mask)
+        b_loss = value_loss(baseline, batch.returns, batch.baseline, epsilon, mask)
+        return policy, v_loss, b_loss, masked_mean(entropy, mask)
+
+    def state_dict(self) -> dict:
+        return {"optimizer": self.optimizer.state_dict()}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.optimizer.load_state_dict(state["optimizer"])

@@ -1,0 +1,514 @@
+"""The training loop: robots (MA-POCA) against an optional adversarial fire agent (PPO), §IV.
+
+``train(config, run_dir, ...)`` (and ``firescape train CONFIG --run-id ID``) steps
+``num_envs`` envs together (:func:`firescape.vector_env`), collects ``time_horizon`` steps at a
+time, and updates the robots whenever ``buffer_size`` robot experiences are in. With
+``env.fire: adversary`` the fire agent's decisions are kept apart and it is updated once for every
+``solver_updates_per_generator_update`` robot updates (the solver-generator alternation). The
+run folder holds:
+
+``config.yaml``                 the resolved configuration (every default written out)
+``checkpoints/step-N.pt``       the last ``keep_checkpoints`` checkpoints (networks, optimisers,
+                                normalisers, RNG, counters; ``torch.load(weights_only=True)``)
+``tensorboard/``                robot scalars with ML-Agents' names; ``tensorboard/fire/`` the adversary's
+``policy.pt`` / ``policy.onnx`` the final robot policy (:mod:`firescape.rl.policy_io`)
+
+Checkpoints are taken at update boundaries; right after one, every env is reset with a seed derived
+from (seed, checkpoint count), in an uninterrupted run just as in a resumed one, so ``--resume``
+continues exactly where the checkpoint left off: the next update is the same, bit for bit.
+"""
+
+from __future__ import annotations
+
+import shutil
+import time
+from collections import defaultdict
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import yaml
+from tqdm import tqdm
+
+from firescape._atomic import write_text_atomic
+from firescape.env.vector import VectorEnv, vector_env
+from firescape.rl.buffer import DecisionLog, GroupSegment, RobotBuffer
+from firescape.rl.config import TrainConfig, load_train_config
+from firescape.rl.models import FireActorCritic, ObsSpec, RobotActor, RobotCritic, robot_action_vector
+from firescape.rl.networks import HybridAction, MemoryState
+from firescape.rl.poca import POCAOptimizer, UpdateStats
+from firescape.rl.policy_io import CHECKPOINT_FORMAT, policy_dict, save_torch
+from firescape.rl.ppo import PPOOptimizer
+from firescape.sim.config import ConfigError
+
+__all__ = ["Trainer", "train", "RunFolderError"]
+
+_EPOCH_SEED_STRIDE = 104_729
+
+
+class RunFolderError(ValueError):
+    """The run folder cannot be used as asked (exists without --resume/--force, or is damaged)."""
+
+
+def _policy_env(cfg: TrainConfig) -> dict[str, Any]:
+    e = cfg.env
+    return {
+        "building": e.building,
+        "robot_command": e.robot_command.value,
+        "grid_size": e.grid_size,
+        "max_decision_interval_s": e.max_decision_interval_s,
+        "population": e.population,
+    }
+
+
+class Trainer:
+    """One training run in ``run_dir``; see the module docstring."""
+
+    def __init__(
+        self,
+        cfg: TrainConfig,
+        run_dir: Path,
+        *,
+        progress: bool = True,
+        on_update: Callable[[Trainer], None] | None = None,
+    ) -> None:
+        self.cfg = cfg
+        self.run_dir = Path(run_dir)
+        self.progress = progress
+        self.on_update = on_update
+        torch.set_num_threads(cfg.torch_threads)
+        torch.manual_seed(cfg.seed)
+        env_kwargs = cfg.env.to_dict()
+        self.venv: VectorEnv = vector_env(cfg.num_envs, workers=cfg.workers, seed=cfg.seed, **env_kwargs)
+        agents = self.venv.possible_agents
+        self.robots = [a for a in agents if a != "fire"]
+        self.n_robots = len(self.robots)
+        space = self.venv.observation_space(self.robots[0])
+        self.robot_spec = ObsSpec(tuple(space["grid"].shape), int(space["vector"].shape[0]))
+        self.actor = RobotActor(self.robot_spec, cfg.robots.network)
+        self.critic = RobotCritic(self.robot_spec, cfg.robots.network, max_agents=self.n_robots)
+        self.actor.eval()
+        self.critic.eval()
+        self.poca = POCAOptimizer(self.actor, self.critic, cfg.robots, cfg.max_steps)
+        self.fire_model: FireActorCritic | None = None
+        self.ppo: PPOOptimizer | None = None
+        if cfg.adversary:
+            fspace = self.venv.observation_space("fire")
+            fspec = ObsSpec(tuple(fspace["grid"].shape), int(fspace["vector"].shape[0]))
+            if cfg.fire.network.memory_size:
+                raise ConfigError("train config: fire.network.memory_size: the fire agent has no memory (use 0)")
+            self.fire_model = FireActorCritic(fspec, cfg.fire.network)
+            self.fire_model.eval()
+            self.ppo = PPOOptimizer(self.fire_model, cfg.fire, cfg.max_steps)
+        self.generator = torch.Generator().manual_seed(cfg.seed)
+        self.buffer = RobotBuffer(cfg.robots.network.sequence_length)
+        self.fire_log = DecisionLog(cfg.num_envs)
+        self.step = 0
+        self.updates = 0
+        self.fire_updates = 0
+        self.env_epoch = 0
+        self.next_checkpoint = cfg.checkpoint_interval
+        self.next_summary = cfg.summary_freq
+        self.last_stats: UpdateStats | None = None
+        self.last_fire_stats: UpdateStats | None = None
+        self._episodes: dict[str, list[float]] = defaultdict(list)
+        self._writers: dict[str, Any] = {}
+
+    # ------------------------------------------------------------------ env handling
+    def _reset_envs(self) -> None:
+        seed = (self.cfg.seed + _EPOCH_SEED_STRIDE * self.env_epoch) % (2**31 - 1)
+        self.obs, self.infos = self.venv.reset(seed=seed)
+        n, a = self.cfg.num_envs, self.n_robots
+        self.starts = np.ones(n, dtype=bool)
+        m = self.cfg.robots.network.memory_size
+        self.memory = MemoryState(torch.zeros(n * a, m), torch.zeros(n * a, m)) if m else None
+        self.fire_log.open = [None] * n
+        self.ep_robot_reward = np.zeros((n, a))
+        self.ep_fire_reward = np.zeros(n)
+        self.ep_length = np.zeros(n, dtype=np.int64)
+
+    def _robot_obs(self, obs: dict) -> tuple[np.ndarray, np.ndarray]:
+        grid = np.max(np.stack([obs[r]["grid"] for r in self.robots]), axis=0)
+        vector = np.stack([obs[r]["vector"] for r in self.robots], axis=1)
+        return grid, vector
+
+    @staticmethod
+    def _group_tensors(grid: np.ndarray, vector: np.ndarray) -> dict[str, torch.Tensor]:
+        g = torch.from_numpy(np.ascontiguousarray(grid, dtype=np.float32))
+        n, a = vector.shape[:2]
+        return {"grid": g.unsqueeze(1).expand(n, a, *g.shape[1:]), "vector": torch.from_numpy(vector)}
+
+    def _group_value(self, grid: np.ndarray, vector: np.ndarray, present: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            v = self.critic.value(self._group_tensors(grid, vector), torch.from_numpy(present))
+        return v.numpy().astype(np.float64)
+
+    def _fire_value(self, grid: np.ndarray, vector: np.ndarray) -> np.ndarray:
+        assert self.fire_model is not None
+        with torch.no_grad():
+            obs = {"grid": torch.from_numpy(grid.astype(np.float32)), "vector": torch.from_numpy(vector)}
+            return self.fire_model.value(obs).numpy().astype(np.float64)
+
+    # ------------------------------------------------------------------ collection
+    def _collect(self) -> GroupSegment:
+        cfg = self.cfg
+        n, a = cfg.num_envs, self.n_robots
+        t_max = cfg.robots.time_horizon
+        m = cfg.robots.network.memory_size
+        seg = GroupSegment(t_max, n, a, self.robot_spec.grid_shape, self.robot_spec.vector_dim, m)
+        fire_col = a
+        strength = cfg.robots.strength
+        ended_rows = np.zeros((t_max, n), dtype=bool)
+        for t in range(t_max):
+            grid, vector = self._robot_obs(self.obs)
+            alive = self.infos["needs_action"][:, :a].copy()
+            group = self._group_tensors(grid, vector)
+            flat = {k: v.reshape(n * a, *v.shape[2:]) for k, v in group.items()}
+            starts = torch.from_numpy(np.repeat(self.starts, a))
+            with torch.no_grad():
+                if self.memory is not None:
+                    seg.h[t] = self.memory.h.reshape(n, a, m).numpy()
+                    seg.c[t] = self.memory.c.reshape(n, a, m).numpy()
+                    # the state the policy acts from: zeroed where an episode starts
+                    keep = (~starts).to(torch.float32).unsqueeze(-1)
+                    seg.h[t] *= keep.reshape(n, a, 1).numpy()
+                    seg.c[t] *= keep.reshape(n, a, 1).numpy()
+                dist, self.memory = self.actor(flat, self.memory, starts)
+                action = dist.sample(self.generator)
+                logp = dist.log_prob(action)
+                act = HybridAction(action.continuous.reshape(n, a, 2), action.discrete.reshape(n, a, 1))
+                present = torch.from_numpy(alive)
+                value, baseline = self.critic.value_and_baseline(group, robot_action_vector(act), present)
+            seg.grid[t] = grid
+            seg.vector[t] = vector
+            seg.alive[t] = alive
+            seg.starts[t] = self.starts
+            seg.cont[t] = act.continuous.numpy()
+            seg.disc[t] = act.discrete.numpy()
+            seg.logp[t] = logp.reshape(n, a).numpy()
+            seg.value[t] = value.numpy()
+            seg.baseline[t] = baseline.numpy()
+            target = np.clip(act.continuous.numpy(), -1.0, 1.0)
+            actions: dict[str, dict[str, np.ndarray]] = {
+                r: {"target": target[:, k], "command": act.discrete[:, k, 0].numpy()}
+                for k, r in enumerate(self.robots)
+            }
+            if self.fire_model is not None:
+                actions["fire"] = self._fire_actions()
+            obs, rewards, terms, truncs, infos = self.venv.step(actions)
+            self.step += n
+            self.ep_length += 1
+            seg.reward[t] = rewards[:, :a] * strength
+            self.ep_robot_reward += rewards[:, :a]
+            ended = np.array([e is not None for e in infos["episode"]])
+            ended_rows[t] = ended
+            destroyed = terms[:, :a] & ~ended[:, None]
+            seg.cut[t] = destroyed
+            if self.fire_model is not None:
+                self.ep_fire_reward += rewards[:, fire_col]
+                for i in range(n):
+                    self.fire_log.reward(i, rewards[i, fire_col])
+            for i in np.nonzero(ended)[0]:
+                timed_out = bool(truncs[i].any())
+                final = infos["final_obs"][i]
+                if timed_out:
+                    fg, fv = self._robot_obs({r: {k: v[None] for k, v in final[r].items()} for r in self.robots})
+                    still = alive[i] & ~terms[i, :a]
+                    seg.next_value[t, i] = self._group_value(fg, fv, still[None])[0]
+                    seg.cut[t, i] = True
+                else:
+                    seg.done[t, i] = alive[i]
+                if self.fire_model is not None:
+                    nv = 0.0
+                    if timed_out:
+                        fo = final["fire"]
+                        nv = float(self._fire_value(fo["grid"][None], fo["vector"][None])[0])
+                    self.fire_log.close(i, nv, done=not timed_out, cut=timed_out)
+                self._record_episode(i, infos["episode"][i])
+            self.obs, self.infos = obs, infos
+            self.starts = ended
+        # V(s_{t+1}) for steps that did not end their episode: the next row's group value
+        grid, vector = self._robot_obs(self.obs)
+        bootstrap = self._group_value(grid, vector, self.infos["needs_action"][:, :a])
+        following = np.concatenate([seg.value[1:].astype(np.float64), bootstrap[None]], axis=0)
+        cont_rows = ~ended_rows
+        seg.next_value = np.where(cont_rows[:, :, None], following[:, :, None], seg.next_value)
+        seg.rows = t_max
+        seg.finish(cfg.robots.gamma, cfg.robots.lambd)
+        return seg
+
+    def _fire_actions(self) -> dict[str, np.ndarray]:
+        assert self.fire_model is not None
+        n = self.cfg.num_envs
+        floors = np.zeros(n, dtype=np.int64)
+        position = np.zeros((n, 2), dtype=np.float32)
+        need = np.nonzero(self.infos["needs_action"][:, self.n_robots])[0]
+        if len(need) == 0:
+            return {"floor": floors, "position": position}
+        fo = self.obs["fire"]
+        grid = fo["grid"][need]
+        vector = fo["vector"][need]
+        value = self._fire_value(grid, vector)
+        for j, i in enumerate(need):  # a decision waiting for its reward ends where the next one starts
+            self.fire_log.close(int(i), float(value[j]), done=False, cut=False)
+        with torch.no_grad():
+            dist, _ = self.fire_model({"grid": torch.from_numpy(grid.astype(np.float32)), "vector": torch.from_numpy(vector)})
+            action = dist.sample(self.generator)
+            logp = dist.log_prob(action).numpy()
+        cont, disc = action.continuous.numpy(), action.discrete.numpy()
+        for j, i in enumerate(need):
+            self.fire_log.start(int(i), grid[j], vector[j], cont[j], disc[j], float(logp[j]), float(value[j]))
+        position[need] = np.clip(cont, -1.0, 1.0)
+        floors[need] = disc[:, 0]
+        return {"floor": floors, "position": position}
+
+    def _record_episode(self, i: int, episode: dict[str, Any]) -> None:
+        e = self._episodes
+        e["Environment/Cumulative Reward"].append(float(self.ep_robot_reward[i].mean()))
+        e["Environment/Group Cumulative Reward"].append(float(episode.get("group_return", 0.0)))
+        e["Environment/Episode Length"].append(float(self.ep_length[i]))
+        e["Evacuation/Survival Rate"].append(float(episode["survival_rate"]))
+        e["Evacuation/Global Health"].append(float(episode["global_health"]))
+        e["Evacuation/Remaining Health"].append(float(episode["remaining_health"]))
+        e["Evacuation/Difficulty"].append(float(episode["difficulty"]))
+        e["Evacuation/Deaths"].append(float(episode["smoke_deaths"] + episode["fire_deaths"]))
+        if self.fire_model is not None:
+            e["Fire/Cumulative Reward"].append(float(self.ep_fire_reward[i]))
+        self.ep_robot_reward[i] = 0.0
+        self.ep_fire_reward[i] = 0.0
+        self.ep_length[i] = 0
+
+    # ------------------------------------------------------------------ loop
+    def run(self) -> None:
+        """Train until ``max_steps`` (resuming from the counters as they are)."""
+        cfg = self.cfg
+        self._reset_envs()
+        bar = tqdm(total=cfg.max_steps, initial=min(self.step, cfg.max_steps), unit="step", disable=not self.progress,
+                   desc=f"train {self.run_dir.name}", dynamic_ncols=True)
+        self._summary_clock = (time.perf_counter(), self.step)
+        try:
+            while self.step < cfg.max_steps:
+                before = self.step
+                seg = self._collect()
+                self.buffer.add(seg)
+                bar.update(min(self.step, cfg.max_steps) - min(before, cfg.max_steps))
+                if self.buffer.experiences >= cfg.robots.buffer_size:
+                    self._update()
+                if self.step >= self.next_summary:
+                    self._summarise(bar)
+            if self.buffer.segments:  # what is left past max_steps still teaches
+                self._update(final=True)
+            self.save_checkpoint()
+            self.export()
+        finally:
+            bar.close()
+            for w in self._writers.values():
+                w.close()
+            self.venv.close()
+
+    def _update(self, final: bool = False) -> None:
+        cfg = self.cfg
+        self.last_stats = self.poca.update(self.buffer, self.step, self.generator)
+        self.buffer.clear()
+        self.updates += 1
+        boundary = True
+        if self.ppo is not None:
+            boundary = self.updates % cfg.adversarial.solver_updates_per_generator_update == 0 or final
+            if boundary:
+                batch = self.fire_log.batch(cfg.fire.gamma, cfg.fire.lambd, cfg.fire.strength)
+                if batch is not None:
+                    self.last_fire_stats = self.ppo.update(batch, self.step, self.generator)
+                    self.fire_updates += 1
+                self.fire_log.clear_closed()
+        if self.on_update is not None:
+            self.on_update(self)
+        if boundary and not final and self.step >= self.next_checkpoint:
+            while self.next_checkpoint <= self.step:
+                self.next_checkpoint += cfg.checkpoint_interval
+            self.env_epoch += 1
+            self.save_checkpoint()
+            self._reset_envs()
+
+    # ------------------------------------------------------------------ logging
+    def _writer(self, name: str):
+        if name not in self._writers:
+            from torch.utils.tensorboard import SummaryWriter
+
+            path = self.run_dir / "tensorboard" / (name if name != "robots" else "")
+            self._writers[name] = SummaryWriter(str(path), purge_step=self.step or None)
+        return self._writers[name]
+
+    def _summarise(self, bar: tqdm) -> None:
+        while self.next_summary <= self.step:
+            self.next_summary += self.cfg.summary_freq
+        now = time.perf_counter()
+        t0, s0 = self._summary_clock
+        sps = (self.step - s0) / max(1e-9, now - t0)
+        self._summary_clock = (now, self.step)
+        w = self._writer("robots")
+        step = self.step
+        w.add_scalar("Environment/Steps per Second", sps, step)
+        for key, values in self._episodes.items():
+            if not values:
+                continue
+            if key.startswith("Fire/"):
+                self._writer("fire").add_scalar("Environment/Cumulative Reward", float(np.mean(values)), step)
+            else:
+                w.add_scalar(key, float(np.mean(values)), step)
+        for name, stats in (("robots", self.last_stats), ("fire", self.last_fire_stats)):
+            if stats is None:
+                continue
+            sw = self._writer(name)
+            sw.add_scalar("Losses/Policy Loss", stats.policy_loss, step)
+            sw.add_scalar("Losses/Value Loss", stats.value_loss, step)
+            if name == "robots":
+                sw.add_scalar("Losses/Baseline Loss", stats.baseline_loss, step)
+            sw.add_scalar("Policy/Entropy", stats.entropy, step)
+            sw.add_scalar("Policy/Learning Rate", stats.learning_rate, step)
+            sw.add_scalar("Policy/Beta", stats.beta, step)
+            sw.add_scalar("Policy/Epsilon", stats.epsilon, step)
+        group = self._episodes.get("Environment/Group Cumulative Reward") or []
+        survival = self._episodes.get("Evacuation/Survival Rate") or []
+        post = {"sps": f"{sps:,.0f}"}
+        if group:
+            post["R"] = f"{np.mean(group):,.0f}"
+            post["surv"] = f"{100 * np.mean(survival):.1f}%"
+        bar.set_postfix(post, refresh=False)
+        for w_ in self._writers.values():
+            w_.flush()
+        self._episodes = defaultdict(list)
+
+    # ------------------------------------------------------------------ persistence
+    def checkpoint_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "format": CHECKPOINT_FORMAT,
+            "step": self.step,
+            "updates": self.updates,
+            "fire_updates": self.fire_updates,
+            "env_epoch": self.env_epoch,
+            "next_checkpoint": self.next_checkpoint,
+            "next_summary": self.next_summary,
+            "generator": self.generator.get_state(),
+            "actor": self.actor.state_dict(),
+            "critic": self.critic.state_dict(),
+            "poca": self.poca.state_dict(),
+            "policy": policy_dict(self.actor, _policy_env(self.cfg), self.step),
+        }
+        if self.fire_model is not None and self.ppo is not None:
+            out["fire_model"] = self.fire_model.state_dict()
+            out["ppo"] = self.ppo.state_dict()
+        return out
+
+    def save_checkpoint(self) -> Path:
+        folder = self.run_dir / "checkpoints"
+        path = folder / f"step-{self.step}.pt"
+        save_torch(self.checkpoint_dict(), path)
+        kept = sorted(folder.glob("step-*.pt"), key=_step_of)
+        for old in kept[: -self.cfg.keep_checkpoints]:
+            old.unlink(missing_ok=True)
+        return path
+
+    def load_checkpoint(self, path: Path) -> None:
+        try:
+            data = torch.load(path, map_location="cpu", weights_only=True)
+        except Exception as exc:  # noqa: BLE001 - any failure to read is a damaged checkpoint
+            raise RunFolderError(f"{path}: cannot read the checkpoint ({exc})") from None
+        if not isinstance(data, dict) or data.get("format") != CHECKPOINT_FORMAT:
+            raise RunFolderError(f"{path}: not a firescape checkpoint (expected format '{CHECKPOINT_FORMAT}')")
+        try:
+            self.actor.load_state_dict(data["actor"])
+            self.critic.load_state_dict(data["critic"])
+            self.poca.load_state_dict(data["poca"])
+            if self.fire_model is not None and self.ppo is not None:
+                self.fire_model.load_state_dict(data["fire_model"])
+                self.ppo.load_state_dict(data["ppo"])
+            self.generator.set_state(data["generator"])
+            for key in ("step", "updates", "fire_updates", "env_epoch", "next_checkpoint", "next_summary"):
+                setattr(self, key, int(data[key]))
+        except (KeyError, RuntimeError, ValueError) as exc:
+            raise RunFolderError(f"{path}: checkpoint does not match this run's config ({exc})") from None
+
+    def export(self) -> None:
+        """Write ``policy.pt`` and, when ONNX export is installed, ``policy.onnx``."""
+        path = self.run_dir / "policy.pt"
+        save_torch(policy_dict(self.actor, _policy_env(self.cfg), self.step), path)
+        try:
+            from firescape.rl.export import export_onnx
+        except ImportError:
+            return
+        try:
+            export_onnx(path, self.run_dir / "policy.onnx")
+        except ImportError:
+            pass
+
+
+def _step_of(path: Path) -> int:
+    try:
+        return int(path.stem.split("-", 1)[1])
+    except (IndexError, ValueError):
+        return -1
+
+
+def latest_checkpoint(run_dir: Path) -> Path | None:
+    ckpts = sorted((Path(run_dir) / "checkpoints").glob("step-*.pt"), key=_step_of)
+    return ckpts[-1] if ckpts else None
+
+
+def train(
+    config: str | Path | TrainConfig,
+    run_dir: str | Path,
+    *,
+    seed: int | None = None,
+    max_steps: int | None = None,
+    num_envs: int | None = None,
+    workers: int | None = None,
+    resume: bool = False,
+    force: bool = False,
+    progress: bool = True,
+    on_update: Callable[[Trainer], None] | None = None,
+) -> Path:
+    """Train from ``config`` (a YAML path or a :class:`TrainConfig`) into ``run_dir``; returns it.
+
+    ``seed``, ``max_steps``, ``num_envs`` and ``workers`` override the config. An existing run
+    folder needs ``resume`` (continue from its newest checkpoint, with its saved config; only
+    ``max_steps`` may change) or ``force`` (start again, deleting it).
+    """
+    if resume and force:
+        raise RunFolderError("choose --resume or --force, not both")
+    run_dir = Path(run_dir)
+    saved = run_dir / "config.yaml"
+    cfg = config if isinstance(config, TrainConfig) else load_train_config(config)
+    if run_dir.exists() and any(run_dir.iterdir()):
+        if force:
+            shutil.rmtree(run_dir)
+        elif not resume:
+            raise RunFolderError(
+                f"{run_dir}: this run folder already exists; pass --resume to continue it or --force to start over"
+            )
+    if resume and saved.is_file():
+        cfg = load_train_config(saved)
+        if max_steps is not None:
+            cfg = cfg.replace(max_steps=int(max_steps))
+    else:
+        changes: dict[str, Any] = {}
+        for key, value in (("seed", seed), ("max_steps", max_steps), ("num_envs", num_envs), ("workers", workers)):
+            if value is not None:
+                changes[key] = int(value)
+        if changes:
+            if "num_envs" in changes and "workers" not in changes:
+                changes["workers"] = min(cfg.workers, changes["num_envs"])
+            cfg = cfg.replace(**changes)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(saved, yaml.safe_dump(cfg.to_dict(), sort_keys=False))
+    trainer = Trainer(cfg, run_dir, progress=progress, on_update=on_update)
+    ckpt = latest_checkpoint(run_dir) if resume else None
+    if ckpt is not None:
+        trainer.load_checkpoint(ckpt)
+        if trainer.step >= cfg.max_steps and (run_dir / "policy.pt").is_file():
+            trainer.venv.close()
+            return run_dir
+    trainer.run()
+    return run_dir
+
