@@ -79,11 +79,18 @@ class TrainerSettings:
         n = self.network
         for key in ("hidden_units", "num_layers", "sequence_length"):
             if not (_int(getattr(n, key)) and getattr(n, key) >= 1):
-                raise ConfigError(f"{where}.network.{key}: expected a positive integer, got {getattr(n, key)!r}")
+                raise ConfigError(
+                    f"{where}.network.{key}: expected a positive integer, got {getattr(n, key)!r}"
+                )
         if not (_int(n.memory_size) and n.memory_size >= 0):
             raise ConfigError(f"{where}.network.memory_size: expected an integer >= 0, got {n.memory_size!r}")
         if not isinstance(n.normalize, bool):
             raise ConfigError(f"{where}.network.normalize: expected true or false, got {n.normalize!r}")
+        if self.time_horizon % n.sequence_length:
+            raise ConfigError(
+                f"{where}.time_horizon: expected a multiple of network.sequence_length "
+                f"({n.sequence_length}), got {self.time_horizon}"
+            )
         if n.hidden_units % 8:
             raise ConfigError(f"{where}.network.hidden_units: expected a multiple of 8, got {n.hidden_units}")
 
@@ -152,7 +159,8 @@ class TrainConfig:
         k = self.adversarial.solver_updates_per_generator_update
         if not (_int(k) and k >= 1):
             raise ConfigError(
-                f"{where}: adversarial.solver_updates_per_generator_update: expected a positive integer, got {k!r}"
+                f"{where}: adversarial.solver_updates_per_generator_update: "
+                f"expected a positive integer, got {k!r}"
             )
         if self.workers > self.num_envs:
             raise ConfigError(f"{where}: workers ({self.workers}) exceeds num_envs ({self.num_envs})")
@@ -206,7 +214,9 @@ class TrainConfig:
             elif key == "adversarial":
                 if not isinstance(value, dict):
                     raise ConfigError(f"{where}: adversarial: expected a mapping")
-                _check_keys(value, {f.name for f in dataclasses.fields(AdversarialSettings)}, where, "adversarial.")
+                _check_keys(
+                    value, {f.name for f in dataclasses.fields(AdversarialSettings)}, where, "adversarial."
+                )
                 kwargs[key] = AdversarialSettings(**value)
             else:
                 kwargs[key] = value

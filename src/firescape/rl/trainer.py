@@ -20,6 +20,7 @@ continues exactly where the checkpoint left off: the next update is the same, bi
 
 from __future__ import annotations
 
+import contextlib
 import shutil
 import time
 from collections import defaultdict
@@ -98,7 +99,9 @@ class Trainer:
             fspace = self.venv.observation_space("fire")
             fspec = ObsSpec(tuple(fspace["grid"].shape), int(fspace["vector"].shape[0]))
             if cfg.fire.network.memory_size:
-                raise ConfigError("train config: fire.network.memory_size: the fire agent has no memory (use 0)")
+                raise ConfigError(
+                    "train config: fire.network.memory_size: the fire agent has no memory (use 0)"
+                )
             self.fire_model = FireActorCritic(fspec, cfg.fire.network)
             self.fire_model.eval()
             self.ppo = PPOOptimizer(self.fire_model, cfg.fire, cfg.max_steps)
@@ -214,7 +217,9 @@ class Trainer:
                 timed_out = bool(truncs[i].any())
                 final = infos["final_obs"][i]
                 if timed_out:
-                    fg, fv = self._robot_obs({r: {k: v[None] for k, v in final[r].items()} for r in self.robots})
+                    fg, fv = self._robot_obs(
+                        {r: {k: v[None] for k, v in final[r].items()} for r in self.robots}
+                    )
                     still = alive[i] & ~terms[i, :a]
                     seg.next_value[t, i] = self._group_value(fg, fv, still[None])[0]
                     seg.cut[t, i] = True
@@ -254,7 +259,9 @@ class Trainer:
         for j, i in enumerate(need):  # a decision waiting for its reward ends where the next one starts
             self.fire_log.close(int(i), float(value[j]), done=False, cut=False)
         with torch.no_grad():
-            dist, _ = self.fire_model({"grid": torch.from_numpy(grid.astype(np.float32)), "vector": torch.from_numpy(vector)})
+            dist, _ = self.fire_model(
+                {"grid": torch.from_numpy(grid.astype(np.float32)), "vector": torch.from_numpy(vector)}
+            )
             action = dist.sample(self.generator)
             logp = dist.log_prob(action).numpy()
         cont, disc = action.continuous.numpy(), action.discrete.numpy()
@@ -285,8 +292,14 @@ class Trainer:
         """Train until ``max_steps`` (resuming from the counters as they are)."""
         cfg = self.cfg
         self._reset_envs()
-        bar = tqdm(total=cfg.max_steps, initial=min(self.step, cfg.max_steps), unit="step", disable=not self.progress,
-                   desc=f"train {self.run_dir.name}", dynamic_ncols=True)
+        bar = tqdm(
+            total=cfg.max_steps,
+            initial=min(self.step, cfg.max_steps),
+            unit="step",
+            disable=not self.progress,
+            desc=f"train {self.run_dir.name}",
+            dynamic_ncols=True,
+        )
         self._summary_clock = (time.perf_counter(), self.step)
         try:
             while self.step < cfg.max_steps:
@@ -416,7 +429,9 @@ class Trainer:
         except Exception as exc:  # noqa: BLE001 - any failure to read is a damaged checkpoint
             raise RunFolderError(f"{path}: cannot read the checkpoint ({exc})") from None
         if not isinstance(data, dict) or data.get("format") != CHECKPOINT_FORMAT:
-            raise RunFolderError(f"{path}: not a firescape checkpoint (expected format '{CHECKPOINT_FORMAT}')")
+            raise RunFolderError(
+                f"{path}: not a firescape checkpoint (expected format '{CHECKPOINT_FORMAT}')"
+            )
         try:
             self.actor.load_state_dict(data["actor"])
             self.critic.load_state_dict(data["critic"])
@@ -438,10 +453,8 @@ class Trainer:
             from firescape.rl.export import export_onnx
         except ImportError:
             return
-        try:
+        with contextlib.suppress(ImportError):  # onnx itself not installed
             export_onnx(path, self.run_dir / "policy.onnx")
-        except ImportError:
-            pass
 
 
 def _step_of(path: Path) -> int:
@@ -485,7 +498,8 @@ def train(
             shutil.rmtree(run_dir)
         elif not resume:
             raise RunFolderError(
-                f"{run_dir}: this run folder already exists; pass --resume to continue it or --force to start over"
+                f"{run_dir}: this run folder already exists; "
+                "pass --resume to continue it or --force to start over"
             )
     if resume and saved.is_file():
         cfg = load_train_config(saved)
@@ -493,7 +507,12 @@ def train(
             cfg = cfg.replace(max_steps=int(max_steps))
     else:
         changes: dict[str, Any] = {}
-        for key, value in (("seed", seed), ("max_steps", max_steps), ("num_envs", num_envs), ("workers", workers)):
+        for key, value in (
+            ("seed", seed),
+            ("max_steps", max_steps),
+            ("num_envs", num_envs),
+            ("workers", workers),
+        ):
             if value is not None:
                 changes[key] = int(value)
         if changes:
@@ -511,4 +530,3 @@ def train(
             return run_dir
     trainer.run()
     return run_dir
-

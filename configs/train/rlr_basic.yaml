@@ -1,0 +1,53 @@
+# RLR-B (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "basic".
+# Values from the paper's Table II unless marked (ours). Run: firescape train configs/train/rlr_basic.yaml --run-id rlr_basic
+env:
+  fire: random
+  reward: basic
+  robot_command: learned
+  building: null            # the shipped default building
+  training: true            # invalid fire placements are penalised
+robots:                     # MA-POCA
+  batch_size: 1024
+  buffer_size: 20480
+  learning_rate: 1.0e-4
+  learning_rate_schedule: linear
+  beta: 0.005
+  epsilon: 0.2
+  lambd: 0.95
+  num_epoch: 3
+  gamma: 0.90
+  time_horizon: 64
+  strength: 0.01            # (ours) reward scale seen by the learner
+  network:
+    hidden_units: 256
+    num_layers: 3
+    normalize: true
+    memory_size: 128        # LSTM ("forget gate"); size (ours)
+    sequence_length: 16     # (ours)
+fire:                       # PPO (used with env.fire: adversary)
+  batch_size: 1024
+  buffer_size: 10240
+  learning_rate: 3.0e-4
+  learning_rate_schedule: linear
+  beta: 0.005
+  epsilon: 0.2
+  lambd: 0.95
+  num_epoch: 3
+  gamma: 0.99
+  time_horizon: 64
+  strength: 0.01            # (ours)
+  network:
+    hidden_units: 256
+    num_layers: 3
+    normalize: false
+    memory_size: 0          # (ours) the fire agent sees the whole state when it acts
+adversarial:
+  solver_updates_per_generator_update: 4   # (ours)
+num_envs: 16                # (ours)
+workers: 2                  # (ours) env worker processes
+max_steps: 2000000          # (ours) env steps summed over envs
+checkpoint_interval: 50000  # (ours)
+keep_checkpoints: 5         # (ours)
+summary_freq: 5000          # (ours)
+seed: 0
+torch_threads: 1

@@ -1,0 +1,218 @@
+"""The training loop: exact resume, run folders, checkpoints, logs, and the bookkeeping of returns."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from firescape.rl.buffer import DecisionLog, GroupSegment
+from firescape.rl.config import TrainConfig, load_train_config
+from firescape.rl.policy_io import load_policy
+from firescape.rl.trainer import RunFolderError, train
+from firescape.sim.config import ConfigError
+
+CONFIGS = Path(__file__).resolve().parents[2] / "configs" / "train"
+
+
+def tiny(fire: str = "random", **changes) -> TrainConfig:
+    """A config that trains a few updates in seconds: 12 people, small networks, 4 envs."""
+    data = {
+        "env": {"fire": fire, "population": 12},
+        "robots": {
+            "batch_size": 64,
+            "buffer_size": 192,
+            "time_horizon": 8,
+            "network": {"hidden_units": 32, "num_layers": 1, "memory_size": 16, "sequence_length": 4},
+        },
+        "fire": {"batch_size": 16, "network": {"hidden_units": 16, "num_layers": 1}},
+        "adversarial": {"solver_updates_per_generator_update": 2},
+        "num_envs": 4,
+        "workers": 0,
+        "max_steps": 640,
+        "checkpoint_interval": 100,
+        "summary_freq": 100,
+        "seed": 3,
+    }
+    data.update(changes)
+    return TrainConfig.from_dict(data)
+
+
+def _params(trainer) -> dict[str, torch.Tensor]:
+    out = {f"actor.{k}": v.clone() for k, v in trainer.actor.state_dict().items()}
+    out.update({f"critic.{k}": v.clone() for k, v in trainer.critic.state_dict().items()})
+    if trainer.fire_model is not None:
+        out.update({f"fire.{k}": v.clone() for k, v in trainer.fire_model.state_dict().items()})
+    return out
+
+
+@pytest.mark.parametrize("fire", ["random", "adversary"])
+def test_resume_gives_the_same_updates_as_an_uninterrupted_run(tmp_path, fire):
+    cfg = tiny(fire)
+    straight: list[tuple[int, dict]] = []
+    train(cfg, tmp_path / "a", progress=False, on_update=lambda t: straight.append((t.step, _params(t))))
+
+    class Stop(Exception):
+        pass
+
+    def stop_after_checkpoint(t):
+        if t.updates == 4:  # past the first checkpoint (taken at an earlier update)
+            raise Stop
+
+    with pytest.raises(Stop):
+        train(cfg, tmp_path / "b", progress=False, on_update=stop_after_checkpoint)
+    resumed: list[tuple[int, dict]] = []
+    train(
+        cfg,
+        tmp_path / "b",
+        resume=True,
+        progress=False,
+        on_update=lambda t: resumed.append((t.step, _params(t))),
+    )
+    assert resumed, "the resumed run made no update"
+    tail = straight[-len(resumed) :]
+    assert [s for s, _ in tail] == [s for s, _ in resumed]
+    for (_, a), (_, b) in zip(tail, resumed, strict=True):
+        assert a.keys() == b.keys()
+        for key in a:
+            assert torch.equal(a[key], b[key]), key
+    final_a = load_policy(tmp_path / "a" / "policy.pt").actor.state_dict()
+    final_b = load_policy(tmp_path / "b" / "policy.pt").actor.state_dict()
+    assert all(torch.equal(final_a[k], final_b[k]) for k in final_a)
+
+
+def test_same_config_and_seed_train_the_same_policy(tmp_path):
+    cfg = tiny(max_steps=256)
+    train(cfg, tmp_path / "a", progress=False)
+    train(cfg, tmp_path / "b", progress=False)
+    a = load_policy(tmp_path / "a").actor.state_dict()
+    b = load_policy(tmp_path / "b").actor.state_dict()
+    assert all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_a_run_folder_holds_config_checkpoints_logs_and_policy(tmp_path):
+    cfg = tiny(fire="adversary", keep_checkpoints=2)
+    run = train(cfg, tmp_path / "run", progress=False)
+    saved = load_train_config(run / "config.yaml")
+    assert saved == cfg
+    ckpts = sorted((run / "checkpoints").glob("step-*.pt"))
+    assert 1 <= len(ckpts) <= 2
+    assert (run / "policy.pt").is_file()
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    robots = EventAccumulator(str(run / "tensorboard"))
+    robots.Reload()
+    tags = set(robots.Tags()["scalars"])
+    for tag in (
+        "Environment/Cumulative Reward",
+        "Environment/Group Cumulative Reward",
+        "Environment/Steps per Second",
+        "Policy/Entropy",
+        "Losses/Policy Loss",
+        "Losses/Value Loss",
+        "Losses/Baseline Loss",
+        "Evacuation/Survival Rate",
+        "Evacuation/Global Health",
+        "Evacuation/Difficulty",
+    ):
+        assert tag in tags, tag
+    fire = EventAccumulator(str(run / "tensorboard" / "fire"))
+    fire.Reload()
+    assert {"Environment/Cumulative Reward", "Losses/Policy Loss"} <= set(fire.Tags()["scalars"])
+
+
+def test_an_existing_run_folder_needs_resume_or_force(tmp_path):
+    cfg = tiny(max_steps=64)
+    train(cfg, tmp_path / "run", progress=False)
+    with pytest.raises(RunFolderError, match="--resume"):
+        train(cfg, tmp_path / "run", progress=False)
+    before = (tmp_path / "run" / "policy.pt").stat().st_mtime_ns
+    train(cfg, tmp_path / "run", resume=True, progress=False)  # finished: nothing to do
+    assert (tmp_path / "run" / "policy.pt").stat().st_mtime_ns == before
+    train(cfg, tmp_path / "run", force=True, progress=False)
+
+
+def test_an_unknown_config_key_is_an_error_naming_file_and_key(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("robots:\n  batch_size: 64\n  learnin_rate: 0.1\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml.*robots\.learnin_rate"):
+        load_train_config(path)
+    path.write_text("robots:\n  network:\n    hidden_units: -4\n")
+    with pytest.raises(ConfigError, match=r"robots\.network\.hidden_units"):
+        load_train_config(path)
+    path.write_text("env:\n  fire: sometimes\n")
+    with pytest.raises(ConfigError, match=r"fire"):
+        load_train_config(path)
+
+
+def test_shipped_configs_hold_table_ii_values():
+    for name, fire, reward in (
+        ("rlr_basic", "random", "basic"),
+        ("rlr_optimized", "random", "optimized"),
+        ("arlr_basic", "adversary", "basic"),
+        ("arlr_optimized", "adversary", "optimized"),
+    ):
+        cfg = load_train_config(CONFIGS / f"{name}.yaml")
+        assert cfg.env.fire.value == fire and cfg.env.reward.value == reward
+        r, f = cfg.robots, cfg.fire
+        assert (r.batch_size, r.buffer_size, f.buffer_size) == (1024, 20480, 10240)
+        assert (r.learning_rate, f.learning_rate) == (1e-4, 3e-4)
+        assert r.learning_rate_schedule == f.learning_rate_schedule == "linear"
+        assert r.beta == f.beta == 0.005 and r.epsilon == f.epsilon == 0.2 and r.lambd == f.lambd == 0.95
+        assert r.num_epoch == f.num_epoch == 3 and r.time_horizon == 64
+        assert (r.gamma, f.gamma) == (0.90, 0.99)
+        assert (r.network.hidden_units, r.network.num_layers) == (256, 3)
+        assert (r.network.normalize, f.network.normalize) == (True, False)
+
+
+def test_a_destroyed_robot_bootstraps_from_the_remaining_groups_value():
+    seg = GroupSegment(3, 1, 2, (1, 1, 2, 2), 1, 0)
+    seg.alive[:] = [[[True, True]], [[True, True]], [[True, False]]]
+    seg.reward[:, 0] = [[1.0, 1.0], [2.0, 2.0], [4.0, 0.0]]
+    seg.value[:, 0] = [10.0, 20.0, 30.0]
+    seg.baseline[:, 0] = [[1.0, 2.0], [3.0, 4.0], [5.0, 0.0]]
+    seg.cut[1, 0, 1] = True  # robot 1 destroyed at step 1, robot 0 goes on
+    seg.next_value[:, 0] = [[20.0, 20.0], [30.0, 30.0], [40.0, 40.0]]
+    seg.rows = 3
+    gamma, lam = 0.9, 0.5
+    seg.finish(gamma, lam)
+    # robot 1's last return: its reward plus the discounted value of the group that remains
+    assert seg.returns[1, 0, 1] == pytest.approx(2.0 + gamma * 30.0)
+    g2 = 4.0 + gamma * 40.0
+    g1 = 2.0 + gamma * ((1 - lam) * 30.0 + lam * g2)
+    assert seg.returns[1, 0, 0] == pytest.approx(g1)
+    assert seg.returns[0, 0, 1] == pytest.approx(
+        1.0 + gamma * ((1 - lam) * 20.0 + lam * (2.0 + gamma * 30.0))
+    )
+    assert seg.advantages[1, 0, 1] == pytest.approx(2.0 + gamma * 30.0 - 4.0)
+    assert seg.returns[2, 0, 1] == 0.0 and seg.advantages[2, 0, 1] == 0.0  # absent: masked
+
+
+def test_a_fire_decision_earns_everything_until_the_next_one():
+    log = DecisionLog(2)
+    grid, vec = np.zeros((1, 1, 2, 2)), np.zeros(3, dtype=np.float32)
+    cont, disc = np.zeros(2, dtype=np.float32), np.zeros(1, dtype=np.int64)
+    log.start(0, grid, vec, cont, disc, -1.0, 5.0)
+    for r in (1.0, 0.0, 2.5):
+        log.reward(0, r)
+        log.reward(1, 100.0)  # env 1 has no open decision: nothing to credit
+    log.close(0, next_value=7.0, done=False, cut=False)
+    log.start(0, grid, vec, cont, disc, -1.0, 7.0)
+    log.reward(0, -200.0)
+    log.close(0, next_value=0.0, done=True, cut=False)
+    assert [d.reward for d in log.closed[0]] == [3.5, -200.0] and log.closed[1] == []
+    batch = log.batch(gamma=0.5, lambd=1.0, strength=1.0)
+    assert batch is not None
+    # GAE with lambda 1: the Monte-Carlo return minus the value
+    assert batch.returns.tolist() == pytest.approx([3.5 + 0.5 * -200.0, -200.0])
+    assert batch.advantages.tolist() == pytest.approx([3.5 + 0.5 * -200.0 - 5.0, -207.0])
+
+
+def test_checkpoint_interval_and_keep_are_checked():
+    with pytest.raises(ConfigError, match="keep_checkpoints"):
+        dataclasses.replace(tiny(), keep_checkpoints=0).validate()
+    with pytest.raises(ConfigError, match="time_horizon"):
+        TrainConfig.from_dict({"robots": {"time_horizon": 10, "network": {"sequence_length": 4}}})
