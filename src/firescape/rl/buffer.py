@@ -121,7 +121,9 @@ class RobotBuffer:
     def columns(self) -> dict[str, np.ndarray]:
         """Every segment cut into sequences: arrays ``(L, C, ...)`` with C = number of sequences."""
         seq = self.sequence_length
-        out: dict[str, list[np.ndarray]] = {k: [] for k in (*_SEQ_FIELDS, "returns", "advantages", "h0", "c0")}
+        out: dict[str, list[np.ndarray]] = {
+            k: [] for k in (*_SEQ_FIELDS, "returns", "advantages", "h0", "c0")
+        }
         for s in self.segments:
             k = s.t // seq
             for name in (*_SEQ_FIELDS, "returns", "advantages"):
@@ -203,7 +205,9 @@ class DecisionLog:
     def start(self, env: int, grid, vector, cont, disc, logp: float, value: float) -> None:
         if self.open[env] is not None:
             raise RuntimeError(f"env {env}: a fire decision is still open")
-        self.open[env] = _Decision(grid.astype(np.uint8), vector.copy(), cont.copy(), disc.copy(), logp, value)
+        self.open[env] = _Decision(
+            grid.astype(np.uint8), vector.copy(), cont.copy(), disc.copy(), logp, value
+        )
 
     def reward(self, env: int, reward: float) -> None:
         if self.open[env] is not None:

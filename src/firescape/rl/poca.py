@@ -124,7 +124,9 @@ class POCAOptimizer:
         # critic: the group at each step
         obs_group = _obs(grid.reshape(flat, a, *grid.shape[3:]), batch.vector.reshape(flat, a, -1))
         present = mask.reshape(flat, a)
-        act_vec = robot_action_vector(HybridAction(batch.cont.reshape(flat, a, 2), batch.disc.reshape(flat, a, 1)))
+        act_vec = robot_action_vector(
+            HybridAction(batch.cont.reshape(flat, a, 2), batch.disc.reshape(flat, a, 1))
+        )
         value, baseline = self.critic.value_and_baseline(obs_group, act_vec, present)
         value = value.reshape(seq, b, 1).expand(seq, b, a)
         baseline = baseline.reshape(seq, b, a)
