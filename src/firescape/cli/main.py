@@ -4,7 +4,8 @@
 episode (``--out``) and prints the mean ± standard error of the metrics per strategy and level.
 ``firescape replay`` records one episode as a self-contained HTML replay (and optionally its trace),
 ``firescape view`` serves a replay or a trace on 127.0.0.1, and ``firescape render`` writes one
-episode (recorded now or read from ``--trace``) as a GIF or an MP4. ``firescape calibrate`` fits the
+episode (recorded now or read from ``--trace``) as a GIF or an MP4.
+``firescape train`` trains the robots from a YAML config. ``firescape calibrate`` fits the
 constants of the evaluation function E (eq. 12) and ``firescape experiment exp1|exp2`` runs the
 paper's experiments.
 Usage errors and bad inputs (a building file, a level, a strategy name, a population) print one line
@@ -131,7 +132,10 @@ def build_parser() -> argparse.ArgumentParser:
         nargs="+",
         default=["greedy"],
         metavar="NAME",
-        help="one or more strategies: none, greedy (default: greedy)",
+        help=(
+            "one or more strategies: none, greedy, or a learned policy (results/ID/policy.pt, a "
+            "checkpoint, a run folder, or an .onnx export) (default: greedy)"
+        ),
     )
     run.add_argument(
         "--level",
@@ -173,20 +177,65 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     run.set_defaults(handler=_cmd_run)
 
+    tr = sub.add_parser(
+        "train",
+        help="train the robots (MA-POCA), optionally against the fire adversary (PPO), from a YAML config",
+        description=(
+            "Train from a config in configs/train/ (rlr_basic, rlr_optimized, arlr_basic, arlr_optimized). "
+            "Results go to results/ID/: config.yaml, checkpoints/, tensorboard/ and the final policy.pt "
+            "(and policy.onnx). --resume continues exactly from the newest checkpoint."
+        ),
+    )
+    tr.add_argument("config", metavar="CONFIG", help="a training config YAML")
+    tr.add_argument("--run-id", required=True, metavar="ID", help="the run's name: results go to RESULTS/ID/")
+    tr.add_argument(
+        "--results", default="results", metavar="DIR", help="where run folders go (default: results)"
+    )
+    tr.add_argument("--seed", type=_non_negative_int, metavar="S", help="override the config's seed")
+    tr.add_argument("--num-envs", type=_positive_int, metavar="N", help="override the number of envs")
+    tr.add_argument(
+        "--workers", type=_non_negative_int, metavar="K", help="override the env worker processes"
+    )
+    tr.add_argument("--max-steps", type=_positive_int, metavar="N", help="override the number of steps")
+    group = tr.add_mutually_exclusive_group()
+    group.add_argument(
+        "--resume", action="store_true", help="continue an existing run from its newest checkpoint"
+    )
+    group.add_argument("--force", action="store_true", help="delete an existing run folder and start again")
+    tr.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
+    tr.set_defaults(handler=_cmd_train)
+
+    export = sub.add_parser(
+        "export",
+        help="export a learned policy to ONNX and check it against PyTorch",
+        description=(
+            "Export the deterministic step of a learned policy (a policy.pt, a checkpoint or a run "
+            "folder) as a self-contained ONNX file, then check that onnxruntime gives the same actions "
+            "as PyTorch on random observations and print the largest difference."
+        ),
+    )
+    export.add_argument("policy", metavar="POLICY", help="results/ID/policy.pt, a checkpoint or a run folder")
+    export.add_argument("--out", required=True, metavar="FILE.onnx", help="the ONNX file to write")
+    export.set_defaults(handler=_cmd_export)
+
     exp = sub.add_parser(
         "experiment",
         help="run one of the paper's experiments from a YAML file",
         description=(
             "Run an experiment (exp1: E against survival and global health by difficulty band; exp2: "
-            "strategies x levels, mean ± SEM, ANOVA, bar charts, report.md) into --out; a rerun "
-            "continues from the rows already saved there."
+            "strategies x levels, mean ± SEM, ANOVA, bar charts, report.md; rewards: the reward-function "
+            "comparison of Fig. 4, N training runs per method, mean curves ± SEM) into --out; a rerun "
+            "continues from the rows (rewards: the training runs) already saved there."
         ),
     )
     exp.add_argument(
-        "name", choices=["exp1", "exp2"], help="the experiment (the paper's Experiment 1 or 2)"
+        "name",
+        choices=["exp1", "exp2", "rewards"],
+        help="the experiment (the paper's Experiment 1 or 2, or the reward comparison of Fig. 4)",
     )
     exp.add_argument(
-        "--config", metavar="FILE",
+        "--config",
+        metavar="FILE",
         help="experiment file (default: the values of configs/experiments/<name>.yaml)",
     )
     exp.add_argument("--out", required=True, metavar="DIR", help="output folder")
@@ -203,6 +252,10 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--backend", choices=["local", "ray"], help="local process pool (default) or Ray")
     exp.add_argument("--address", metavar="ADDR", help="Ray cluster address (with --backend ray)")
     exp.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
+    exp.add_argument("--runs", type=_positive_int, metavar="N", help="rewards: training runs per method")
+    exp.add_argument("--max-steps", type=_positive_int, metavar="N", help="rewards: training steps per run")
+    exp.add_argument("--methods", nargs="+", metavar="M", help="rewards: some of the configured methods")
+    exp.add_argument("--num-envs", type=_positive_int, metavar="N", help="rewards: environments per run")
     exp.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     exp.set_defaults(handler=_cmd_experiment)
 
@@ -220,18 +273,26 @@ def build_parser() -> argparse.ArgumentParser:
         "--level", default="random", metavar="LEVEL", help="fire of the k/beta episodes (default: random)"
     )
     cal.add_argument(
-        "--episodes", type=_positive_int, default=100, metavar="N",
+        "--episodes",
+        type=_positive_int,
+        default=100,
+        metavar="N",
         help="episodes for k and beta (default: 100)",
     )
     cal.add_argument(
-        "--candidates", type=_positive_int, default=6, metavar="K",
+        "--candidates",
+        type=_positive_int,
+        default=6,
+        metavar="K",
         help="GWC candidate cells per fire slot (default: 6)",
     )
     cal.add_argument("--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)")
     cal.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
     cal.add_argument("--population", type=_positive_int, metavar="N", help="total number of people")
     cal.add_argument(
-        "--reward", choices=["optimized", "basic"], default="optimized",
+        "--reward",
+        choices=["optimized", "basic"],
+        default="optimized",
         help="weights of R (default: optimized)",
     )
     cal.add_argument("--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)")
@@ -286,9 +347,16 @@ def _cmd_calibrate(args: argparse.Namespace) -> int:
     try:
         building = load_building(args.building) if args.building else default_building()
         constants = calibrate(
-            building, args.strategy, episodes=args.episodes, seed=args.seed, level=args.level,
-            candidates=args.candidates, population=args.population, reward=args.reward,
-            workers=args.workers, progress=not args.no_progress,
+            building,
+            args.strategy,
+            episodes=args.episodes,
+            seed=args.seed,
+            level=args.level,
+            candidates=args.candidates,
+            population=args.population,
+            reward=args.reward,
+            workers=args.workers,
+            progress=not args.no_progress,
         )
         save_constants(constants, args.out)
     except (ValueError, OSError) as exc:  # BuildingError, LevelError, ConstantsError, bad names
@@ -305,6 +373,7 @@ def _cmd_calibrate(args: argparse.Namespace) -> int:
 _EXP_ONLY = {
     "exp1": ("strategy", "constants", "candidates"),
     "exp2": ("strategies", "levels", "backend", "address"),
+    "rewards": ("runs", "max_steps", "methods", "num_envs"),
 }
 
 
@@ -316,10 +385,12 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
         run_exp2,
     )
 
-    other = "exp2" if args.name == "exp1" else "exp1"
-    wrong = [key for key in _EXP_ONLY[other] if getattr(args, key) is not None]
+    if args.name == "rewards":
+        return _cmd_experiment_rewards(args)
+    others = [key for name, keys in _EXP_ONLY.items() if name != args.name for key in keys]
+    wrong = [key for key in others if getattr(args, key) is not None]
     if wrong:
-        raise UsageError(f"--{wrong[0]} is not an option of {args.name}")
+        raise UsageError(f"--{wrong[0].replace('_', '-')} is not an option of {args.name}")
     keys = ("episodes", "seed", "workers", "building", *_EXP_ONLY[args.name])
     overrides = {key: getattr(args, key) for key in keys if getattr(args, key) is not None}
     try:
@@ -342,6 +413,39 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
         return EXIT_INTERRUPTED
     print((Path(args.out) / "report.md").read_text())
     print(f"outputs in {args.out} ({result['wall_s']:.0f} s)")
+    return 0
+
+
+def _cmd_experiment_rewards(args: argparse.Namespace) -> int:
+    from firescape.evaluation.experiments import ExperimentConfigError
+    from firescape.evaluation.rewards import load_rewards_config, rewards_config_from_dict, run_rewards
+
+    others = ("episodes", "workers", "building", *_EXP_ONLY["exp1"], *_EXP_ONLY["exp2"])
+    wrong = [key for key in others if getattr(args, key) is not None]
+    if wrong:
+        raise UsageError(f"--{wrong[0]} is not an option of rewards")
+    keys = ("runs", "max_steps", "seed", "num_envs")
+    overrides = {key: getattr(args, key) for key in keys if getattr(args, key) is not None}
+    try:
+        config = (
+            load_rewards_config(args.config, **overrides)
+            if args.config
+            else rewards_config_from_dict(overrides)
+        )
+        if args.methods:
+            config = config.select(args.methods)
+        result = run_rewards(config, args.out, progress=not args.no_progress)
+    except (ExperimentConfigError, ValueError, OSError) as exc:
+        raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(
+            f"{PROG}: interrupted; finished training runs are kept in {args.out}/runs, rerun to continue "
+            "(an unfinished run resumes)",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
+    print((Path(args.out) / "report.md").read_text())
+    print(f"outputs in {args.out} ({result['wall_s']:.0f} s of training)")
     return 0
 
 
@@ -433,6 +537,60 @@ def _cmd_render(args: argparse.Namespace) -> int:
     except (ValueError, OSError, ImportError) as exc:
         raise UsageError(str(exc)) from None
     print(f"{suffix.upper()}: {out} ({trace.n_frames} frames at {args.fps:g} fps)")
+    return 0
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from firescape.rl.trainer import RunFolderError, train
+    from firescape.sim.config import ConfigError
+
+    run_dir = Path(args.results) / args.run_id
+    try:
+        train(
+            args.config,
+            run_dir,
+            seed=args.seed,
+            max_steps=args.max_steps,
+            num_envs=args.num_envs,
+            workers=args.workers,
+            resume=args.resume,
+            force=args.force,
+            progress=not args.no_progress,
+        )
+    except (ConfigError, RunFolderError) as exc:
+        raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(
+            f"{PROG}: interrupted; continue with --resume (from the newest checkpoint in {run_dir})",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
+    print(
+        f"trained policy: {run_dir / 'policy.pt'} "
+        f"(TensorBoard: tensorboard --logdir {run_dir / 'tensorboard'})"
+    )
+    return 0
+
+
+def _cmd_export(args: argparse.Namespace) -> int:
+    _check_suffix(args.out, (".onnx",), "--out")
+    try:
+        from firescape.rl.export import export_and_check
+    except ImportError as exc:
+        raise UsageError(
+            f"export needs onnx and onnxruntime (pip install 'firescape[export]'): {exc}"
+        ) from None
+    try:
+        out, check = export_and_check(args.policy, args.out)
+    except (ValueError, OSError) as exc:  # PolicyFileError names the file
+        raise UsageError(str(exc)) from None
+    except AssertionError as exc:
+        raise UsageError(f"{args.out}: the export does not match PyTorch: {exc}") from None
+    print(f"ONNX: {out}")
+    print(
+        f"check: {check.actions} actions, max target difference {check.max_target_diff:.3g}, "
+        f"max memory difference {check.max_memory_diff:.3g}, same commands"
+    )
     return 0
 
 

@@ -17,6 +17,7 @@ class FireControl(Enum):
     ADVERSARY = "adversary"  # the `fire` agent (ARLR training)
     RANDOM = "random"  # uniformly random valid cells (RLR training, Experiment 1)
     LEVEL = "level"  # a level file (Experiment 2)
+    NONE = "none"  # no fire at all (evaluation)
 
 
 class RewardVariant(Enum):

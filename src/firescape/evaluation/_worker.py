@@ -1,7 +1,9 @@
 """The process-pool side of ``run_episodes(..., workers=K)``.
 
 This module imports nothing from firescape at import time, so that a spawned worker sets
-``NUMBA_NUM_THREADS=1`` before Numba is first imported (Numba reads it once, at import).
+``NUMBA_NUM_THREADS=1`` before Numba is first imported (Numba reads it once, at import), and
+``OMP_NUM_THREADS=1`` before torch is (a learned strategy also sets ``torch.set_num_threads(1)``
+while it plays).
 """
 
 from __future__ import annotations
@@ -13,9 +15,15 @@ from typing import Any
 _STATE: dict[str, Any] = {}
 
 
+def _one_thread() -> None:
+    """One Numba thread (and one OpenMP/MKL thread for torch, if a learned strategy imports it)."""
+    for name in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[name] = "1"
+
+
 def init_worker(building: Any, writeable: dict[str, bool], population: int | None, config: Any) -> None:
     """Pool initializer: one Numba thread per worker (the processes are the parallelism)."""
-    os.environ["NUMBA_NUM_THREADS"] = "1"
+    _one_thread()
     # Ctrl-C reaches the whole process group; the parent handles it and cancels the pool
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     restore_writeable(building, writeable)
@@ -51,12 +59,17 @@ def play(episode: Any) -> dict[str, Any]:
     from firescape.evaluation.runner import _new_simulation, _play
 
     sims = _STATE["sims"]
-    pair = (episode.strategy, episode.level)
-    if pair not in sims:
-        sims[pair] = _new_simulation(
-            _STATE["building"], episode.strategy, episode.level, _STATE["population"], _STATE["config"]
+    key = (episode.strategy, episode.level, episode.reward)
+    if key not in sims:
+        sims[key] = _new_simulation(
+            _STATE["building"],
+            episode.strategy,
+            episode.level,
+            _STATE["population"],
+            _STATE["config"],
+            episode.reward,
         )
-    return _play(sims[pair], episode, _STATE["building"].name)
+    return _play(sims[key], episode, _STATE["building"].name)
 
 
 class RayWorker:
@@ -65,7 +78,7 @@ class RayWorker:
     def __init__(
         self, building: Any, writeable: dict[str, bool], population: int | None, config: Any
     ) -> None:
-        os.environ["NUMBA_NUM_THREADS"] = "1"
+        _one_thread()
         restore_writeable(building, writeable)
         _STATE.update(building=building, population=population, config=config, sims={})
 

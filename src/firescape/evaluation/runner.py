@@ -1,7 +1,9 @@
 """Run strategies on fire scenarios for many seeds; write per-episode rows; summarise them.
 
 One episode is one ``Simulation`` run from ``reset(seed)`` to its end, driven by a fresh strategy.
-Every (strategy, level) pair gets one ``Simulation`` that is reset for each of its seeds. Each
+Every (strategy, level) pair gets one ``Simulation`` that is reset for each of its seeds. A learned
+strategy (a policy path, :mod:`firescape.policies.learned`) gets one ``FirescapeEnv`` instead, and
+plays each episode through it; its rows have the same columns. Each
 finished episode becomes a row (the columns of :data:`COLUMNS`) that is appended to the CSV file at
 once, flushed and fsync'ed, so an interrupted run keeps what it finished and ``resume=True`` picks up
 where it stopped (rows are keyed by seed, strategy and level). ``group_return`` is the episode's
@@ -135,28 +137,44 @@ def _make_strategy(name: str):
 
 
 def _new_simulation(
-    building: Building, strategy: str, level: str, population: int | None, config: SimConfig | None
-) -> Simulation:
-    robots = _make_strategy(strategy).robots_present
+    building: Building,
+    strategy: str,
+    level: str,
+    population: int | None,
+    config: SimConfig | None,
+    reward: str = "optimized",
+) -> Any:
+    """The ``Simulation`` a scripted strategy's episodes run on, or, for a learned strategy, its
+    ``LearnedEpisodes`` (the policy bound to a ``FirescapeEnv`` of this run; checks its shapes)."""
+    made = _make_strategy(strategy)
+    if hasattr(made, "bind"):  # a learned strategy plays through FirescapeEnv
+        _scenario(level)  # a bad level is reported as for the scripted strategies
+        return made.bind(building, level, population=population, config=config, reward=reward)
+    robots = made.robots_present
     return Simulation(building, config=config, fire=_scenario(level), robots=robots, population=population)
 
 
-def _play(sim: Simulation, episode: _Episode, building_name: str) -> dict[str, Any]:
+def _play(sim: Any, episode: _Episode, building_name: str) -> dict[str, Any]:
     """Run one episode on ``sim`` with a fresh strategy and return its CSV row (with R, the
-    cumulative group reward under ``episode.reward``'s weights, summed after every tick with events)."""
+    cumulative group reward under ``episode.reward``'s weights, summed after every tick with events).
+    A learned strategy's ``LearnedEpisodes`` plays the episode through its env (R: the env's
+    cumulative group reward, under the same weights)."""
     from firescape.env.rewards import group_reward, resolved_weights
 
-    weights = resolved_weights(episode.reward)
-    strategy = _make_strategy(episode.strategy)
-    sim.reset(episode.seed)
-    strategy.reset(sim)
-    group_return = 0.0
-    while not sim.done:  # Simulation.run, with the group reward summed as it goes
-        strategy.act(sim)
-        sim.step()
-        if sim.had_events:
-            group_return += group_reward(sim.events, sim.people_health, weights)
-    result = sim.result()
+    if not isinstance(sim, Simulation):
+        result, group_return = sim.play(episode.seed)
+    else:
+        weights = resolved_weights(episode.reward)
+        strategy = _make_strategy(episode.strategy)
+        sim.reset(episode.seed)
+        strategy.reset(sim)
+        group_return = 0.0
+        while not sim.done:  # Simulation.run, with the group reward summed as it goes
+            strategy.act(sim)
+            sim.step()
+            if sim.had_events:
+                group_return += group_reward(sim.events, sim.people_health, weights)
+        result = sim.result()
     row: dict[str, Any] = {"seed": episode.seed, "strategy": episode.strategy, "level": episode.label}
     row.update(result.as_row())
     row["building"] = building_name
@@ -322,11 +340,15 @@ class EpisodeRun:
             labels[level] = _scenario(level).label
             same = [other for other in labels if other != level and labels[other] == labels[level]]
             if same:
-                raise ValueError(f"levels '{same[0]}' and '{level}' are both named '{labels[level]}'; "
-                                 "results rows could not tell them apart")
+                raise ValueError(
+                    f"levels '{same[0]}' and '{level}' are both named '{labels[level]}'; "
+                    "results rows could not tell them apart"
+                )
         for strategy in strategies:
             for level in levels:
-                self._sims[(strategy, level)] = _new_simulation(building, strategy, level, population, config)
+                self._sims[(strategy, level)] = _new_simulation(
+                    building, strategy, level, population, config, reward
+                )
         self.episodes = [
             _Episode(i, strategy, level, labels[level], seed, reward)
             for i, (strategy, level, seed) in enumerate(
@@ -386,8 +408,12 @@ class EpisodeRun:
         }
         sink = None
         if self.csv_path is not None:
-            sink = _CsvSink(self.csv_path, append=self._append, header=not self._file_has_header,
-                            truncate_to=self._truncate_to)
+            sink = _CsvSink(
+                self.csv_path,
+                append=self._append,
+                header=not self._file_has_header,
+                truncate_to=self._truncate_to,
+            )
             self._append, self._file_has_header, self._truncate_to = True, True, None
         bar = tqdm(
             total=len(todo),
@@ -441,7 +467,6 @@ class EpisodeRun:
                 pool.shutdown(wait=True, cancel_futures=True)
                 raise
 
-
     def _run_ray(self, todo: list[_Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
         """Play the episodes on Ray actors (one Numba thread each): a local Ray with ``workers``
         CPUs, or the cluster at ``address`` (Ray's own conventions, e.g. "auto" or "ray://host:10001")."""
@@ -449,8 +474,11 @@ class EpisodeRun:
 
         started_here = not ray.is_initialized()
         if started_here:
-            kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
-                                      "runtime_env": {"env_vars": {"NUMBA_NUM_THREADS": "1"}}}
+            kwargs: dict[str, Any] = {
+                "include_dashboard": False,
+                "log_to_driver": False,
+                "runtime_env": {"env_vars": {"NUMBA_NUM_THREADS": "1"}},
+            }
             if self.address is None:
                 kwargs["num_cpus"] = self.workers
             else:
@@ -490,7 +518,8 @@ def run_episodes(
 
     Args:
         building: the building to simulate.
-        strategy_name: a strategy name ('none', 'greedy') or a list of them.
+        strategy_name: a strategy name ('none', 'greedy', or the path of a learned policy: a
+            policy.pt, a checkpoint, a run folder or an .onnx export) or a list of them.
         level_name: a level ('L1'..'L5', 'random', 'none' or a level-file path) or a list of them.
         seeds: episode seeds; each (strategy, level) pair runs every seed.
         population: total head count overriding the building's own.
@@ -512,8 +541,19 @@ def run_episodes(
         then seed.
     """
     return EpisodeRun(
-        building, strategy_name, level_name, seeds, population=population, config=config, csv_path=csv_path,
-        resume=resume, force=force, progress=progress, workers=workers, backend=backend, address=address,
+        building,
+        strategy_name,
+        level_name,
+        seeds,
+        population=population,
+        config=config,
+        csv_path=csv_path,
+        resume=resume,
+        force=force,
+        progress=progress,
+        workers=workers,
+        backend=backend,
+        address=address,
         reward=reward,
     ).run()
 

@@ -1,5 +1,7 @@
 """Robot strategies: ``none`` (no robots in the building), ``greedy`` (scripted, full map knowledge)
-and, later, learned policies. A strategy drives a ``Simulation`` through ``act(sim)`` before each tick."""
+and learned policies (a path: ``results/ID/policy.pt``, a checkpoint, a run folder or an ``.onnx``
+export). A scripted strategy drives a ``Simulation`` through ``act(sim)`` before each tick; a learned
+one plays its episodes through ``FirescapeEnv`` (:mod:`firescape.policies.learned`)."""
 
 from __future__ import annotations
 
@@ -10,12 +12,26 @@ from firescape.policies.none import NoRobots
 SCRIPTED = {"none": NoRobots, "greedy": GreedyStrategy}
 
 
+def is_learned(name: str) -> bool:
+    """Whether the strategy name ``name`` names a learned policy (an existing path, not a scripted name)."""
+    from firescape.policies.learned import is_learned_name
+
+    return is_learned_name(name)
+
+
 def make_strategy(name: str) -> Strategy:
-    """A fresh strategy by name ('none' or 'greedy')."""
-    try:
+    """A fresh strategy by name: 'none', 'greedy', or the path of a policy file, checkpoint, run folder
+    or .onnx export (a :class:`~firescape.policies.learned.LearnedStrategy`)."""
+    if name in SCRIPTED:
         return SCRIPTED[name]()
-    except KeyError:
-        raise ValueError(f"unknown strategy '{name}': expected one of {', '.join(SCRIPTED)}") from None
+    if is_learned(name):
+        from firescape.policies.learned import LearnedStrategy
+
+        return LearnedStrategy(name)
+    raise ValueError(
+        f"unknown strategy '{name}': expected one of {', '.join(SCRIPTED)}, "
+        "or the path of a policy (.pt, .onnx) or run folder"
+    )
 
 
-__all__ = ["GreedyStrategy", "NoRobots", "Strategy", "make_strategy", "SCRIPTED"]
+__all__ = ["GreedyStrategy", "NoRobots", "Strategy", "is_learned", "make_strategy", "SCRIPTED"]

@@ -1,0 +1,365 @@
+"""Learned strategies: a trained robot policy (``results/ID/policy.pt``, a checkpoint, a run folder
+or an exported ``.onnx`` file) played through :class:`~firescape.env.firescape_env.FirescapeEnv`.
+
+A learned strategy does not drive a bare ``Simulation`` tick by tick like the scripted ones: it plays
+its episode through the learning environment itself, so that its observations and the timing of its
+decisions are exactly those it was trained on. :meth:`LearnedStrategy.bind` builds the env for a run
+(its building, population, simulator settings and fire, with ``training=False`` and the policy's own
+``robot_command``, ``grid_size`` and ``max_decision_interval_s``) and checks that the policy's
+observation shapes are the env's; :meth:`LearnedEpisodes.play` resets it with the episode's seed and,
+at every step, batches the live robots' observations and runs the actor deterministically (the
+Gaussian mean clipped to [-1, 1], the most likely command), carrying each robot's LSTM state across
+its decisions. It returns the episode's result and the env's cumulative group reward.
+
+The env's vector holds one slot per fire source of the episode (8 with random fire, the level's count
+with a level file), so a policy trained on random fire sees a longer vector than L1's env gives: when
+only that differs (same grid, same head count), the missing slots are filled with zeros, which is how
+a source not yet placed looks in training. Any other mismatch is refused, naming the policy file.
+
+Torch inference runs on one thread (``torch.set_num_threads(1)`` for the episode), onnxruntime with one
+thread, so a row does not depend on where it was computed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import tempfile
+import weakref
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from firescape.building.model import Building
+from firescape.sim.config import SimConfig
+
+ONNX_FORMAT = "firescape-onnx v1"
+POLICY_SUFFIXES = (".pt", ".onnx")
+
+__all__ = [
+    "LearnedEpisodes",
+    "LearnedStrategy",
+    "LearnedStrategyError",
+    "ONNX_FORMAT",
+    "is_learned_name",
+    "load_learned",
+    "load_torch_policy",
+]
+
+
+class LearnedStrategyError(ValueError):
+    """A learned strategy that cannot be used as asked; the message names the policy file."""
+
+
+def is_learned_name(name: str) -> bool:
+    """Whether ``name`` (not a scripted strategy's name) names a policy: an existing path (a ``.pt`` or
+    ``.onnx`` file, or a run folder; any other existing file is tried as a policy and refused)."""
+    return isinstance(name, str) and name not in ("none", "greedy") and Path(name).exists()
+
+
+# --------------------------------------------------------------------------------------------------
+# the deterministic actor step (shared by torch inference and the ONNX export)
+
+
+def actor_step_module(actor: Any):
+    """An ``nn.Module`` ``(grid, vector[, h, c]) -> (target, command_logits[, h_out, c_out])``: the
+    actor's deterministic step (target = Gaussian mean clipped to [-1, 1]; the raw command logits)."""
+    import torch
+    from torch import nn
+
+    class ActorStep(nn.Module):
+        def __init__(self) -> None:
+            super().__init__()
+            self.actor = actor
+
+        def forward(self, grid: torch.Tensor, vector: torch.Tensor, *state: torch.Tensor):
+            policy = self.actor.policy
+            feats = policy.encoder(grid, vector)
+            if policy.memory is not None:
+                h, c = policy.memory.cell(feats, (state[0], state[1]))
+                feats = h
+            target = torch.clamp(policy.mean_head(feats), -1.0, 1.0)
+            logits = policy.branch_heads[0](feats)
+            if policy.memory is not None:
+                return target, logits, h, c
+            return target, logits
+
+    return ActorStep().eval()
+
+
+class _TorchActor:
+    """Runs a :class:`~firescape.rl.policy_io.LoadedPolicy` step by step (numpy in, numpy out)."""
+
+    def __init__(self, loaded: Any) -> None:
+        self.path = Path(loaded.path)
+        self.env = dict(loaded.env)
+        self.grid_shape = tuple(loaded.actor.spec.grid_shape)
+        self.vector_dim = int(loaded.actor.spec.vector_dim)
+        self.memory_size = int(loaded.actor.memory_size)
+        self.step_module = actor_step_module(loaded.actor)
+
+    @contextlib.contextmanager
+    def session(self) -> Iterator[None]:
+        import torch
+
+        previous = torch.get_num_threads()
+        if previous != 1:
+            torch.set_num_threads(1)
+        try:
+            with torch.inference_mode():
+                yield
+        finally:
+            if previous != 1:
+                torch.set_num_threads(previous)
+
+    def __call__(self, grid: np.ndarray, vector: np.ndarray, h: np.ndarray | None, c: np.ndarray | None):
+        import torch
+
+        inputs = [torch.from_numpy(grid), torch.from_numpy(vector)]
+        if self.memory_size:
+            inputs += [torch.from_numpy(h), torch.from_numpy(c)]
+        out = self.step_module(*inputs)
+        return [o.numpy() for o in out] + ([None, None] if not self.memory_size else [])
+
+
+class _OnnxActor:
+    """Runs an exported ``.onnx`` policy with onnxruntime (one thread); settings from its metadata."""
+
+    def __init__(self, path: Path) -> None:
+        try:
+            import onnxruntime as ort
+        except ImportError:
+            raise LearnedStrategyError(
+                f"{path}: running an .onnx policy needs onnxruntime (pip install 'firescape[export]')"
+            ) from None
+        options = ort.SessionOptions()
+        options.intra_op_num_threads = 1
+        options.inter_op_num_threads = 1
+        try:
+            self.session_ = ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
+        except Exception as exc:  # noqa: BLE001 - onnxruntime raises its own error types
+            raise LearnedStrategyError(f"{path}: not a readable ONNX model ({exc})") from None
+        meta = self.session_.get_modelmeta().custom_metadata_map
+        if meta.get("firescape_format") != ONNX_FORMAT:
+            raise LearnedStrategyError(
+                f"{path}: not a firescape policy export (no '{ONNX_FORMAT}' metadata; "
+                "make one with 'firescape export')"
+            )
+        try:
+            self.env = json.loads(meta["env"])
+            obs = json.loads(meta["obs"])
+            self.grid_shape = tuple(int(s) for s in obs["grid_shape"])
+            self.vector_dim = int(obs["vector_dim"])
+            self.memory_size = int(meta["memory_size"])
+        except (KeyError, ValueError, TypeError) as exc:
+            raise LearnedStrategyError(f"{path}: bad firescape metadata ({exc})") from None
+        self.path = path
+        self._inputs = ["grid", "vector"] + (["h", "c"] if self.memory_size else [])
+
+    @contextlib.contextmanager
+    def session(self) -> Iterator[None]:
+        yield
+
+    def __call__(self, grid: np.ndarray, vector: np.ndarray, h: np.ndarray | None, c: np.ndarray | None):
+        feed = {"grid": grid, "vector": vector}
+        if self.memory_size:
+            feed.update(h=h, c=c)
+        out = self.session_.run(None, feed)
+        return list(out) + ([None, None] if not self.memory_size else [])
+
+
+def load_torch_policy(path: str | os.PathLike[str]):
+    """:func:`firescape.rl.policy_io.load_policy` with its error cut to one line (it names the file);
+    an existing file that is neither ``.pt`` nor a run folder is refused without being read."""
+    from firescape.rl.policy_io import PolicyFileError, load_policy
+
+    file = Path(path)
+    if file.is_file() and file.suffix.lower() != ".pt":
+        raise LearnedStrategyError(
+            f"{file}: not a policy: expected a policy file or checkpoint (.pt), an ONNX export (.onnx) "
+            "or a run folder"
+        )
+    try:
+        return load_policy(file)
+    except PolicyFileError as exc:
+        lines = str(exc).strip().splitlines() or [f"{file}: not a firescape policy"]
+        first = lines[0].rstrip(".")
+        if len(lines) > 1 and first.count("(") > first.count(")"):
+            first += " ...)"
+        raise LearnedStrategyError(first) from None
+
+
+def load_learned(path: str | os.PathLike[str]) -> _TorchActor | _OnnxActor:
+    """The policy at ``path`` (policy.pt, checkpoint, run folder or .onnx), ready to step."""
+    file = Path(path)
+    if file.suffix.lower() == ".onnx" and file.is_file():
+        return _OnnxActor(file)
+    return _TorchActor(load_torch_policy(file))
+
+
+# --------------------------------------------------------------------------------------------------
+# the building as a file for the env (EnvConfig takes a path)
+
+_BUILDING_FILES: dict[int, tuple[weakref.ref, str]] = {}
+_TMP: list[tempfile.TemporaryDirectory] = []
+
+
+def _building_file(building: Building) -> str:
+    """A building file holding ``building`` (written once per process and building)."""
+    from firescape.building import save_building
+
+    entry = _BUILDING_FILES.get(id(building))
+    if entry is not None and entry[0]() is building:
+        return entry[1]
+    if not _TMP:
+        _TMP.append(tempfile.TemporaryDirectory(prefix="firescape-learned-"))
+    path = os.path.join(_TMP[0].name, f"building-{len(_BUILDING_FILES)}.yaml")
+    save_building(building, path)
+    _BUILDING_FILES[id(building)] = (weakref.ref(building), path)
+    return path
+
+
+# --------------------------------------------------------------------------------------------------
+# the strategy
+
+
+class LearnedStrategy:
+    """A trained robot policy as a strategy; ``name`` is the path as given."""
+
+    robots_present = True
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self.policy = load_learned(name)
+
+    def reset(self, sim: Any) -> None:
+        raise LearnedStrategyError(
+            f"{self.name}: a learned strategy plays its episodes through FirescapeEnv and cannot drive a "
+            "bare Simulation; use it with run_episodes / 'firescape run' / 'firescape experiment exp2'"
+        )
+
+    def act(self, sim: Any) -> None:
+        self.reset(sim)
+
+    def bind(
+        self,
+        building: Building,
+        level: str,
+        *,
+        population: int | None = None,
+        config: SimConfig | None = None,
+        reward: str = "optimized",
+    ) -> LearnedEpisodes:
+        """The env of a run (see the module docstring), its observation shapes checked."""
+        return LearnedEpisodes(self, building, level, population=population, config=config, reward=reward)
+
+
+def _trained_people(policy: Any) -> int | None:
+    """The head count the policy was trained with (its env's population, else its building's)."""
+    env = policy.env
+    if env.get("population") is not None:
+        return int(env["population"])
+    try:
+        from firescape.building import default_building, load_building
+
+        return (load_building(env["building"]) if env.get("building") else default_building()).population
+    except (ValueError, OSError):
+        return None
+
+
+class LearnedEpisodes:
+    """A learned strategy bound to one run's env: ``play(seed)`` plays one episode."""
+
+    def __init__(
+        self,
+        strategy: LearnedStrategy,
+        building: Building,
+        level: str,
+        *,
+        population: int | None,
+        config: SimConfig | None,
+        reward: str,
+    ) -> None:
+        from firescape.env.config import EnvConfig
+        from firescape.env.firescape_env import FirescapeEnv
+
+        self.strategy = strategy
+        policy = strategy.policy
+        if level == "random":
+            fire: dict[str, Any] = {"fire": "random"}
+        elif level == "none":
+            fire = {"fire": "none"}
+        else:
+            fire = {"fire": "level", "level": level}
+        settings = {
+            k: policy.env[k]
+            for k in ("robot_command", "grid_size", "max_decision_interval_s")
+            if policy.env.get(k) is not None
+        }
+        try:
+            env_config = EnvConfig.from_kwargs(
+                building=_building_file(building),
+                population=population,
+                training=False,
+                reward=reward,
+                sim=config or SimConfig(),
+                **fire,
+                **settings,
+            )
+        except ValueError as exc:
+            raise LearnedStrategyError(f"{policy.path}: its env settings cannot be used ({exc})") from None
+        self.env = FirescapeEnv(env_config)
+        space = self.env.observation_space(self.env.robot_agents[0])
+        grid, vector = tuple(space["grid"].shape), int(space["vector"].shape[0])
+        sim = self.env.sim
+        self._pad_at, self._pad = 0, 0
+        extra = policy.vector_dim - vector
+        if (
+            grid == policy.grid_shape
+            and extra > 0
+            and extra % 4 == 0
+            and _trained_people(policy) == sim.n_people
+        ):
+            # the policy saw more fire-source slots (e.g. trained on random fire, 8 slots) than this level
+            # has: the missing slots are absent sources, zeros, as before a source is placed in training
+            self._pad_at = 4 * sim.n_people + 5 * sim.n_robots + 1 + 4 * sim.fire_slots
+            self._pad = extra
+        elif grid != policy.grid_shape or vector != policy.vector_dim:
+            trained = ", ".join(f"{k} {policy.env.get(k)!r}" for k in ("building", "population"))
+            raise LearnedStrategyError(
+                f"{policy.path}: the policy expects observations grid {policy.grid_shape} and vector "
+                f"({policy.vector_dim},), but building '{building.name}' with {sim.n_people} people and "
+                f"fire '{level}' ({sim.fire_slots} source slots) gives grid {grid} and vector ({vector},) "
+                f"(the policy was trained with {trained})"
+            )
+        self.n_people = sim.n_people
+
+    def play(self, seed: int):
+        """Play one episode; returns ``(EpisodeResult, group_return)``."""
+        env, policy = self.env, self.strategy.policy
+        m = policy.memory_size
+        obs, _ = env.reset(seed=int(seed))
+        state = {a: (np.zeros(m, np.float32), np.zeros(m, np.float32)) for a in env.agents}
+        infos: dict[str, Any] = {}
+        with policy.session():
+            while env.agents:
+                agents = list(env.agents)
+                grid = np.stack([obs[a]["grid"] for a in agents]).astype(np.float32, copy=False)
+                vector = np.stack([obs[a]["vector"] for a in agents]).astype(np.float32, copy=False)
+                if self._pad:
+                    vector = np.insert(vector, [self._pad_at] * self._pad, 0.0, axis=1)
+                h = np.stack([state[a][0] for a in agents]) if m else None
+                c = np.stack([state[a][1] for a in agents]) if m else None
+                target, logits, h, c = policy(grid, vector, h, c)
+                command = np.argmax(logits, axis=-1)
+                actions = {a: {"target": target[i], "command": int(command[i])} for i, a in enumerate(agents)}
+                if m:
+                    for i, a in enumerate(agents):
+                        state[a] = (h[i], c[i])
+                obs, _, _, _, infos = env.step(actions)
+        episode = next((info["episode"] for info in infos.values() if "episode" in info), None)
+        group_return = float(episode["group_return"]) if episode is not None else float(env._group_return)
+        return env.sim.result(), group_return
