@@ -93,7 +93,8 @@ def load_policy(path: str | os.PathLike[str]) -> LoadedPolicy:
     try:
         data = torch.load(file, map_location="cpu", weights_only=True)
     except Exception as exc:  # noqa: BLE001 - any unpickling failure is a bad file
-        raise PolicyFileError(f"{file}: not a firescape policy or checkpoint ({exc})") from None
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise PolicyFileError(f"{file}: not a firescape policy or checkpoint ({first})") from None
     if isinstance(data, dict) and data.get("format") == CHECKPOINT_FORMAT:
         data = data.get("policy")
     if not isinstance(data, dict) or data.get("format") != POLICY_FORMAT:
