@@ -243,3 +243,26 @@ def test_fire_policy_and_value_head(real_obs):
     v = head(enc(obs))
     assert v.shape == (1,)
     assert ValueHead(64, n_streams=2)(torch.zeros(3, 64)).shape == (3, 2)
+
+
+def test_a_grid_shared_by_agents_encodes_as_if_repeated_for_each():
+    from firescape.rl.models import NetworkSettings, ObsSpec, RobotActor, RobotCritic
+
+    torch.manual_seed(0)
+    spec = ObsSpec((2, 3, 20, 20), 7)
+    settings = NetworkSettings(hidden_units=16, num_layers=2, memory_size=8, sequence_length=4)
+    actor, critic = RobotActor(spec, settings), RobotCritic(spec, settings, max_agents=3)
+    grid = (torch.rand(5, 2, 3, 20, 20) > 0.5).float()
+    vector = torch.randn(5, 3, 7)
+    repeated = {"grid": grid.unsqueeze(1).expand(5, 3, 2, 3, 20, 20), "vector": vector}
+    enc = actor.policy.encoder
+    assert torch.allclose(enc.forward_shared_grid(grid, vector), enc(repeated), atol=1e-6)
+    flat = {"grid": repeated["grid"].reshape(15, 2, 3, 20, 20), "vector": vector.reshape(15, 7)}
+    d_shared, s_shared = actor.forward_group(grid, vector)
+    d_flat, s_flat = actor(flat)
+    assert torch.allclose(d_shared.mean, d_flat.mean, atol=1e-6)
+    assert torch.allclose(s_shared.h, s_flat.h, atol=1e-6)
+    present = torch.tensor([[1, 1, 0]] * 5, dtype=torch.bool)
+    assert torch.allclose(
+        critic.value({"grid": grid, "vector": vector}, present), critic.value(repeated, present), atol=1e-5
+    )

@@ -116,6 +116,23 @@ class RobotActor(nn.Module):
     ) -> tuple[HybridDistribution, MemoryState | None]:
         return self.policy(obs, state, starts)
 
+    def forward_group(
+        self,
+        grid: torch.Tensor,
+        vector: torch.Tensor,
+        state: MemoryState | None = None,
+        starts: torch.Tensor | None = None,
+    ) -> tuple[HybridDistribution, MemoryState | None]:
+        """Robots that see one grid: grid ``(B, F, C, H, W)`` or ``(T, B, ...)``, vector ``(B, A, D)``
+        or ``(T, B, A, D)``; state and starts are per robot, ``(B * A, M)`` / ``(T, B * A)``. The
+        distribution's batch shape is ``(B * A,)`` or ``(T, B * A)``, as :meth:`forward` on the
+        flattened observations would give."""
+        x = self.policy.encoder.forward_shared_grid(grid, vector)
+        x = x.reshape(*x.shape[:-3], x.shape[-3] * x.shape[-2], x.shape[-1])
+        if self.policy.memory is not None:
+            x, state = self.policy.memory(x, state, starts)
+        return self.policy.distribution(x), state
+
     def config(self) -> dict[str, Any]:
         """What :meth:`from_config` needs to rebuild this actor."""
         return {"obs": self.spec.as_dict(), "network": self.settings.as_dict()}
@@ -145,6 +162,10 @@ class RobotCritic(nn.Module):
         )
 
     def encode(self, obs: Mapping[str, torch.Tensor]) -> torch.Tensor:
+        """``obs["grid"]`` (B, F, C, H, W) shared by the group, or (B, N, F, C, H, W) per robot."""
+        grid, vector = obs["grid"], obs["vector"]
+        if grid.dim() == vector.dim() + 2:
+            return self.encoder.forward_shared_grid(grid, vector)
         return self.encoder(obs)
 
     def value(self, obs: Mapping[str, torch.Tensor], present: torch.Tensor) -> torch.Tensor:

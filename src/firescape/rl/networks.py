@@ -192,6 +192,27 @@ class ObservationEncoder(nn.Module):
             parts.append(vector)
         return self.body(torch.cat(parts, dim=-1))
 
+    def forward_shared_grid(self, grid: torch.Tensor, vector: torch.Tensor) -> torch.Tensor:
+        """Agents that see the same grid: grid (..., F, C, H, W), vector (..., A, D) -> (..., A, hidden).
+
+        The same as :meth:`forward` on the grid repeated for each of the A agents, with the
+        convolutions run once per grid instead of A times.
+        """
+        if tuple(grid.shape[-4:]) != self.grid_shape:
+            raise ValueError(f"expected grid (..., {self.grid_shape}), got {tuple(grid.shape)}")
+        lead = grid.shape[:-4]
+        if vector.shape[:-2] != lead or vector.shape[-1] != self.vector_dim:
+            raise ValueError(
+                f"expected vector (*{tuple(lead)}, A, {self.vector_dim}), got {tuple(vector.shape)}"
+            )
+        agents = vector.shape[-2]
+        feats = torch.cat([enc(grid[..., f, :, :, :]) for f, enc in enumerate(self.floor_encoders)], dim=-1)
+        feats = feats.unsqueeze(-2).expand(*lead, agents, feats.shape[-1])
+        parts = [feats]
+        if self.vector_dim > 0:
+            parts.append(self.normalizer(vector) if self.normalizer is not None else vector)
+        return self.body(torch.cat(parts, dim=-1))
+
 
 class MemoryState(NamedTuple):
     """LSTM state ``(h, c)``, each (B, hidden_size)."""

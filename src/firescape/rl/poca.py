@@ -108,21 +108,18 @@ class POCAOptimizer:
         seq, b, a = batch.alive.shape
         flat = seq * b
         # actor: sequences of every robot, memory started from the state it had when it acted
-        grid = batch.grid.unsqueeze(2).expand(seq, b, a, *batch.grid.shape[2:])
-        obs_seq = _obs(grid.reshape(seq, b * a, *grid.shape[3:]), batch.vector.reshape(seq, b * a, -1))
         starts = batch.starts.unsqueeze(-1).expand(seq, b, a).reshape(seq, b * a)
+        state = None
         if self.actor.policy.memory is not None:
             state = MemoryState(batch.h0.reshape(b * a, -1), batch.c0.reshape(b * a, -1))
-            dist, _ = self.actor(obs_seq, state, starts)
-        else:
-            dist, _ = self.actor(obs_seq)
+        dist, _ = self.actor.forward_group(batch.grid, batch.vector, state, starts)
         action = HybridAction(batch.cont.reshape(seq, b * a, 2), batch.disc.reshape(seq, b * a, 1))
         logp = dist.log_prob(action).reshape(seq, b, a)
         entropy = dist.entropy().reshape(seq, b, a)
         mask = batch.alive
         policy = clipped_surrogate(logp, batch.logp, batch.advantages, epsilon, mask)
         # critic: the group at each step
-        obs_group = _obs(grid.reshape(flat, a, *grid.shape[3:]), batch.vector.reshape(flat, a, -1))
+        obs_group = _obs(batch.grid.reshape(flat, *batch.grid.shape[2:]), batch.vector.reshape(flat, a, -1))
         present = mask.reshape(flat, a)
         act_vec = robot_action_vector(
             HybridAction(batch.cont.reshape(flat, a, 2), batch.disc.reshape(flat, a, 1))

@@ -139,9 +139,9 @@ class Trainer:
 
     @staticmethod
     def _group_tensors(grid: np.ndarray, vector: np.ndarray) -> dict[str, torch.Tensor]:
+        """The group's observations: one grid per env (every robot sees it) and a vector per robot."""
         g = torch.from_numpy(np.ascontiguousarray(grid, dtype=np.float32))
-        n, a = vector.shape[:2]
-        return {"grid": g.unsqueeze(1).expand(n, a, *g.shape[1:]), "vector": torch.from_numpy(vector)}
+        return {"grid": g, "vector": torch.from_numpy(np.ascontiguousarray(vector))}
 
     def _group_value(self, grid: np.ndarray, vector: np.ndarray, present: np.ndarray) -> np.ndarray:
         with torch.no_grad():
@@ -168,7 +168,6 @@ class Trainer:
             grid, vector = self._robot_obs(self.obs)
             alive = self.infos["needs_action"][:, :a].copy()
             group = self._group_tensors(grid, vector)
-            flat = {k: v.reshape(n * a, *v.shape[2:]) for k, v in group.items()}
             starts = torch.from_numpy(np.repeat(self.starts, a))
             with torch.no_grad():
                 if self.memory is not None:
@@ -178,7 +177,9 @@ class Trainer:
                     keep = (~starts).to(torch.float32).unsqueeze(-1)
                     seg.h[t] *= keep.reshape(n, a, 1).numpy()
                     seg.c[t] *= keep.reshape(n, a, 1).numpy()
-                dist, self.memory = self.actor(flat, self.memory, starts)
+                dist, self.memory = self.actor.forward_group(
+                    group["grid"], group["vector"], self.memory, starts
+                )
                 action = dist.sample(self.generator)
                 logp = dist.log_prob(action)
                 act = HybridAction(action.continuous.reshape(n, a, 2), action.discrete.reshape(n, a, 1))
