@@ -79,8 +79,15 @@ def bench_single(seconds: float, config: dict) -> dict:
         decisions += acting
         sim_s += advanced
     env.close()
-    return {"label": "parallel_env (1 env)", "startup": startup, "wall": wall, "env_steps": steps,
-            "decisions": decisions, "sim_s": sim_s, "episodes": episode}
+    return {
+        "label": "parallel_env (1 env)",
+        "startup": startup,
+        "wall": wall,
+        "env_steps": steps,
+        "decisions": decisions,
+        "sim_s": sim_s,
+        "episodes": episode,
+    }
 
 
 def bench_vector(num_envs: int, workers: int, seconds: float, config: dict) -> dict:
@@ -117,9 +124,16 @@ def bench_vector(num_envs: int, workers: int, seconds: float, config: dict) -> d
         decisions += acting
         sim_s += advanced
     venv.close()
-    return {"label": f"vector_env({num_envs}, workers={workers})", "startup": startup, "wall": wall,
-            "env_steps": steps * num_envs, "batch_steps": steps, "decisions": decisions, "sim_s": sim_s,
-            "episodes": state["episodes"]}
+    return {
+        "label": f"vector_env({num_envs}, workers={workers})",
+        "startup": startup,
+        "wall": wall,
+        "env_steps": steps * num_envs,
+        "batch_steps": steps,
+        "decisions": decisions,
+        "sim_s": sim_s,
+        "episodes": state["episodes"],
+    }
 
 
 def main() -> None:
@@ -132,23 +146,32 @@ def main() -> None:
     seconds = 2.0 if args.quick else args.seconds
     config = {"fire": args.fire, "population": args.population}
     cpu = platform.processor() or platform.machine()
-    print(f"firescape env benchmark  (python {platform.python_version()}, {cpu}, cpus {os.cpu_count()}, "
-          f"NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']})")
-    print(f"default building, {args.population} people, fire={args.fire}, random actions, "
-          f"{seconds:g} s measured per row after {WARMUP_STEPS} warm-up steps\n")
+    print(
+        f"firescape env benchmark  (python {platform.python_version()}, {cpu}, cpus {os.cpu_count()}, "
+        f"NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']})"
+    )
+    print(
+        f"default building, {args.population} people, fire={args.fire}, random actions, "
+        f"{seconds:g} s measured per row after {WARMUP_STEPS} warm-up steps\n"
+    )
     batches = [16] if args.quick else [16, 64]
     runs = [lambda: bench_single(seconds, config)]
     for n in batches:
         for workers in (0, 2):
             runs.append(lambda n=n, w=workers: bench_vector(n, w, seconds, config))
-    header = (f"{'configuration':<26} {'env steps/s':>11} {'robot decisions/s':>18} {'sim s/wall s':>13} "
-              f"{'episodes':>9} {'start-up s':>11}")
+    header = (
+        f"{'configuration':<26} {'env steps/s':>11} {'robot decisions/s':>18} {'sim s/wall s':>13} "
+        f"{'episodes':>9} {'start-up s':>11}"
+    )
     print(header)
     print("-" * len(header))
     for run in runs:
         r = run()
-        print(f"{r['label']:<26} {r['env_steps'] / r['wall']:>11.1f} {r['decisions'] / r['wall']:>18.1f} "
-              f"{r['sim_s'] / r['wall']:>13.0f} {r['episodes']:>9d} {r['startup']:>11.2f}", flush=True)
+        print(
+            f"{r['label']:<26} {r['env_steps'] / r['wall']:>11.1f} {r['decisions'] / r['wall']:>18.1f} "
+            f"{r['sim_s'] / r['wall']:>13.0f} {r['episodes']:>9d} {r['startup']:>11.2f}",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -135,8 +135,9 @@ def bench_startup() -> list[tuple[str, str]]:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache, NUMBA_NUM_THREADS="1")
         for label in ("cold cache (compile)", "warm cache"):
             t0 = time.perf_counter()
-            out = subprocess.run([sys.executable, "-c", _STARTUP], env=env, capture_output=True, text=True,
-                                 check=True)
+            out = subprocess.run(
+                [sys.executable, "-c", _STARTUP], env=env, capture_output=True, text=True, check=True
+            )
             total = time.perf_counter() - t0
             inner = float(out.stdout.strip().splitlines()[-1])
             rows.append((label, f"{inner:6.2f} s import+reset+step, {total:6.2f} s whole process"))
@@ -152,8 +153,10 @@ def main() -> None:
     if args.quick:
         args.episodes, args.ticks = 2, 50
     cpu = platform.processor() or platform.machine()
-    print(f"firescape simulator benchmark  (python {platform.python_version()}, {cpu}, "
-          f"NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']}, cpus {os.cpu_count()})")
+    print(
+        f"firescape simulator benchmark  (python {platform.python_version()}, {cpu}, "
+        f"NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']}, cpus {os.cpu_count()})"
+    )
     sections = [
         ("(a) whole episodes", lambda: bench_episodes(args.episodes)),
         (f"(b) cost per tick, no fire, {args.ticks} ticks after warm-up", lambda: bench_scaling(args.ticks)),

@@ -104,6 +104,7 @@ class FirescapeEnv(ParallelEnv):
             FireControl.ADVERSARY: FireScenario(FireMode.EXTERNAL),
             FireControl.RANDOM: FireScenario(FireMode.RANDOM),
             FireControl.LEVEL: FireScenario.from_name(cfg.level),
+            FireControl.NONE: FireScenario(FireMode.NONE),
         }[cfg.fire]
         self.sim = Simulation(
             self.building,
@@ -214,8 +215,10 @@ class FirescapeEnv(ParallelEnv):
             self._place_fire(*fire_move)
         frame_scale = sim.config.dt_s / FRAME_S
         active_before = sim.active_ticks_per_floor.copy()
+        max_interval = self.config.max_decision_interval_s
         while True:
-            sim.step()
+            # every tick after which the checks below would all pass runs inside one compiled call
+            sim.advance(self._last_decision_t, max_interval)
             if not sim.had_events:
                 if sim.done or sim.fire_due:
                     break
@@ -238,7 +241,7 @@ class FirescapeEnv(ParallelEnv):
             # every robot is gone and no agent is left to act: play the episode out, crediting the
             # group's later rewards to the robots' last step (posthumous credit)
             while not sim.done:
-                sim.step()
+                sim.advance()
                 if sim.had_events:
                     self._collect_event_rewards(group_only=True)
         ended = sim.done
@@ -341,33 +344,36 @@ class FirescapeEnv(ParallelEnv):
     def _world_vector(self) -> np.ndarray:
         sim = self.sim
         nf = self.n_floors
-        parts = []
-        inside = (sim.people_status == PersonStatus.ACTIVE) | (sim.people_status == PersonStatus.IN_STAIRS)
-        people = np.zeros((sim.n_people, 4))
+        n, r, slots = sim.n_people, sim.n_robots, sim.fire_slots
+        out = np.zeros(self._world_dim)  # float64, filled part by part, then clipped and cast
+        status = sim.people_status
+        inside = (status == PersonStatus.ACTIVE) | (status == PersonStatus.IN_STAIRS)
+        people = out[: 4 * n].reshape(n, 4)
         people[:, :2] = sim.people_pos / self._scale * 2.0 - 1.0
         people[:, 2] = _floor_norm(sim.people_floor, nf)
         people[:, 3] = 1.0
         people[~inside] = 0.0
-        parts.append(people.ravel())
-        robots = np.zeros((sim.n_robots, 4))
+        at = 4 * n
+        robots = out[at : at + 4 * r].reshape(r, 4)
         robots[:, :2] = sim.robot_pos / self._scale * 2.0 - 1.0
-        robots[:, 2] = _floor_norm(np.arange(sim.n_robots), nf)
+        robots[:, 2] = _floor_norm(np.arange(r), nf)
         robots[:, 3] = 1.0
         robots[~sim.robot_alive] = 0.0
-        parts.append(robots.ravel())
-        parts.append(sim.team_sizes() / max(1, sim.n_people))
-        parts.append([min(1.0, sim.t_s / sim.config.max_duration_s)])
-        sources = np.zeros((sim.fire_slots, 4))
-        for k, p in enumerate(sim.sources[: sim.fire_slots]):
-            sources[k] = (
-                (p.x_m / self._scale[0]) * 2 - 1,
-                (p.y_m / self._scale[1]) * 2 - 1,
-                _floor_norm(p.floor, nf),
-                1.0,
-            )
-        parts.append(sources.ravel())
-        parts.append(sim.burning.reshape(nf, -1).mean(axis=1))
-        return np.clip(np.concatenate(parts), -1.0, 1.0).astype(np.float32)
+        at += 4 * r
+        out[at : at + r] = sim.team_sizes() / max(1, n)
+        at += r
+        out[at] = min(1.0, sim.t_s / sim.config.max_duration_s)
+        at += 1
+        sources = out[at : at + 4 * slots].reshape(slots, 4)
+        width, depth = float(self._scale[0]), float(self._scale[1])
+        for k, p in enumerate(sim.sources[:slots]):
+            # scalar arithmetic, the same IEEE operations as _floor_norm's
+            floor = (float(p.floor) / max(1, nf - 1)) * 2.0 - 1.0 if nf > 1 else 0.0
+            sources[k] = ((p.x_m / width) * 2 - 1, (p.y_m / depth) * 2 - 1, floor, 1.0)
+        at += 4 * slots
+        out[at:] = sim.burning.reshape(nf, -1).mean(axis=1)
+        np.clip(out, -1.0, 1.0, out=out)
+        return out.astype(np.float32)
 
     def _observations(self) -> dict[str, dict[str, np.ndarray]]:
         grid = self._static_grid.copy()

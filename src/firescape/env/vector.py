@@ -82,7 +82,10 @@ class _Batch:
     """A slice of the envs and their episode counters; lives in the main process or in a worker.
 
     Its methods take and return plain arrays (per agent, rows = its envs), so that the same code
-    runs in-process and across a pipe.
+    runs in-process and across a pipe. Grids travel compactly: every live agent of an env sees the
+    same grid (the building's static walls/exits channels plus that env's flames), so a slice
+    returns each env's flame channel (bool) and, per agent, the rows it was observed in;
+    ``expand_grids`` rebuilds the float32 grids (zeros for the absent) in the caller.
     """
 
     def __init__(self, config: EnvConfig, indices: list[int]) -> None:
@@ -126,8 +129,9 @@ class _Batch:
                 self._write_live(out, j, env, infos)
                 continue
             # the episode is over: keep what it ended with, start the next one
-            episode = next((infos[a]["episode"] for a in self.agents if a in infos and "episode" in infos[a]),
-                           None)
+            episode = next(
+                (infos[a]["episode"] for a in self.agents if a in infos and "episode" in infos[a]), None
+            )
             if episode is None:  # not expected: the env reports metrics to every agent at the end
                 episode = env.sim.result().as_row()
             out["episode"][j] = dict(episode)
@@ -153,8 +157,10 @@ class _Batch:
 
     def _empty(self) -> dict[str, Any]:
         n, a = len(self.envs), len(self.agents)
+        f, _, g, _ = self.obs_shapes[self.agents[0]]["grid"]
         return {
-            "grid": {ag: np.zeros((n, *self.obs_shapes[ag]["grid"]), np.float32) for ag in self.agents},
+            "flames": np.zeros((n, f, g, g), np.bool_),
+            "grid_rows": {ag: np.zeros(n, np.bool_) for ag in self.agents},
             "vector": {ag: np.zeros((n, *self.obs_shapes[ag]["vector"]), np.float32) for ag in self.agents},
             "rewards": np.zeros((n, a), np.float32),
             "terminations": np.zeros((n, a), np.bool_),
@@ -168,8 +174,12 @@ class _Batch:
         }
 
     def _write_obs(self, out: dict[str, Any], j: int, obs: dict[str, dict[str, np.ndarray]]) -> None:
+        first = True
         for agent, o in obs.items():
-            out["grid"][agent][j] = o["grid"]
+            if first:  # every agent of the env has the same grid: keep its flames (0 or 1)
+                out["flames"][j] = o["grid"][:, 1] > 0.5
+                first = False
+            out["grid_rows"][agent][j] = True
             out["vector"][agent][j] = o["vector"]
 
     def _write_live(self, out: dict[str, Any], j: int, env: FirescapeEnv, infos: dict[str, dict]) -> None:
@@ -250,8 +260,12 @@ class _Remote:
     def __init__(self, context, config: EnvConfig, indices: list[int]) -> None:
         self.indices = indices
         self.conn, child = context.Pipe(duplex=True)
-        self.process = context.Process(target=_worker_main, args=(child, config, indices), daemon=True,
-                                       name=f"firescape-vector-{indices[0]}-{indices[-1]}")
+        self.process = context.Process(
+            target=_worker_main,
+            args=(child, config, indices),
+            daemon=True,
+            name=f"firescape-vector-{indices[0]}-{indices[-1]}",
+        )
         self.process.start()
         child.close()
 
@@ -352,6 +366,7 @@ class VectorEnv:
                 raise ValueError(f"vector_env.reset: seed must be an integer, got {seed!r}")
             self.seed = int(seed)
         out = self._call("reset", self.seed)
+        expand_grids(out, self._template._static_grid, self.possible_agents)
         self._alive = out["alive"]
         return self._observations(out), self._infos(out)
 
@@ -360,6 +375,7 @@ class VectorEnv:
         self._check_open()
         checked = self._check_actions(actions)
         out = self._call_split("step", checked)
+        expand_grids(out, self._template._static_grid, self.possible_agents)
         self._alive = out["alive"]
         infos = self._infos(out)
         infos["episode"] = out["episode"]
@@ -413,8 +429,10 @@ class VectorEnv:
             self.close()
 
     def __repr__(self) -> str:
-        return (f"VectorEnv(num_envs={self.num_envs}, workers={self.workers}, seed={self.seed}, "
-                f"agents={self.possible_agents})")
+        return (
+            f"VectorEnv(num_envs={self.num_envs}, workers={self.workers}, seed={self.seed}, "
+            f"agents={self.possible_agents})"
+        )
 
     # ------------------------------------------------------------------ internals
     def _check_open(self) -> None:
@@ -446,8 +464,10 @@ class VectorEnv:
         alive are only shape-checked). Shape, finiteness, range and integer type are checked.
         """
         if not isinstance(actions, dict):
-            raise ValueError(f"vector_env.step: actions must be a dict of agent -> action dict, got "
-                             f"{type(actions).__name__}")
+            raise ValueError(
+                f"vector_env.step: actions must be a dict of agent -> action dict, got "
+                f"{type(actions).__name__}"
+            )
         for agent in actions:
             if agent not in self.agent_index:
                 known = ", ".join(self.possible_agents)
@@ -464,8 +484,10 @@ class VectorEnv:
             action = actions[agent]
             space = self.action_space(agent)
             if not isinstance(action, dict):
-                raise ValueError(f"{agent}: action must be a dict with keys {sorted(space.spaces)}, got "
-                                 f"{type(action).__name__}")
+                raise ValueError(
+                    f"{agent}: action must be a dict with keys {sorted(space.spaces)}, got "
+                    f"{type(action).__name__}"
+                )
             for key in action:
                 if key not in space.spaces:
                     raise ValueError(f"{agent}: unknown action key '{key}' (expected {sorted(space.spaces)})")
@@ -485,14 +507,17 @@ class VectorEnv:
         return {key: out[key] for key in keys}
 
 
-def _check_part(agent: str, key: str, space: gymnasium.Space, value: Any, n: int,
-                live: np.ndarray) -> np.ndarray:
+def _check_part(
+    agent: str, key: str, space: gymnasium.Space, value: Any, n: int, live: np.ndarray
+) -> np.ndarray:
     """One key of one agent's batched action, checked against the single env's subspace."""
     if isinstance(space, gymnasium.spaces.Discrete):
         arr = np.asarray(value)
         if arr.shape != (n,) or not np.issubdtype(arr.dtype, np.integer):
-            raise ValueError(f"{agent}: action '{key}' must be an integer array of shape ({n},), got "
-                             f"dtype {arr.dtype} shape {arr.shape}")
+            raise ValueError(
+                f"{agent}: action '{key}' must be an integer array of shape ({n},), got "
+                f"dtype {arr.dtype} shape {arr.shape}"
+            )
         lo, hi = int(space.start), int(space.start) + int(space.n) - 1
         bad = live & ((arr < lo) | (arr > hi))
         if bad.any():
@@ -503,8 +528,10 @@ def _check_part(agent: str, key: str, space: gymnasium.Space, value: Any, n: int
         try:
             arr = np.asarray(value, dtype=np.float64)
         except (TypeError, ValueError):
-            raise ValueError(f"{agent}: action '{key}' must be a number array of shape ({n}, "
-                             f"{', '.join(map(str, space.shape))})") from None
+            raise ValueError(
+                f"{agent}: action '{key}' must be a number array of shape ({n}, "
+                f"{', '.join(map(str, space.shape))})"
+            ) from None
         if arr.shape != (n, *space.shape):
             raise ValueError(f"{agent}: action '{key}' must have shape {(n, *space.shape)}, got {arr.shape}")
         rows = arr[live]
@@ -517,8 +544,10 @@ def _check_part(agent: str, key: str, space: gymnasium.Space, value: Any, n: int
         inside = inside.reshape(len(rows), -1).all(axis=1)
         if not inside.all():
             i = int(np.nonzero(live)[0][np.nonzero(~inside)[0][0]])
-            raise ValueError(f"{agent}: action '{key}' must lie in [{low.min()}, {high.max()}], got "
-                             f"{arr[i].tolist()} (env {i})")
+            raise ValueError(
+                f"{agent}: action '{key}' must lie in [{low.min()}, {high.max()}], got "
+                f"{arr[i].tolist()} (env {i})"
+            )
         return arr
     raise TypeError(f"{agent}: action key '{key}' has an unsupported space {space}")
 
@@ -533,3 +562,25 @@ def _join(parts: list[dict[str, Any]] | list[np.ndarray]) -> Any:
     if isinstance(first, dict):
         return {key: _join([part[key] for part in parts]) for key in first}
     raise TypeError(f"cannot join {type(first).__name__}")
+
+
+def expand_grids(out: dict[str, Any], static_grid: np.ndarray, agents: list[str]) -> None:
+    """Replace a slice result's compact ``flames``/``grid_rows`` by ``out["grid"][agent]``: float32
+    (N, F, 3, G, G), the static channels of ``static_grid`` and the env's flames where the agent was
+    observed, zeros elsewhere (as the single env's observations would have been written)."""
+    flames = out.pop("flames")
+    rows = out.pop("grid_rows")
+    n = flames.shape[0]
+    full = np.empty((n, *static_grid.shape), np.float32)
+    full[:] = static_grid
+    full[:, :, 1] = flames
+    grids = {}
+    for agent in agents:
+        live = rows[agent]
+        if live.all():
+            grids[agent] = full.copy()
+        else:
+            grid = np.zeros_like(full)
+            grid[live] = full[live]
+            grids[agent] = grid
+    out["grid"] = grids

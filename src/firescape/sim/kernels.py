@@ -5,6 +5,11 @@ rows. Each phase reads the state as it was at the start of the tick and writes i
 arrays (or to fields no other person reads in the same phase), which are applied afterwards.
 The integer constants mirror the IntEnums of ``firescape.sim.state`` and ``firescape.building``
 (checked by a test).
+
+``advance`` runs ``tick`` in a loop until the caller has something to look at (an event, the end,
+a decision due), so that a run of quiet ticks costs one call from Python. The kernels compile with
+``error_model="numpy"`` (no zero-division checks; nothing here divides by zero) and never with
+fastmath, so every result is the same, bit for bit, as the plain per-tick path.
 """
 
 from __future__ import annotations
@@ -69,7 +74,7 @@ INF = 1e18
 # ----------------------------------------------------------------------------------------------
 # grid helpers
 # ----------------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
     """March a ray through one floor's grid (DDA) from (x0, y0) metres.
 
@@ -82,6 +87,27 @@ def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
     no sign), which lets the march skip the other checks there.
     """
     rows, cols = cells_f.shape
+    return cast_ray_flat(
+        cells_f.reshape(-1),
+        burning_f.reshape(-1),
+        sign_f.reshape(-1),
+        0,
+        rows,
+        cols,
+        x0,
+        y0,
+        angle,
+        max_dist,
+        cs,
+        hits,
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def cast_ray_flat(kinds, burn, sign, base, rows, cols, x0, y0, angle, max_dist, cs, hits):
+    """``cast_ray`` on flattened grids: the floor's cells are ``kinds[base : base + rows * cols]`` (and
+    the same for ``burn``; ``sign`` holds 4 entries per cell from ``4 * base``). Flat indices in
+    ``hits`` are within the floor, as ``cast_ray`` reports them."""
     for k in range(6):
         hits[k, 0] = -1.0
         hits[k, 1] = -1.0
@@ -117,47 +143,56 @@ def cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs, hits):
         t_dy = INF
     limit = max_dist / cs
     t = 0.0
+    # flat indexing: ``flat = cy * cols + cx`` follows the steps
+    flat = cy * cols + cx
+    step_flat_y = step_y * cols
+    flame_seen = False
     while True:
         if t_max_x < t_max_y:
             cx += step_x
+            flat += step_x
             t = t_max_x
             t_max_x += t_dx
         else:
             cy += step_y
+            flat += step_flat_y
             t = t_max_y
             t_max_y += t_dy
         if t > limit:
             return max_dist
         if cx < 0 or cy < 0 or cx >= cols or cy >= rows:
             return t * cs
-        if sign_f[cy, cx, 3] == 1:
+        g = base + flat
+        s4 = 4 * g
+        if sign[s4 + 3] == 1:
             # plain floor with no sign: only a flame can be reported here
-            if burning_f[cy, cx] and hits[1, 0] < 0:
+            if not flame_seen and burn[g]:
+                flame_seen = True
                 hits[1, 0] = t * cs
-                hits[1, 1] = cy * cols + cx
+                hits[1, 1] = flat
             continue
-        ct = cells_f[cy, cx]
+        ct = kinds[g]
         if ct == WALL:
             return t * cs
-        flat = cy * cols + cx
-        if burning_f[cy, cx] and hits[1, 0] < 0:
+        if not flame_seen and burn[g]:
+            flame_seen = True
             hits[1, 0] = t * cs
             hits[1, 1] = flat
         if ct >= DOOR and hits[ct, 0] < 0:
             hits[ct, 0] = t * cs
             hits[ct, 1] = flat
-        if sign_f[cy, cx, 0] >= 0 and hits[STAIR_DOWN, 0] < 0:
+        if sign[s4] >= 0 and hits[STAIR_DOWN, 0] < 0:
             hits[STAIR_DOWN, 0] = t * cs
-            hits[STAIR_DOWN, 1] = sign_f[cy, cx, 0]
-        if sign_f[cy, cx, 1] >= 0 and hits[STAIR_UP, 0] < 0:
+            hits[STAIR_DOWN, 1] = sign[s4]
+        if sign[s4 + 1] >= 0 and hits[STAIR_UP, 0] < 0:
             hits[STAIR_UP, 0] = t * cs
-            hits[STAIR_UP, 1] = sign_f[cy, cx, 1]
-        if sign_f[cy, cx, 2] >= 0 and hits[EXIT, 0] < 0:
+            hits[STAIR_UP, 1] = sign[s4 + 1]
+        if sign[s4 + 2] >= 0 and hits[EXIT, 0] < 0:
             hits[EXIT, 0] = t * cs
-            hits[EXIT, 1] = sign_f[cy, cx, 2]
+            hits[EXIT, 1] = sign[s4 + 2]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def line_of_sight(cells_f, x0, y0, x1, y1, cs):
     """True if no wall cell lies on the segment between the two points (metres)."""
     dist = math.hypot(x1 - x0, y1 - y0)
@@ -215,39 +250,37 @@ def line_of_sight(cells_f, x0, y0, x1, y1, cs):
     return True
 
 
-@njit(cache=True)
-def build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items):
-    """Counting sort of ACTIVE people into grid cells: ``cell_items[cell_start[k]:cell_start[k+1]]``."""
-    n_cells = n_floors * rows * cols
+@njit(cache=True, error_model="numpy")
+def build_cell_index(
+    pos, floor, status, n_floors, rows, cols, cs, cell_head, cell_count, cell_next, cell_key
+):
+    """ACTIVE people by grid cell: the people in flat cell k are ``j = cell_head[k]``, then
+    ``j = cell_next[j]`` until -1, in increasing index order; ``cell_count[k]`` counts them.
+
+    ``cell_head`` (all -1) and ``cell_count`` (all 0) persist between calls: ``cell_key[i]`` (the
+    cell person i was filed under, -1 if none) lets only the cells used last time be cleared.
+    """
     n = pos.shape[0]
-    cell_start[:] = 0
-    key = np.full(n, -1, dtype=np.int32)
     for i in range(n):
+        k = cell_key[i]
+        if k >= 0:
+            cell_head[k] = -1
+            cell_count[k] = 0
+    # walking backwards, so that each cell's list runs in increasing index order
+    for i in range(n - 1, -1, -1):
         if status[i] != ACTIVE:
+            cell_key[i] = -1
             continue
         c = min(cols - 1, max(0, int(pos[i, 0] / cs)))
         r = min(rows - 1, max(0, int(pos[i, 1] / cs)))
         k = (floor[i] * rows + r) * cols + c
-        key[i] = k
-        cell_start[k + 1] += 1
-    for k in range(n_cells):
-        cell_start[k + 1] += cell_start[k]
-    # place each person at the end of its cell's run, walking backwards to keep index order
-    for i in range(n - 1, -1, -1):
-        k = key[i]
-        if k >= 0:
-            cell_start[k + 1] -= 1
-            cell_items[cell_start[k + 1]] = i
-    # cell_start[k + 1] now holds the start of cell k; shift back by one cell
-    for k in range(n_cells):
-        cell_start[k] = cell_start[k + 1]
-    cell_start[n_cells] = 0
-    for i in range(n):
-        if key[i] >= 0:
-            cell_start[n_cells] += 1
+        cell_key[i] = k
+        cell_next[i] = cell_head[k]
+        cell_head[k] = i
+        cell_count[k] += 1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def in_memory(memory, i, cell):
     for k in range(memory.shape[1]):
         if memory[i, k] == cell:
@@ -255,7 +288,7 @@ def in_memory(memory, i, cell):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def near_memory(memory, i, x, y, cols, cs, radius):
     for k in range(memory.shape[1]):
         m = memory[i, k]
@@ -267,7 +300,7 @@ def near_memory(memory, i, x, y, cols, cs, radius):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def push_memory(memory, memory_head, i, cell):
     if in_memory(memory, i, cell):
         return
@@ -275,7 +308,7 @@ def push_memory(memory, memory_head, i, cell):
     memory_head[i] = (memory_head[i] + 1) % memory.shape[1]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def chain_reaches_robot(old_leader_kind, old_leader_id, j, i):
     """Whether following person ``j`` would put ``i`` in a robot-led tree (no loop back to ``i``)."""
     for _ in range(old_leader_kind.shape[0] + 1):
@@ -290,7 +323,7 @@ def chain_reaches_robot(old_leader_kind, old_leader_id, j, i):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def direction_ok(free, new, angle, heading, bar, tier):
     """Whether a ray is a candidate exploration direction in the given preference tier."""
     if free < 1.5 or free < bar:
@@ -302,7 +335,7 @@ def direction_ok(free, new, angle, heading, bar, tier):
     return tier == 1 or abs(angle_diff(angle, heading)) <= 0.55 * math.pi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def angle_diff(a, b):
     d = (a - b) % (2.0 * math.pi)
     if d > math.pi:
@@ -313,7 +346,7 @@ def angle_diff(a, b):
 # ----------------------------------------------------------------------------------------------
 # fire
 # ----------------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def spread_fire(cells, burning, floor_on_fire, seed, tick, p_ignite, new_burning, spread_count, exposure):
     """Stochastic CA: each burning cell ignites each 4-neighbour FLOOR/DOOR cell with prob p_ignite.
 
@@ -324,47 +357,131 @@ def spread_fire(cells, burning, floor_on_fire, seed, tick, p_ignite, new_burning
     Reads ``burning`` only; writes ``new_burning`` (a copy with the new cells set) and adds the
     number of spread fires per floor to ``spread_count``. Returns the number of new cells.
     """
-    n_floors, rows, cols = cells.shape
+    n_cells = burning.size
+    cand = np.empty(n_cells, dtype=np.int32)
+    new = np.empty(n_cells, dtype=np.int32)
     new_burning[:] = burning
-    made = 0
-    cand = np.empty(4 * rows * cols, dtype=np.int32)
-    for f in range(n_floors):
-        if not floor_on_fire[f]:
+    none = np.empty(0, np.uint64)
+    dead = np.zeros(n_cells, dtype=np.bool_)
+    made = spread_fire_cells(
+        cells,
+        burning,
+        floor_on_fire,
+        seed,
+        tick,
+        p_ignite,
+        spread_count,
+        exposure,
+        cand,
+        new,
+        none,
+        dead,
+        none,
+    )
+    flat = new_burning.reshape(-1)
+    for q in range(made):
+        flat[new[q]] = True
+    return made
+
+
+@njit(cache=True, error_model="numpy")
+def spread_fire_cells(
+    cells,
+    burning,
+    floor_on_fire,
+    seed,
+    tick,
+    p_ignite,
+    spread_count,
+    exposure,
+    cand,
+    new,
+    burn_words,
+    dead,
+    dead_words,
+):
+    """``spread_fire`` without the copy: the flat indices of the cells that catch fire go to ``new``
+    (int32, ``burning.size``; ``cand`` is scratch of the same size); ``burning`` is not changed.
+
+    ``burn_words``: ``burning``'s bytes as uint64 words (zero-padded at the end), to skip eight
+    cells that do not burn at a time; an empty array scans cell by cell instead. ``dead`` (bool, flat,
+    at least ``burning.size``; ``dead_words`` its bytes as words, like ``burn_words``) marks burning
+    cells found with no neighbour left to ignite: fire never goes out and cell kinds never change, so
+    they are skipped from then on. Keep it for the episode (all False at its start).
+    """
+    n_floors, rows, cols = cells.shape
+    plane = rows * cols
+    n_cells = n_floors * plane
+    burn = burning.reshape(-1)
+    kind = cells.reshape(-1)
+    expo = exposure.reshape(-1)
+    n_cand = 0
+    use_words = burn_words.size * 8 >= n_cells
+    n_blocks = burn_words.size if use_words else (n_cells + 7) // 8
+    for w in range(n_blocks):
+        if use_words and (burn_words[w] & ~dead_words[w]) == 0:
             continue
-        n_cand = 0
-        for r in range(rows):
-            for c in range(cols):
-                if not burning[f, r, c]:
+        for k in range(w * 8, min(n_cells, w * 8 + 8)):
+            if not burn[k] or dead[k]:
+                continue
+            f = k // plane
+            if not floor_on_fire[f]:
+                continue
+            rem = k - f * plane
+            r = rem // cols
+            c = rem - r * cols
+            n_open = 0
+            for m in range(4):
+                if m == 0:
+                    if r + 1 >= rows:
+                        continue
+                    kk = k + cols
+                elif m == 1:
+                    if r == 0:
+                        continue
+                    kk = k - cols
+                elif m == 2:
+                    if c + 1 >= cols:
+                        continue
+                    kk = k + 1
+                else:
+                    if c == 0:
+                        continue
+                    kk = k - 1
+                if burn[kk]:
                     continue
-                for m in range(4):
-                    rr = r + (1 if m == 0 else -1 if m == 1 else 0)
-                    cc = c + (1 if m == 2 else -1 if m == 3 else 0)
-                    if rr < 0 or cc < 0 or rr >= rows or cc >= cols or burning[f, rr, cc]:
-                        continue
-                    t = cells[f, rr, cc]
-                    if t != FLOOR and t != DOOR:
-                        continue
-                    if exposure[f, rr, cc] == 0:
-                        cand[n_cand] = rr * cols + cc
-                        n_cand += 1
-                    exposure[f, rr, cc] += 1
-        for q in range(n_cand):
-            k = cand[q]
-            r = k // cols
-            c = k % cols
-            p = 1.0 - (1.0 - p_ignite) ** exposure[f, r, c]
-            exposure[f, r, c] = 0
-            if uniform(seed, tick, (f * rows + r) * cols + c, P_FIRE) < p:
-                new_burning[f, r, c] = True
-                spread_count[f] += 1
-                made += 1
+                t = kind[kk]
+                if t != FLOOR and t != DOOR:
+                    continue
+                n_open += 1
+                if expo[kk] == 0:
+                    cand[n_cand] = kk
+                    n_cand += 1
+                expo[kk] += 1
+            if n_open == 0:
+                dead[k] = True
+    made = 0
+    q_keep = 1.0 - p_ignite
+    # (1 - p)^n for n = 0..4 burning neighbours, with the power taken exactly as for an int8 count
+    keep_pow = np.empty(5)
+    for e in range(5):
+        keep_pow[e] = q_keep ** np.int8(e)
+    for q in range(n_cand):
+        kk = cand[q]
+        e = expo[kk]
+        p = 1.0 - keep_pow[e]
+        expo[kk] = 0
+        if uniform(seed, tick, kk, P_FIRE) < p:
+            new[made] = kk
+            made += 1
+            spread_count[kk // plane] += 1
     return made
 
 
 # ----------------------------------------------------------------------------------------------
 # people: perception and decisions
 # ----------------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def think(
     tick,
     t_s,
@@ -403,8 +520,9 @@ def think(
     robot_pos,
     robot_alive,
     robot_cmd,
-    cell_start,
-    cell_items,
+    cell_head,
+    cell_count,
+    cell_next,
     fov_rad,
     n_rays,
     view_range_m,
@@ -428,6 +546,12 @@ def think(
     ray_free = np.empty(3 * n_rays)
     ray_angle = np.empty(3 * n_rays)
     ray_new = np.empty(3 * n_rays, dtype=np.bool_)
+    mem_x = np.empty(memory.shape[1])
+    kinds_all = cells.reshape(-1)
+    burn_all = burning.reshape(-1)
+    signs_all = signs.reshape(-1)
+    plane = rows * cols
+    mem_y = np.empty(memory.shape[1])
     for i in range(n):
         if status[i] != ACTIVE or (tick + i) % think_every != 0:
             continue
@@ -476,7 +600,9 @@ def think(
             if n_rays > 1:
                 a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
             ray_angle[k] = a
-            free = cast_ray(cells_f, burning_f, signs[f], x, y, a, sign_range_m, cs, hits)
+            free = cast_ray_flat(
+                kinds_all, burn_all, signs_all, f * plane, rows, cols, x, y, a, sign_range_m, cs, hits
+            )
             flame_d = hits[1, 0]
             if flame_d >= 0 and flame_d < free:
                 free = flame_d
@@ -524,7 +650,9 @@ def think(
             # glances to either side: exit and stair signs in the corner of one's eye
             for g in range(2):
                 a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
-                cast_ray(cells_f, burning_f, signs[f], x, y, a, sign_range_m, cs, hits)
+                cast_ray_flat(
+                    kinds_all, burn_all, signs_all, f * plane, rows, cols, x, y, a, sign_range_m, cs, hits
+                )
                 flame_d = hits[1, 0]
                 d = hits[EXIT, 0]
                 if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
@@ -668,8 +796,10 @@ def think(
             for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
                 for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
                     k = (f * rows + rr) * cols + cc
-                    for q in range(cell_start[k], cell_start[k + 1]):
-                        j = cell_items[q]
+                    jn = cell_head[k]
+                    while jn >= 0:
+                        j = jn
+                        jn = cell_next[j]
                         if j == i or old_mode[j] != FOLLOWER or old_team[j] < 0:
                             continue
                         if not chain_reaches_robot(old_leader_kind, old_leader_id, j, i):
@@ -716,6 +846,16 @@ def think(
         longest_new = 0.0
         longest_new_ahead = 0.0
         longest = 0.0
+        # the remembered cells' centres, once (as near_memory computes them)
+        n_mem = 0
+        for q in range(memory.shape[1]):
+            m = memory[i, q]
+            if m >= 0:
+                mem_x[n_mem] = (m % cols + 0.5) * cs
+                mem_y[n_mem] = (m // cols + 0.5) * cs
+                n_mem += 1
+        mem_radius = 2.5 * cs
+        mem_r2 = mem_radius * mem_radius
         for k in range(n_all):
             if ray_free[k] < 1.5:
                 ray_new[k] = False
@@ -723,7 +863,12 @@ def think(
             d = ray_free[k] - 0.7
             ex = x + d * math.cos(ray_angle[k])
             ey = y + d * math.sin(ray_angle[k])
-            ray_new[k] = not near_memory(memory, i, ex, ey, cols, cs, 2.5 * cs)
+            near = False
+            for q in range(n_mem):
+                if (mem_x[q] - ex) ** 2 + (mem_y[q] - ey) ** 2 < mem_r2:
+                    near = True
+                    break
+            ray_new[k] = not near
             if ray_free[k] > longest:
                 longest = ray_free[k]
             if ray_new[k]:
@@ -797,7 +942,7 @@ def think(
 # ----------------------------------------------------------------------------------------------
 # people: movement
 # ----------------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def move_people(
     dt,
     t_s,
@@ -816,13 +961,15 @@ def move_people(
     memory_head,
     progress_dist,
     progress_t,
-    cell_start,
-    cell_items,
+    cell_head,
+    cell_count,
+    cell_next,
     radius,
     follow_distance_m,
     rho_max,
     gamma,
     flame_radius_m,
+    near_solid,
     new_pos,
 ):
     """Walk every active person towards its target (density-reduced speed, flame avoidance), then
@@ -830,6 +977,7 @@ def move_people(
     n = pos.shape[0]
     n_floors, rows, cols = cells.shape
     pred = pos.copy()
+    flame_far2 = flame_radius_m * flame_radius_m * (1.0 + 1e-6)
     for i in range(n):
         if status[i] != ACTIVE:
             continue
@@ -883,7 +1031,7 @@ def move_people(
         for rr in range(max(0, pr - 1), min(rows, pr + 2)):
             for cc in range(max(0, pc - 1), min(cols, pc + 2)):
                 k = (f * rows + rr) * cols + cc
-                count += cell_start[k + 1] - cell_start[k]
+                count += cell_count[k]
         reach = int(math.ceil(flame_radius_m / cs))
         for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
             for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
@@ -892,6 +1040,8 @@ def move_people(
                     qy = min(max(y, rr * cs), (rr + 1) * cs)
                     ddx = x - qx
                     ddy = y - qy
+                    if ddx * ddx + ddy * ddy > flame_far2:
+                        continue  # certainly outside the radius, whatever hypot's rounding
                     dd = math.hypot(ddx, ddy)
                     if dd < flame_radius_m:
                         w = (flame_radius_m - dd) / flame_radius_m
@@ -920,6 +1070,7 @@ def move_people(
     # bodies: Jacobi passes of pairwise separation over predicted positions (neighbours from the
     # old cell index), each followed by pushing bodies out of walls, which are hard
     min_d = 2.0 * radius
+    far_d2 = min_d * min_d * (1.0 + 1e-6)
     disp = np.zeros((n, 2))
     for _ in range(3):
         disp[:] = 0.0
@@ -932,12 +1083,16 @@ def move_people(
             for rr in range(max(0, pr - 1), min(rows, pr + 2)):
                 for cc in range(max(0, pc - 1), min(cols, pc + 2)):
                     k = (f * rows + rr) * cols + cc
-                    for q in range(cell_start[k], cell_start[k + 1]):
-                        j = cell_items[q]
+                    jn = cell_head[k]
+                    while jn >= 0:
+                        j = jn
+                        jn = cell_next[j]
                         if j == i:
                             continue
                         ddx = pred[i, 0] - pred[j, 0]
                         ddy = pred[i, 1] - pred[j, 1]
+                        if ddx * ddx + ddy * ddy > far_d2:
+                            continue  # certainly not closer than min_d, whatever hypot's rounding
                         d = math.hypot(ddx, ddy)
                         if d < min_d:
                             if d < 1e-9:
@@ -956,7 +1111,12 @@ def move_people(
             if status[i] != ACTIVE:
                 continue
             x, y = push_out_of_walls(
-                cells[floor[i]], pred[i, 0] + disp[i, 0], pred[i, 1] + disp[i, 1], radius, cs
+                cells[floor[i]],
+                near_solid[floor[i]],
+                pred[i, 0] + disp[i, 0],
+                pred[i, 1] + disp[i, 1],
+                radius,
+                cs,
             )
             pred[i, 0] = x
             pred[i, 1] = y
@@ -973,13 +1133,21 @@ def move_people(
         new_pos[i, 1] = y
 
 
-@njit(cache=True)
-def push_out_of_walls(cells_f, x, y, radius, cs):
-    """Move a body of ``radius`` at (x, y) out of the wall cells (and the grid's edge) around it."""
+@njit(cache=True, error_model="numpy")
+def push_out_of_walls(cells_f, near_solid_f, x, y, radius, cs):
+    """Move a body of ``radius`` at (x, y) out of the wall cells (and the grid's edge) around it.
+
+    ``near_solid_f[r, c]``: some cell of the 3 x 3 block round (r, c) is a wall or off the grid
+    (nothing to push from otherwise; a pass that moves nothing ends the loop, as the rest would
+    repeat it).
+    """
     rows, cols = cells_f.shape
     for _ in range(3):
         pc = int(math.floor(x / cs))
         pr = int(math.floor(y / cs))
+        if 0 <= pr < rows and 0 <= pc < cols and not near_solid_f[pr, pc]:
+            break
+        moved = False
         for rr in range(pr - 1, pr + 2):
             for cc in range(pc - 1, pc + 2):
                 solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
@@ -991,17 +1159,22 @@ def push_out_of_walls(cells_f, x, y, radius, cs):
                 qy = min(max(y, rr * cs), (rr + 1) * cs)
                 ddx = x - qx
                 ddy = y - qy
+                if ddx * ddx + ddy * ddy > radius * radius * (1.0 + 1e-6):
+                    continue  # certainly clear of this wall, whatever hypot's rounding
                 d = math.hypot(ddx, ddy)
                 if d < radius and d > 1e-9:
                     x += ddx / d * (radius - d)
                     y += ddy / d * (radius - d)
+                    moved = True
+        if not moved:
+            break
     return x, y
 
 
 # ----------------------------------------------------------------------------------------------
 # people: health, fire, exits and stairs
 # ----------------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def update_people(
     tick_index,
     seed,
@@ -1135,35 +1308,73 @@ def update_people(
 # ----------------------------------------------------------------------------------------------
 # robots
 # ----------------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bfs_field(passable, start_r, start_c, field):
     """4-connected BFS distances (in cells) from one cell over ``passable``; -1 where unreached."""
     rows, cols = passable.shape
     field[:] = -1
     if not passable[start_r, start_c]:
         return
-    queue = np.empty(rows * cols, dtype=np.int32)
+    # distances do not depend on the order of the queue; rows and columns travel with it (no division)
+    queue_r = np.empty(rows * cols, dtype=np.int32)
+    queue_c = np.empty(rows * cols, dtype=np.int32)
     head = 0
     tail = 0
     field[start_r, start_c] = 0
-    queue[tail] = start_r * cols + start_c
+    queue_r[tail] = start_r
+    queue_c[tail] = start_c
     tail += 1
     while head < tail:
-        k = queue[head]
+        r = queue_r[head]
+        c = queue_c[head]
         head += 1
-        r = k // cols
-        c = k % cols
         d = field[r, c] + 1
-        for m in range(4):
-            rr = r + (1 if m == 0 else -1 if m == 1 else 0)
-            cc = c + (1 if m == 2 else -1 if m == 3 else 0)
-            if 0 <= rr < rows and 0 <= cc < cols and passable[rr, cc] and field[rr, cc] < 0:
-                field[rr, cc] = d
-                queue[tail] = rr * cols + cc
-                tail += 1
+        if r + 1 < rows and passable[r + 1, c] and field[r + 1, c] < 0:
+            field[r + 1, c] = d
+            queue_r[tail] = r + 1
+            queue_c[tail] = c
+            tail += 1
+        if r > 0 and passable[r - 1, c] and field[r - 1, c] < 0:
+            field[r - 1, c] = d
+            queue_r[tail] = r - 1
+            queue_c[tail] = c
+            tail += 1
+        if c + 1 < cols and passable[r, c + 1] and field[r, c + 1] < 0:
+            field[r, c + 1] = d
+            queue_r[tail] = r
+            queue_c[tail] = c + 1
+            tail += 1
+        if c > 0 and passable[r, c - 1] and field[r, c - 1] < 0:
+            field[r, c - 1] = d
+            queue_r[tail] = r
+            queue_c[tail] = c - 1
+            tail += 1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
+def _passable(main_f, burning_f, clearance, rr, rc):
+    """Main-area cells clear of flames (and of cells within ``clearance`` cells of one), plus the
+    robot's own cell (rr, rc)."""
+    rows, cols = main_f.shape
+    danger = burning_f.copy()
+    for _ in range(clearance):
+        grown = danger.copy()
+        for r in range(rows):
+            for c in range(cols):
+                if danger[r, c]:
+                    for r2 in range(max(0, r - 1), min(rows, r + 2)):
+                        for c2 in range(max(0, c - 1), min(cols, c + 2)):
+                            grown[r2, c2] = True
+        danger = grown
+    passable = np.empty((rows, cols), dtype=np.bool_)
+    for r in range(rows):
+        for c in range(cols):
+            passable[r, c] = main_f[r, c] and not danger[r, c]
+    passable[rr, rc] = True
+    return passable
+
+
+@njit(cache=True, error_model="numpy")
 def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearance, field, scratch):
     """Distance field towards the goal cell over fire-free main-area cells.
 
@@ -1174,23 +1385,16 @@ def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearanc
     rows, cols = main_f.shape
     rr = min(rows - 1, max(0, int(robot_y / cs)))
     rc = min(cols - 1, max(0, int(robot_x / cs)))
-    danger = burning_f.copy()
-    for _ in range(clearance):
-        grown = danger.copy()
-        for r in range(rows):
-            for c in range(cols):
-                if danger[r, c]:
-                    for dr in range(-1, 2):
-                        for dc in range(-1, 2):
-                            if 0 <= r + dr < rows and 0 <= c + dc < cols:
-                                grown[r + dr, c + dc] = True
-        danger = grown
-    passable = main_f & ~danger
-    passable[rr, rc] = True
+    passable = _passable(main_f, burning_f, clearance, rr, rc)
+    # the usual case first: the goal's field reaches the robot (reachability is symmetric), and is
+    # then the field that the full search below would build
+    if passable[goal_r, goal_c]:
+        bfs_field(passable, goal_r, goal_c, field)
+        if field[rr, rc] >= 0:
+            return goal_r * cols + goal_c
     bfs_field(passable, rr, rc, scratch)
     if clearance > 0 and not (passable[goal_r, goal_c] and scratch[goal_r, goal_c] >= 0):
-        passable = main_f & ~burning_f
-        passable[rr, rc] = True
+        passable = _passable(main_f, burning_f, 0, rr, rc)
         bfs_field(passable, rr, rc, scratch)
     if not (passable[goal_r, goal_c] and scratch[goal_r, goal_c] >= 0):
         best = -1
@@ -1211,7 +1415,7 @@ def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearanc
     return goal_r * cols + goal_c
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def move_robots(
     dt,
     cs,
@@ -1368,7 +1572,7 @@ def move_robots(
 # ----------------------------------------------------------------------------------------------
 # one tick
 # ----------------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def tick(
     tick_index,
     t_s,
@@ -1384,7 +1588,11 @@ def tick(
     floor_has_exit,
     burning,
     floor_on_fire,
-    new_burning,
+    fire_cand,
+    fire_new,
+    burn_words,
+    burn_dead,
+    dead_words,
     exposure,
     p_ignite,
     spread_count,
@@ -1440,9 +1648,12 @@ def tick(
     ev_reached,
     ev_fire,
     ev_destroyed,
-    cell_start,
-    cell_items,
+    cell_head,
+    cell_count,
+    cell_next,
+    cell_key,
     scratch,
+    near_solid,
     active_ticks,
     fov_rad,
     n_rays,
@@ -1470,15 +1681,26 @@ def tick(
     number of people still inside (walking or on the stairs) and the number of events (people and
     robots) of this tick; adds each floor's count of walking people to ``active_ticks``."""
     n_floors, rows, cols = cells.shape
-    build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_start, cell_items)
-    # fire: the next front, from the old one
-    before = spread_count.copy()
-    spread_fire(
-        cells, burning, floor_on_fire, fire_seed, tick_index, p_ignite, new_burning, spread_count, exposure
+    build_cell_index(pos, floor, status, n_floors, rows, cols, cs, cell_head, cell_count, cell_next, cell_key)
+    # fire: the next front, from the old one (the new cells are set once everyone has moved)
+    n_new = spread_fire_cells(
+        cells,
+        burning,
+        floor_on_fire,
+        fire_seed,
+        tick_index,
+        p_ignite,
+        spread_count,
+        exposure,
+        fire_cand,
+        fire_new,
+        burn_words,
+        burn_dead,
+        dead_words,
     )
-    for f in range(n_floors):
-        if spread_count[f] != before[f]:
-            fire_changed[f] = True
+    plane = rows * cols
+    for q in range(n_new):
+        fire_changed[fire_new[q] // plane] = True
     # people decide from the old state
     old_mode = mode.copy()
     old_team = team_robot.copy()
@@ -1522,8 +1744,9 @@ def tick(
         robot_pos,
         robot_alive,
         robot_cmd,
-        cell_start,
-        cell_items,
+        cell_head,
+        cell_count,
+        cell_next,
         fov_rad,
         n_rays,
         view_range_m,
@@ -1553,18 +1776,24 @@ def tick(
         memory_head,
         progress_dist,
         progress_t,
-        cell_start,
-        cell_items,
+        cell_head,
+        cell_count,
+        cell_next,
         radius,
         follow_distance_m,
         rho_max,
         gamma,
         flame_radius_m,
+        near_solid,
         new_pos,
     )
     # apply
-    pos[:] = new_pos
-    burning[:] = new_burning
+    for i in range(pos.shape[0]):
+        pos[i, 0] = new_pos[i, 0]
+        pos[i, 1] = new_pos[i, 1]
+    burning_flat = burning.reshape(-1)
+    for q in range(n_new):
+        burning_flat[fire_new[q]] = True
     # robots plan round the fire as it now stands
     move_robots(
         dt,
@@ -1650,3 +1879,247 @@ def tick(
         if ev_reached[r] or ev_fire[r] or ev_destroyed[r]:
             n_events += 1
     return inside, n_events
+
+
+@njit(cache=True, error_model="numpy")
+def advance(
+    tick_index,
+    max_ticks,
+    max_duration_s,
+    fire_due_t,
+    scheduled_fire_t,
+    last_decision_t,
+    max_interval_s,
+    dt,
+    seed,
+    fire_seed,
+    think_every,
+    cs,
+    cells,
+    main_area,
+    signs,
+    floor_has_exit,
+    burning,
+    floor_on_fire,
+    fire_cand,
+    fire_new,
+    burn_words,
+    burn_dead,
+    dead_words,
+    exposure,
+    p_ignite,
+    spread_count,
+    fire_changed,
+    door_index,
+    door_partner,
+    door_floor,
+    door_row,
+    door_col,
+    door_land_row,
+    door_land_col,
+    door_well,
+    well_down_cell,
+    well_next_free,
+    stair_flow_per_s,
+    stair_transit_s,
+    pos,
+    new_pos,
+    floor,
+    status,
+    health,
+    mode,
+    heading,
+    speed_free,
+    leader_kind,
+    leader_id,
+    team_robot,
+    leader_seen_t,
+    leader_last,
+    target,
+    target_kind,
+    target_cell,
+    memory,
+    memory_head,
+    progress_dist,
+    progress_t,
+    nav_robot,
+    stair_door,
+    stair_arrive_t,
+    event_time,
+    person_event,
+    nav_event_robot,
+    arrived,
+    robot_pos,
+    robot_alive,
+    robot_cmd,
+    robot_goal,
+    robot_field,
+    robot_dirty,
+    robot_plan_wait,
+    robot_near_fire,
+    robot_reached_prev,
+    ev_reached,
+    ev_fire,
+    ev_destroyed,
+    cell_head,
+    cell_count,
+    cell_next,
+    cell_key,
+    scratch,
+    near_solid,
+    active_ticks,
+    fov_rad,
+    n_rays,
+    view_range_m,
+    sign_range_m,
+    follow_radius_m,
+    leader_grace_s,
+    door_preference,
+    room_door_preference,
+    stuck_time_s,
+    trust_probability,
+    radius,
+    follow_distance_m,
+    rho_max,
+    gamma,
+    flame_radius_m,
+    smoke_damage,
+    robot_speed,
+    robot_fire_radius_m,
+    robot_reach_m,
+    robot_fire_clearance,
+):
+    """Run ``tick`` again and again, stopping after the first tick that the caller has to look at.
+
+    The tick at ``tick_index`` (time ``tick_index * dt``) always runs; the loop then stops after a
+    tick with events, when the episode is done (nobody inside, or ``max_duration_s``), when an
+    external fire source is due (``t + 1e-9 >= fire_due_t``), when a live robot ``r`` has gone
+    ``max_interval_s`` since ``last_decision_t[r]``, after ``max_ticks`` ticks, and before a tick at
+    which a scheduled source is due (``t + 1e-9 >= scheduled_fire_t``, placed by the caller).
+    Returns (ticks run, people inside, events of the last tick). The time after k ticks is
+    ``(tick_index + k) * dt``, exactly as ``Simulation.step`` computes it.
+    """
+    n_ticks = 0
+    inside = 0
+    n_events = 0
+    while True:
+        t_s = tick_index * dt
+        if n_ticks > 0 and t_s + 1e-9 >= scheduled_fire_t:
+            break
+        t_end = (tick_index + 1) * dt
+        inside, n_events = tick(
+            tick_index,
+            t_s,
+            t_end,
+            dt,
+            seed,
+            fire_seed,
+            think_every,
+            cs,
+            cells,
+            main_area,
+            signs,
+            floor_has_exit,
+            burning,
+            floor_on_fire,
+            fire_cand,
+            fire_new,
+            burn_words,
+            burn_dead,
+            dead_words,
+            exposure,
+            p_ignite,
+            spread_count,
+            fire_changed,
+            door_index,
+            door_partner,
+            door_floor,
+            door_row,
+            door_col,
+            door_land_row,
+            door_land_col,
+            door_well,
+            well_down_cell,
+            well_next_free,
+            stair_flow_per_s,
+            stair_transit_s,
+            pos,
+            new_pos,
+            floor,
+            status,
+            health,
+            mode,
+            heading,
+            speed_free,
+            leader_kind,
+            leader_id,
+            team_robot,
+            leader_seen_t,
+            leader_last,
+            target,
+            target_kind,
+            target_cell,
+            memory,
+            memory_head,
+            progress_dist,
+            progress_t,
+            nav_robot,
+            stair_door,
+            stair_arrive_t,
+            event_time,
+            person_event,
+            nav_event_robot,
+            arrived,
+            robot_pos,
+            robot_alive,
+            robot_cmd,
+            robot_goal,
+            robot_field,
+            robot_dirty,
+            robot_plan_wait,
+            robot_near_fire,
+            robot_reached_prev,
+            ev_reached,
+            ev_fire,
+            ev_destroyed,
+            cell_head,
+            cell_count,
+            cell_next,
+            cell_key,
+            scratch,
+            near_solid,
+            active_ticks,
+            fov_rad,
+            n_rays,
+            view_range_m,
+            sign_range_m,
+            follow_radius_m,
+            leader_grace_s,
+            door_preference,
+            room_door_preference,
+            stuck_time_s,
+            trust_probability,
+            radius,
+            follow_distance_m,
+            rho_max,
+            gamma,
+            flame_radius_m,
+            smoke_damage,
+            robot_speed,
+            robot_fire_radius_m,
+            robot_reach_m,
+            robot_fire_clearance,
+        )
+        tick_index += 1
+        n_ticks += 1
+        if n_events > 0 or inside == 0 or t_end >= max_duration_s - 1e-9:
+            break
+        if t_end + 1e-9 >= fire_due_t or n_ticks >= max_ticks:
+            break
+        due = False
+        for r in range(robot_alive.shape[0]):
+            if robot_alive[r] and t_end - last_decision_t[r] >= max_interval_s - 1e-9:
+                due = True
+        if due:
+            break
+    return n_ticks, inside, n_events

@@ -3,7 +3,8 @@
 State lives in arrays (one entry per person, robot or cell); each tick runs the compiled kernels of
 ``firescape.sim.kernels``. Robots are driven from outside through ``set_robot_target`` and
 ``set_robot_command`` (a scripted strategy or the env); fire follows a ``FireScenario`` or, in
-``FireMode.EXTERNAL``, ``place_fire`` calls whenever ``fire_due`` is true.
+``FireMode.EXTERNAL``, ``place_fire`` calls whenever ``fire_due`` is true. ``advance`` runs the
+ticks a ``step()`` loop would pass without looking in one compiled call (same results).
 """
 
 from __future__ import annotations
@@ -179,8 +180,17 @@ class Simulation:
         self.n_people = int(sum(self.population_per_floor))
         self.n_robots = b.n_floors
         n_cells = b.n_floors * b.rows * b.cols
-        self._cell_start = np.zeros(n_cells + 1, dtype=np.int32)
-        self._cell_items = np.zeros(max(1, self.n_people), dtype=np.int32)
+        self._n_cells = n_cells
+        self._cell_next = np.zeros(max(1, self.n_people), dtype=np.int32)
+        self._fire_cand = np.zeros(n_cells, dtype=np.int32)
+        self._fire_new = np.zeros(n_cells, dtype=np.int32)
+        # cells with a wall (or the grid's edge) in their 3 x 3 block: where bodies may need pushing
+        solid = np.pad(b.cells == CellType.WALL, ((0, 0), (1, 1), (1, 1)), constant_values=True)
+        near = np.zeros((b.n_floors, b.rows, b.cols), dtype=np.bool_)
+        for dr in range(3):
+            for dc in range(3):
+                near |= solid[:, dr : dr + b.rows, dc : dc + b.cols]
+        self._near_solid = near
         self._scratch = np.zeros((b.rows, b.cols), dtype=np.int32)
         self._robot_home = []
         for f in range(b.n_floors):
@@ -200,8 +210,17 @@ class Simulation:
         n, nf, rows, cols = self.n_people, b.n_floors, b.rows, b.cols
         self.t_s = 0.0
         self.tick = 0
-        self._burning = np.zeros((nf, rows, cols), dtype=np.bool_)
-        self._new_burning = np.zeros_like(self._burning)
+        # the burning cells, in a zero-padded buffer that the fire kernel also reads as uint64 words
+        n_cells = nf * rows * cols
+        buf = np.zeros(-(-n_cells // 8) * 8, dtype=np.bool_)
+        self._burning = buf[:n_cells].reshape(nf, rows, cols)
+        self._burn_words = buf.view(np.uint64)
+        # burning cells with nothing left to ignite round them (found by the fire kernel)
+        self._burn_dead = np.zeros(len(buf), dtype=np.bool_)
+        self._dead_words = self._burn_dead.view(np.uint64)
+        self._cell_head = np.full(self._n_cells, -1, dtype=np.int32)
+        self._cell_count = np.zeros(self._n_cells, dtype=np.int32)
+        self._cell_key = np.full(max(1, self.n_people), -1, dtype=np.int32)
         self._exposure = np.zeros((nf, rows, cols), dtype=np.int8)
         self._spread = np.zeros(nf, dtype=np.int64)
         self._fire_changed = np.zeros(nf, dtype=np.bool_)
@@ -277,6 +296,7 @@ class Simulation:
         self._tick_args = self._kernel_args()
         self._n_inside = self.n_people
         self._n_events = 0
+        self._no_decisions = np.zeros(self.n_robots)
 
     def _kernel_args(self) -> tuple:
         """Everything ``kernels.tick`` takes after (tick, t_s, t_end): the state arrays (updated in
@@ -294,7 +314,11 @@ class Simulation:
             self._floor_has_exit,
             self._burning,
             self._floor_on_fire,
-            self._new_burning,
+            self._fire_cand,
+            self._fire_new,
+            self._burn_words,
+            self._burn_dead,
+            self._dead_words,
             self._exposure,
             self._p_ignite,
             self._spread,
@@ -350,9 +374,12 @@ class Simulation:
             self._ev_reached,
             self._ev_fire,
             self._ev_destroyed,
-            self._cell_start,
-            self._cell_items,
+            self._cell_head,
+            self._cell_count,
+            self._cell_next,
+            self._cell_key,
             self._scratch,
+            self._near_solid,
             self._active_ticks,
             math.radians(cfg.fov_deg),
             cfg.n_rays,
@@ -635,6 +662,54 @@ class Simulation:
         self._last_placements, self._placements = self._placements, []
         self.t_s = t_end
         self.tick += 1
+
+    def advance(
+        self,
+        last_decision_t: np.ndarray | None = None,
+        max_interval_s: float = math.inf,
+        max_ticks: int = 1 << 30,
+    ) -> int:
+        """Advance one or more ticks in one compiled call; returns how many ticks ran.
+
+        The same as calling ``step()`` until the first tick after which the caller must look:
+        one with events (``had_events``), ``done``, ``fire_due``, a live robot ``r`` with
+        ``t_s - last_decision_t[r] >= max_interval_s - 1e-9``, or ``max_ticks`` ticks; it also stops
+        before a tick at which a scheduled source is placed. Only the state after the last tick can
+        be read (its ``events``, ``had_events``), so the ticks skipped over are exactly those a
+        ``step()`` loop would have passed without looking. A tick that places fire, or any tick
+        while ``step`` is replaced on the instance, runs through ``step()`` itself.
+        """
+        if self._seed is None:
+            raise RuntimeError("call reset(seed) before advance()")
+        cfg = self.config
+        mode = self.fire.mode
+        scheduled = mode not in (FireMode.NONE, FireMode.EXTERNAL)
+        next_fire = self.next_fire_time()
+        if (
+            self._placements
+            or (scheduled and self.t_s + 1e-9 >= next_fire)
+            or max_ticks <= 1
+            or "step" in self.__dict__  # a hook on step() (tests, tools) sees every tick
+        ):
+            self.step()  # placements of this tick: the plain path
+            return 1
+        if last_decision_t is None:
+            last_decision_t = self._no_decisions
+        self._events_cache = None
+        n, self._n_inside, self._n_events = K.advance(
+            self.tick,
+            int(max_ticks),
+            cfg.max_duration_s,
+            next_fire if mode == FireMode.EXTERNAL else math.inf,
+            next_fire if scheduled else math.inf,
+            np.asarray(last_decision_t, dtype=np.float64),
+            float(max_interval_s),
+            *self._tick_args,
+        )
+        self._last_placements = []
+        self.tick += n
+        self.t_s = self.tick * cfg.dt_s
+        return n
 
     # ------------------------------------------------------------------ reading
     @property
