@@ -42,7 +42,11 @@ def test_agents_are_one_robot_per_floor_plus_fire_only_when_adversarial() -> Non
     assert firescape.parallel_env(fire="random", **SMALL).possible_agents == ["robot_0", "robot_1", "robot_2"]
     assert firescape.parallel_env(fire="level", **SMALL).possible_agents == ["robot_0", "robot_1", "robot_2"]
     assert firescape.parallel_env(fire="adversary", **SMALL).possible_agents == [
-        "robot_0", "robot_1", "robot_2", "fire"]
+        "robot_0",
+        "robot_1",
+        "robot_2",
+        "fire",
+    ]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -134,9 +138,15 @@ def test_vector_env_rejects_a_bad_config_before_starting_workers(config: dict, k
         firescape.vector_env(2, workers=2, **config)
 
 
-@pytest.mark.parametrize(("kwargs", "word"), [
-    ({"num_envs": 0}, "num_envs"), ({"num_envs": 2.0}, "num_envs"),
-    ({"num_envs": 2, "workers": -1}, "workers"), ({"num_envs": 2, "seed": "zero"}, "seed")])
+@pytest.mark.parametrize(
+    ("kwargs", "word"),
+    [
+        ({"num_envs": 0}, "num_envs"),
+        ({"num_envs": 2.0}, "num_envs"),
+        ({"num_envs": 2, "workers": -1}, "workers"),
+        ({"num_envs": 2, "seed": "zero"}, "seed"),
+    ],
+)
 def test_vector_env_rejects_bad_batch_arguments(kwargs: dict, word: str) -> None:
     with pytest.raises(ValueError, match=word):
         firescape.vector_env(**kwargs)
@@ -170,8 +180,9 @@ BAD_ACTIONS = [
 ]
 
 
-@pytest.mark.parametrize(("agent", "key", "value", "why"), BAD_ACTIONS,
-                         ids=[f"{a}-{k}-{w}" for a, k, _, w in BAD_ACTIONS])
+@pytest.mark.parametrize(
+    ("agent", "key", "value", "why"), BAD_ACTIONS, ids=[f"{a}-{k}-{w}" for a, k, _, w in BAD_ACTIONS]
+)
 def test_bad_action_raises_value_error_naming_the_agent(agent: str, key: str, value, why: str) -> None:
     env = firescape.parallel_env(fire="adversary", **SMALL)
     env.reset(seed=0)  # the first fire source is due at t = 0, so the fire's action is used
@@ -210,8 +221,11 @@ def test_a_refused_step_leaves_the_env_unchanged() -> None:
 
 def _batched_good(venv) -> dict:
     n = venv.num_envs
-    actions = {a: {"target": np.zeros((n, 2), np.float32), "command": np.zeros(n, np.int64)}
-               for a in venv.possible_agents if a != "fire"}
+    actions = {
+        a: {"target": np.zeros((n, 2), np.float32), "command": np.zeros(n, np.int64)}
+        for a in venv.possible_agents
+        if a != "fire"
+    }
     if "fire" in venv.possible_agents:
         actions["fire"] = {"floor": np.zeros(n, np.int64), "position": np.zeros((n, 2), np.float32)}
     return actions
@@ -231,14 +245,21 @@ def _spoil(actions: dict, agent: str, key: str, kind: str) -> None:
     actions[agent][key] = value
 
 
-BATCHED_BAD = [("robot_0", "target", "shape"), ("robot_1", "target", "nan"), ("robot_2", "target", "range"),
-               ("robot_0", "command", "range"), ("robot_1", "command", "float"), ("fire", "floor", "range"),
-               ("fire", "position", "nan")]
+BATCHED_BAD = [
+    ("robot_0", "target", "shape"),
+    ("robot_1", "target", "nan"),
+    ("robot_2", "target", "range"),
+    ("robot_0", "command", "range"),
+    ("robot_1", "command", "float"),
+    ("fire", "floor", "range"),
+    ("fire", "position", "nan"),
+]
 
 
 @pytest.mark.parametrize(("agent", "key", "kind"), BATCHED_BAD, ids=["-".join(b) for b in BATCHED_BAD])
-def test_vector_env_bad_action_raises_naming_the_agent_and_changes_nothing(agent: str, key: str,
-                                                                          kind: str) -> None:
+def test_vector_env_bad_action_raises_naming_the_agent_and_changes_nothing(
+    agent: str, key: str, kind: str
+) -> None:
     venv = firescape.vector_env(3, seed=5, fire="adversary", **SMALL)
     venv.reset()
     before = venv.state()
@@ -433,3 +454,30 @@ def test_vector_env_auto_resets_with_the_next_seed_and_keeps_the_final_observati
     _, infos = venv.reset(seed=40)  # back to each env's first episode
     np.testing.assert_array_equal(infos["episode_seed"], [40, 40 + 1_000_003])
     venv.close()
+
+
+def test_observations_have_the_same_shape_on_every_level_and_fire_mode():
+    import firescape
+
+    shapes = set()
+    for fire, level in (("random", "L3"), ("adversary", "L3"), ("none", "L3")) + tuple(
+        ("level", f"L{k}") for k in range(1, 6)
+    ):
+        env = firescape.parallel_env(fire=fire, level=level, population=12)
+        shapes.add(env.observation_space("robot_0")["vector"].shape)
+        obs, _ = env.reset(seed=0)
+        assert obs["robot_0"]["vector"].shape in shapes
+    assert len(shapes) == 1, shapes
+
+
+def test_actions_of_an_agent_live_in_no_env_are_not_checked():
+    import gymnasium
+
+    from firescape.env.vector import _check_part
+
+    box = gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32)
+    nowhere = np.zeros(3, dtype=bool)
+    out = _check_part("robot_0", "target", box, np.full((3, 2), np.nan), 3, nowhere)
+    assert out.shape == (3, 2)
+    with pytest.raises(ValueError, match="robot_0.*not finite"):
+        _check_part("robot_0", "target", box, np.full((3, 2), np.nan), 3, np.array([False, True, False]))

@@ -83,23 +83,32 @@ def test_a_checkpoint_and_a_run_folder_are_learned_strategies_too(tmp_path, poli
         }
 
 
-def test_a_policy_trained_on_random_fire_runs_on_levels_with_fewer_sources(tmp_path):
-    # random fire has 8 source slots, L1 4 and no fire 0: the missing slots are absent sources (zeros)
+def test_a_policy_trained_on_random_fire_runs_on_every_level_unpadded(tmp_path):
+    # the env gives every level as many source slots as random fire has (8)
     path = save_policy(tmp_path / "random.pt", tiny_actor(fire="random"))
     rows = run_episodes(default_building(), str(path), ["none", "L1", "random"], [3], progress=False)
     assert [r["level"] for r in rows] == ["none", "L1", "random"]
     assert rows[0]["spread_fires"] == 0 and rows[0]["fire_deaths"] == 0
+    assert make_strategy(str(path)).bind(default_building(), "L1")._pad == 0
+
+
+def test_a_policy_trained_with_more_source_slots_runs_with_the_missing_ones_as_zeros(tmp_path):
+    # trained with 12 sources per episode, run where there are 8: 4 slots of absent sources (zeros)
+    path = save_policy(tmp_path / "random12.pt", tiny_actor(fire="random", sim={"fire_sources": 12}))
     bound = make_strategy(str(path)).bind(default_building(), "L1")
     obs, _ = bound.env.reset(seed=0)
     vector = obs["robot_0"]["vector"][None]
     padded = np.insert(vector, [bound._pad_at] * bound._pad, 0.0, axis=1)[0]
-    assert padded.shape == (294,) and bound._pad == 16
+    assert padded.shape == (310,) and bound._pad == 16
+    people_robots_time = 4 * 60 + 5 * 3 + 1
+    assert bound._pad_at == people_robots_time + 4 * 8  # after the env's 8 source slots
     assert np.array_equal(padded[: bound._pad_at], vector[0, : bound._pad_at])
     assert not padded[bound._pad_at : bound._pad_at + 16].any()
     assert np.array_equal(padded[-6:], vector[0, -6:])  # burning fractions and the floor one-hot
 
 
-def test_a_policy_trained_on_fewer_source_slots_is_refused_on_a_level_with_more(policy):
+def test_a_policy_trained_on_fewer_source_slots_is_refused_on_a_level_with_more(tmp_path):
+    policy = save_policy(tmp_path / "policy.pt", tiny_actor(fire="random", sim={"fire_sources": 4}))
     with pytest.raises(ValueError, match=r"policy\.pt: the policy expects .*fire 'L5' \(8 source slots\)"):
         run_episodes(default_building(), str(policy), "L5", [0], progress=False)
 
@@ -125,8 +134,8 @@ def test_a_policy_with_other_observation_shapes_is_refused_naming_the_file(tmp_p
     path = save_policy(tmp_path / "small.pt", tiny_actor(population=15))
     with pytest.raises(
         ValueError,
-        match=r"small\.pt: the policy expects observations .*vector \(98,\).*"
-        r"gives .*vector \(278,\)",
+        match=r"small\.pt: the policy expects observations .*vector \(114,\).*"
+        r"gives .*vector \(294,\)",
     ):
         run_episodes(default_building(), str(path), "L1", [0], progress=False)
 

@@ -37,7 +37,7 @@ def test_the_export_has_the_documented_inputs_outputs_and_a_dynamic_batch(export
     for batch in (1, 5):
         feed = {
             "grid": np.zeros((batch, 3, 3, 40, 40), np.float32),
-            "vector": np.zeros((batch, 278), np.float32),
+            "vector": np.zeros((batch, 294), np.float32),
             "h": np.zeros((batch, 16), np.float32),
             "c": np.zeros((batch, 16), np.float32),
         }
@@ -52,7 +52,7 @@ def test_the_export_carries_the_env_settings_as_metadata(exported):
     props = meta.custom_metadata_map
     assert props["firescape_format"] == ONNX_FORMAT
     assert json.loads(props["env"]) == load_policy(policy).env
-    assert json.loads(props["obs"]) == {"grid_shape": [3, 3, 40, 40], "vector_dim": 278}
+    assert json.loads(props["obs"]) == {"grid_shape": [3, 3, 40, 40], "vector_dim": 294}
     assert props["memory_size"] == "16" and props["step"] == "100"
 
 

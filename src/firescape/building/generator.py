@@ -54,8 +54,9 @@ class _Style:
 
 SMALL_ROOMS = _Style(block_max=14, room_max=7, room_min=3, door_w=1, corridor_door_p=0.75, extra_door_p=0.1)
 LARGE_ROOMS = _Style(block_max=26, room_max=13, room_min=4, door_w=2, corridor_door_p=0.9, extra_door_p=0.2)
-OPEN_HALL = _Style(block_max=0, room_max=8, room_min=3, door_w=2, corridor_door_p=1.0, extra_door_p=0.0,
-                   hall=True)
+OPEN_HALL = _Style(
+    block_max=0, room_max=8, room_min=3, door_w=2, corridor_door_p=1.0, extra_door_p=0.0, hall=True
+)
 
 
 @dataclass(frozen=True)
@@ -100,8 +101,12 @@ def generate_building_data(
     name: str | None = None,
 ) -> dict[str, Any]:
     """The generated building as building-file data (what ``yaml.safe_load`` of its file gives)."""
-    for label, value, low in (("n_floors", n_floors, 1), ("rows", rows, MIN_ROWS), ("cols", cols, MIN_COLS),
-                              ("population_per_floor", population_per_floor, 0)):
+    for label, value, low in (
+        ("n_floors", n_floors, 1),
+        ("rows", rows, MIN_ROWS),
+        ("cols", cols, MIN_COLS),
+        ("population_per_floor", population_per_floor, 0),
+    ):
         if not isinstance(value, (int, np.integer)) or isinstance(value, bool) or value < low:
             raise ValueError(f"{label} must be a whole number >= {low}, got {value!r}")
     rng = np.random.default_rng(seed)
@@ -109,8 +114,9 @@ def generate_building_data(
     low_x = int(rng.integers(6, half - 3 + 1))
     high_x = int(rng.integers(half + 1, cols - 8 + 1))
     xn, xs = (high_x, low_x) if rng.random() < 0.5 else (low_x, high_x)
-    geo = _Geometry(grid_rows=rows + 2 * WELL_DEPTH, cols=cols, top=WELL_DEPTH, bottom=WELL_DEPTH + rows - 1,
-                    xn=xn, xs=xs)
+    geo = _Geometry(
+        grid_rows=rows + 2 * WELL_DEPTH, cols=cols, top=WELL_DEPTH, bottom=WELL_DEPTH + rows - 1, xn=xn, xs=xs
+    )
 
     floors = []
     for f in range(n_floors):
@@ -125,11 +131,13 @@ def generate_building_data(
             _stairwells(grid, geo, f, n_floors)
         if f == 0:
             _exits(rng, grid, geo)
-        floors.append({
-            "name": f"Floor {f + 1}",
-            "population": int(population_per_floor),
-            "map": "\n".join(bytes(line).decode("ascii") for line in grid) + "\n",
-        })
+        floors.append(
+            {
+                "name": f"Floor {f + 1}",
+                "population": int(population_per_floor),
+                "map": "\n".join(bytes(line).decode("ascii") for line in grid) + "\n",
+            }
+        )
     stairwells = []
     if n_floors > 1:
         g = geo.grid_rows
@@ -288,8 +296,9 @@ def _neighbour_walls(rooms: list[tuple[int, int, int, int]]) -> list[tuple[int, 
     return out
 
 
-def _door(rng: np.random.Generator, grid: np.ndarray, fixed: int, lo: int, hi: int, is_row: bool,
-          width: int) -> None:
+def _door(
+    rng: np.random.Generator, grid: np.ndarray, fixed: int, lo: int, hi: int, is_row: bool, width: int
+) -> None:
     """A door of ``width`` cells (1 if the wall is short) in a wall at ``fixed``, within [lo, hi]."""
     width = width if hi - lo + 1 >= 4 else 1
     start = int(rng.integers(lo, hi - width + 2))

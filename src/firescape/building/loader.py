@@ -125,8 +125,9 @@ class _Context:
 # structure and type checks
 
 
-def _check_keys(ctx: _Context, obj: Any, allowed: tuple[str, ...], required: tuple[str, ...],
-                what: str, **loc: Any) -> Mapping[str, Any]:
+def _check_keys(
+    ctx: _Context, obj: Any, allowed: tuple[str, ...], required: tuple[str, ...], what: str, **loc: Any
+) -> Mapping[str, Any]:
     """``obj`` must be a mapping with only ``allowed`` keys and all ``required`` ones."""
     if not isinstance(obj, Mapping):
         raise ctx.error(
@@ -158,7 +159,8 @@ def _parse_span(ctx: _Context, value: Any, key: str, **loc: Any) -> tuple[int, i
         raise ctx.error(
             "expected a list [first, last] of two whole numbers (1-based, inclusive), "
             f"got {_describe(value)}",
-            key=key, **loc,
+            key=key,
+            **loc,
         )
     first, last = value
     if first < 1 or last < first:
@@ -166,14 +168,16 @@ def _parse_span(ctx: _Context, value: Any, key: str, **loc: Any) -> tuple[int, i
     return first, last
 
 
-def _parse_rect(ctx: _Context, obj: Any, allowed: tuple[str, ...], what: str, **loc: Any) -> tuple[
-        tuple[int, int], tuple[int, int]]:
+def _parse_rect(
+    ctx: _Context, obj: Any, allowed: tuple[str, ...], what: str, **loc: Any
+) -> tuple[tuple[int, int], tuple[int, int]]:
     m = _check_keys(ctx, obj, allowed, RECT_KEYS, what, **loc)
     return _parse_span(ctx, m["rows"], "rows", **loc), _parse_span(ctx, m["cols"], "cols", **loc)
 
 
-def _check_rect_range(ctx: _Context, rows: tuple[int, int], cols: tuple[int, int], n_rows: int, n_cols: int,
-                      **loc: Any) -> Rect:
+def _check_rect_range(
+    ctx: _Context, rows: tuple[int, int], cols: tuple[int, int], n_rows: int, n_cols: int, **loc: Any
+) -> Rect:
     """Rect (0-based) from a 1-based rectangle that must lie on the map."""
     if rows[1] > n_rows:
         raise ctx.error(
@@ -203,15 +207,17 @@ def _parse_map(ctx: _Context, text: Any, floor: int) -> list[str]:
             c = next(i for i, ch in enumerate(line) if ch not in allowed)
             raise ctx.error(
                 f"unknown map character {line[c]!r}; allowed characters: {_CHAR_HELP}",
-                floor=floor, row=r, col=c + 1,
+                floor=floor,
+                row=r,
+                col=c + 1,
             )
         if not line:
-            raise ctx.error("empty map row; every row needs the same number of columns",
-                            floor=floor, row=r)
+            raise ctx.error("empty map row; every row needs the same number of columns", floor=floor, row=r)
         if len(line) != width:
             raise ctx.error(
                 f"ragged map: row {r} has {len(line)} columns, expected {width} like row 1",
-                floor=floor, row=r,
+                floor=floor,
+                row=r,
             )
     return lines
 
@@ -239,10 +245,15 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
     if not isinstance(name, str) or not name.strip():
         raise ctx.error(f"expected a non-empty text, got {_describe(name)}", key="name")
     cell_size = top.get("cell_size_m", 1.0)
-    if (not isinstance(cell_size, (int, float)) or isinstance(cell_size, bool)
-            or not math.isfinite(cell_size) or cell_size <= 0):
-        raise ctx.error(f"expected a number > 0 (metres per cell), got {_describe(cell_size)}",
-                        key="cell_size_m")
+    if (
+        not isinstance(cell_size, (int, float))
+        or isinstance(cell_size, bool)
+        or not math.isfinite(cell_size)
+        or cell_size <= 0
+    ):
+        raise ctx.error(
+            f"expected a number > 0 (metres per cell), got {_describe(cell_size)}", key="cell_size_m"
+        )
 
     # stairwells: names and rectangles (range checked once the map size is known)
     raw_wells = top.get("stairwells", [])
@@ -260,8 +271,9 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
         if not isinstance(wname, str) or not wname.strip():
             raise ctx.error(f"expected a non-empty text, got {_describe(wname)}", where=label, key="name")
         if any(wname == other for other, _, _ in wells_spans):
-            raise ctx.error(f"duplicate stairwell name {wname!r}; names must be unique", where=label,
-                            key="name")
+            raise ctx.error(
+                f"duplicate stairwell name {wname!r}; names must be unique", where=label, key="name"
+            )
         rows, cols = _parse_rect(ctx, m, STAIRWELL_KEYS, "a stairwell", where=label)
         wells_spans.append((wname, rows, cols))
 
@@ -286,7 +298,8 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
         if not _is_int(pop) or pop < 0:
             raise ctx.error(
                 f"expected a whole number >= 0 (people spawned on this floor), got {_describe(pop)}",
-                floor=k, key="population",
+                floor=k,
+                key="population",
             )
         populations.append(pop)
         spawn = m.get("spawn")
@@ -297,12 +310,15 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
                 raise ctx.error(
                     "expected a non-empty list of rectangles {rows: [first, last], cols: [first, last]} "
                     f"(leave the key out to spawn anywhere), got {_describe(spawn)}",
-                    floor=k, key="spawn",
+                    floor=k,
+                    key="spawn",
                 )
-            spawn_spans.append([
-                _parse_rect(ctx, s, RECT_KEYS, "a spawn rectangle", floor=k, where=f"spawn rectangle {j}")
-                for j, s in enumerate(spawn, start=1)
-            ])
+            spawn_spans.append(
+                [
+                    _parse_rect(ctx, s, RECT_KEYS, "a spawn rectangle", floor=k, where=f"spawn rectangle {j}")
+                    for j, s in enumerate(spawn, start=1)
+                ]
+            )
         maps.append(_parse_map(ctx, m["map"], k))
 
     n_rows, n_cols = len(maps[0]), len(maps[0][0])
@@ -311,7 +327,8 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
             raise ctx.error(
                 f"the map has {len(lines)} rows and {len(lines[0])} columns, expected {n_rows} rows and "
                 f"{n_cols} columns like floor 1 (all floors must have the same size)",
-                floor=k, key="map",
+                floor=k,
+                key="map",
             )
 
     # rectangles on the map
@@ -320,8 +337,12 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
         label = f"stairwell {i} ({wname!r})"
         rect = _check_rect_range(ctx, rows, cols, n_rows, n_cols, where=label)
         for oname, orect in stairwells:
-            if not (rect.row1 < orect.row0 or orect.row1 < rect.row0
-                    or rect.col1 < orect.col0 or orect.col1 < rect.col0):
+            if not (
+                rect.row1 < orect.row0
+                or orect.row1 < rect.row0
+                or rect.col1 < orect.col0
+                or orect.col1 < rect.col0
+            ):
                 raise ctx.error(f"overlaps stairwell {oname!r}; stairwells must not overlap", where=label)
         stairwells.append((wname, rect))
     spawn_rects: list[list[Rect] | None] = []
@@ -329,10 +350,12 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
         if spans is None:
             spawn_rects.append(None)
             continue
-        spawn_rects.append([
-            _check_rect_range(ctx, rows, cols, n_rows, n_cols, floor=k, where=f"spawn rectangle {j}")
-            for j, (rows, cols) in enumerate(spans, start=1)
-        ])
+        spawn_rects.append(
+            [
+                _check_rect_range(ctx, rows, cols, n_rows, n_cols, floor=k, where=f"spawn rectangle {j}")
+                for j, (rows, cols) in enumerate(spans, start=1)
+            ]
+        )
 
     grid = np.array([[list(line) for line in lines] for lines in maps])  # (floors, rows, cols) of str
     _check_exits(ctx, grid)
@@ -359,9 +382,10 @@ def building_from_data(data: Any, *, file: str, default_name: str | None = None)
         if pop > cells:
             raise ctx.error(
                 f"population {pop} is larger than the {cells} cells where people may spawn on this floor "
-                "(room/corridor floor outside stairwells" + (", inside the spawn rectangles)" if
-                                                             spawn_rects[k - 1] else ")"),
-                floor=k, key="population",
+                "(room/corridor floor outside stairwells"
+                + (", inside the spawn rectangles)" if spawn_rects[k - 1] else ")"),
+                floor=k,
+                key="population",
             )
     _check_reachability(ctx, building)
     return building
@@ -374,16 +398,22 @@ def _check_exits(ctx: _Context, grid: np.ndarray) -> None:
 
 def _check_stair_doors(ctx: _Context, grid: np.ndarray, stairwells: list[tuple[str, Rect]]) -> None:
     """Each stair door lies in a stairwell, which has a ':' landing on that floor."""
-    listed = ", ".join(
-        f"{n!r} rows [{r.row0 + 1}, {r.row1 + 1}] cols [{r.col0 + 1}, {r.col1 + 1}]" for n, r in stairwells
-    ) or "none are defined"
+    listed = (
+        ", ".join(
+            f"{n!r} rows [{r.row0 + 1}, {r.row1 + 1}] cols [{r.col0 + 1}, {r.col1 + 1}]"
+            for n, r in stairwells
+        )
+        or "none are defined"
+    )
     for f in range(grid.shape[0]):
         stairs = (grid[f] == "^") | (grid[f] == "v")
         for r, c in zip(*np.nonzero(stairs), strict=True):
             if not any(rect.contains(int(r), int(c)) for _, rect in stairwells):
                 raise ctx.error(
                     f"stair door {str(grid[f, r, c])!r} lies in no stairwell (stairwells: {listed})",
-                    floor=f + 1, row=int(r) + 1, col=int(c) + 1,
+                    floor=f + 1,
+                    row=int(r) + 1,
+                    col=int(c) + 1,
                 )
         for wname, rect in stairwells:
             sub = grid[f, rect.row0 : rect.row1 + 1, rect.col0 : rect.col1 + 1]
@@ -407,7 +437,9 @@ def _check_partners(ctx: _Context, building: Building) -> None:
                 f"stair door shares its partner (floor {p.floor + 1}, row {p.row + 1}, column {p.col + 1}) "
                 f"with the door at floor {other.floor + 1}, row {other.row + 1}, column {other.col + 1}; "
                 "each stair door needs its own partner (put each pair at the same row and column)",
-                floor=d.floor + 1, row=d.row + 1, col=d.col + 1,
+                floor=d.floor + 1,
+                row=d.row + 1,
+                col=d.col + 1,
             )
 
 
@@ -457,7 +489,9 @@ def _check_reachability(ctx: _Context, building: Building) -> None:
         raise ctx.error(
             f"no exit can be reached from this {ch!r} cell ({count} walkable cell(s) on this floor cannot "
             "reach an exit through doors, corridors and stairs)",
-            floor=f + 1, row=r + 1, col=c + 1,
+            floor=f + 1,
+            row=r + 1,
+            col=c + 1,
         )
 
 
@@ -499,8 +533,10 @@ def building_to_data(building: Building) -> dict[str, Any]:
         free = (building.cells[f] == CellType.FLOOR) & ~inside_well
         mask = building.spawn_mask[f] & free
         if not np.array_equal(mask, free):
-            floor["spawn"] = [_FlowMap(rows=[r.row0 + 1, r.row1 + 1], cols=[r.col0 + 1, r.col1 + 1])
-                              for r in _mask_to_rects(mask, free)]
+            floor["spawn"] = [
+                _FlowMap(rows=[r.row0 + 1, r.row1 + 1], cols=[r.col0 + 1, r.col1 + 1])
+                for r in _mask_to_rects(mask, free)
+            ]
         floor["map"] = maps[f] + "\n"
         floors.append(floor)
     return {

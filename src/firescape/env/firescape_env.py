@@ -35,8 +35,9 @@ Observations
     ``grid``: per floor three G x G channels covering the whole floor: walls, flames, exits (a cell
     of the grid is set if any building cell it covers is). ``vector`` (values in [-1, 1]): for every
     person (x, y, floor, inside), for every robot (x, y, floor, alive), the team size of each robot
-    (/ population), elapsed time (/ 300 s), for every fire source slot (x, y, floor, placed), the
-    burning fraction of each floor; robots add a one-hot of their own floor (all robots see the
+    (/ population), elapsed time (/ 300 s), for every fire source slot (x, y, floor, placed; there
+    are max(the level's sources, ``sim.fire_sources``) slots, so the shape is the same on every
+    level), the burning fraction of each floor; robots add a one-hot of their own floor (all robots see the
     same world). Positions map the floor's extent to [-1, 1], floors 1..F to [-1, 1]; absent things
     are zeros. ``state()`` is the fire agent's vector plus every floor's flame grid, flattened.
 
@@ -120,7 +121,10 @@ class FirescapeEnv(ParallelEnv):
         self.possible_agents = self.robot_agents + (["fire"] if cfg.fire == FireControl.ADVERSARY else [])
         self.agents: list[str] = []
         self._grid_index, self._static_grid = self._grid_mapping()
-        n, r, s = self.sim.n_people, self.sim.n_robots, self.sim.fire_slots
+        # as many source slots as any fire mode of this config places, so that a policy trained on
+        # random or adversarial fire sees observations of the same shape on every level
+        self._source_slots = max(self.sim.fire_slots, self.sim.config.fire_sources)
+        n, r, s = self.sim.n_people, self.sim.n_robots, self._source_slots
         self._world_dim = 4 * n + 4 * r + r + 1 + 4 * s + self.n_floors
         grid_shape = (self.n_floors, 3, cfg.grid_size, cfg.grid_size)
         grid_box = gymnasium.spaces.Box(0.0, 1.0, grid_shape, np.float32)
@@ -153,6 +157,11 @@ class FirescapeEnv(ParallelEnv):
             -1.0, 1.0, (self._world_dim + self.n_floors * cfg.grid_size * cfg.grid_size,), np.float32
         )
         self._scale = np.array([b.width_m, b.depth_m])
+
+    @property
+    def source_slots(self) -> int:
+        """Fire-source slots in the observation vector (the same for every level of a config)."""
+        return self._source_slots
 
     # ------------------------------------------------------------------ spaces
     def observation_space(self, agent: str) -> gymnasium.Space:
@@ -344,7 +353,7 @@ class FirescapeEnv(ParallelEnv):
     def _world_vector(self) -> np.ndarray:
         sim = self.sim
         nf = self.n_floors
-        n, r, slots = sim.n_people, sim.n_robots, sim.fire_slots
+        n, r, slots = sim.n_people, sim.n_robots, self._source_slots
         out = np.zeros(self._world_dim)  # float64, filled part by part, then clipped and cast
         status = sim.people_status
         inside = (status == PersonStatus.ACTIVE) | (status == PersonStatus.IN_STAIRS)

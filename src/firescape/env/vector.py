@@ -534,14 +534,13 @@ def _check_part(
             ) from None
         if arr.shape != (n, *space.shape):
             raise ValueError(f"{agent}: action '{key}' must have shape {(n, *space.shape)}, got {arr.shape}")
-        rows = arr[live]
-        finite = np.isfinite(rows.reshape(len(rows), -1)).all(axis=1)
+        rows = arr[live].reshape(int(live.sum()), int(np.prod(space.shape)))  # (live envs, size), maybe 0
+        finite = np.isfinite(rows).all(axis=1)
         if not finite.all():
             i = int(np.nonzero(live)[0][np.nonzero(~finite)[0][0]])
             raise ValueError(f"{agent}: action '{key}' is not finite: {arr[i].tolist()} (env {i})")
-        low, high = space.low.astype(np.float64), space.high.astype(np.float64)
-        inside = (rows >= low - _RANGE_TOLERANCE) & (rows <= high + _RANGE_TOLERANCE)
-        inside = inside.reshape(len(rows), -1).all(axis=1)
+        low, high = space.low.astype(np.float64).ravel(), space.high.astype(np.float64).ravel()
+        inside = ((rows >= low - _RANGE_TOLERANCE) & (rows <= high + _RANGE_TOLERANCE)).all(axis=1)
         if not inside.all():
             i = int(np.nonzero(live)[0][np.nonzero(~inside)[0][0]])
             raise ValueError(

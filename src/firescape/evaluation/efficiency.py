@@ -129,9 +129,7 @@ def key_point_coefficients(
     return math.exp(ln_b), math.exp(ln_c)
 
 
-def k_from_pairs(
-    R: Any, h: Any, *, alpha: float, b: float, c: float
-) -> tuple[float, int]:
+def k_from_pairs(R: Any, h: Any, *, alpha: float, b: float, c: float) -> tuple[float, int]:
     """The median k over pairs judged equal (high R / low h vs low R / high h), and the pair count.
 
     Raises ConstantsError when no pair has both a higher R (y) and a lower h than its partner."""
@@ -343,8 +341,12 @@ def calibrate(
     weights = resolved_weights(reward)
     robots = make_strategy(strategy_name).robots_present
     sim = Simulation(
-        building, config=config, fire=FireScenario(FireMode.EXTERNAL), robots=robots,
-        population=population, training=False,
+        building,
+        config=config,
+        fire=FireScenario(FireMode.EXTERNAL),
+        robots=robots,
+        population=population,
+        training=False,
     )
     r_best, walk = best_case_reward(sim, range(seed, seed + best_seeds), weights)
     worst = [
@@ -359,8 +361,15 @@ def calibrate(
     b, c = key_point_coefficients(r_worst, r_best, alpha_value, y_worst, y_best)
     if rows is None:
         rows = run_episodes(
-            building, strategy_name, level, range(seed, seed + episodes), population=population,
-            config=config, progress=progress, workers=workers, reward=reward,
+            building,
+            strategy_name,
+            level,
+            range(seed, seed + episodes),
+            population=population,
+            config=config,
+            progress=progress,
+            workers=workers,
+            reward=reward,
         )
     R = np.array([float(r["group_return"]) for r in rows])
     h = np.array([float(r["difficulty"]) for r in rows])
@@ -397,8 +406,16 @@ def calibrate(
         ),
     }
     return EfficiencyConstants(
-        alpha=alpha_value, b=b, c=c, k=k, beta=beta, r_best=r_best, r_worst=r_worst,
-        y_worst=y_worst, y_best=y_best, how=how,
+        alpha=alpha_value,
+        b=b,
+        c=c,
+        k=k,
+        beta=beta,
+        r_best=r_best,
+        r_worst=r_worst,
+        y_worst=y_worst,
+        y_best=y_best,
+        how=how,
     )
 
 

@@ -94,8 +94,10 @@ def exp1_config_from_dict(data: dict[str, Any], *, where: str = "exp1 config") -
             if (
                 not isinstance(value, (list, tuple))
                 or not value
-                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-                           for v in value)
+                or not all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                    for v in value
+                )
             ):
                 raise ExperimentConfigError(
                     f"{where}: key 'thresholds': expected a non-empty list of numbers"
@@ -107,10 +109,16 @@ def exp1_config_from_dict(data: dict[str, Any], *, where: str = "exp1 config") -
                 continue
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:
                 raise ExperimentConfigError(
-                f"{where}: key '{key}': expected a non-negative integer, got {value!r}"
-            )
-            least = {"episodes": 1, "workers": 1, "candidates": 1, "bands": 1, "calibration_episodes": 4,
-                     "population": 1}.get(key, 0)
+                    f"{where}: key '{key}': expected a non-negative integer, got {value!r}"
+                )
+            least = {
+                "episodes": 1,
+                "workers": 1,
+                "candidates": 1,
+                "bands": 1,
+                "calibration_episodes": 4,
+                "population": 1,
+            }.get(key, 0)
             if value < least:
                 raise ExperimentConfigError(f"{where}: key '{key}': expected >= {least}")
         clean[key] = value
@@ -135,8 +143,12 @@ def fig5_table(
         for t in thresholds:
             pick = [r for r, bb, e in zip(rows, band, E, strict=True) if bb == b and e >= t]
             entry: dict[str, Any] = {
-                "band": b + 1, "h_low": float(edges[b]), "h_high": float(edges[b + 1]), "threshold": t,
-                "n": len(pick), "n_band": int((band == b).sum()),
+                "band": b + 1,
+                "h_low": float(edges[b]),
+                "h_high": float(edges[b + 1]),
+                "threshold": t,
+                "n": len(pick),
+                "n_band": int((band == b).sum()),
             }
             for m, scale in (("survival_rate", 100.0), ("global_health", 1.0)):
                 mean, sem, _ = mean_sem(float(r[m]) * scale for r in pick)
@@ -152,9 +164,16 @@ def _constants(config: Exp1Config, out: Path, building: Any, progress: bool) -> 
     if saved.exists():  # a rerun scores with the constants of the first run
         return load_constants(saved)
     constants = calibrate(
-        building, config.strategy, episodes=config.calibration_episodes, seed=config.calibration_seed,
-        level=config.level, candidates=config.candidates, population=config.population,
-        workers=config.workers, progress=progress, reward=config.reward,
+        building,
+        config.strategy,
+        episodes=config.calibration_episodes,
+        seed=config.calibration_seed,
+        level=config.level,
+        candidates=config.candidates,
+        population=config.population,
+        workers=config.workers,
+        progress=progress,
+        reward=config.reward,
     )
     save_constants(constants, saved)
     return constants
@@ -174,9 +193,16 @@ def run_exp1(config: Exp1Config, out_dir: str | os.PathLike[str], *, progress: b
     except ConstantsError as e:
         raise ExperimentConfigError(str(e)) from None
     rows = run_episodes(
-        building, config.strategy, config.level, range(config.seed, config.seed + config.episodes),
-        population=config.population, csv_path=out / "episodes.csv", resume=True, progress=progress,
-        workers=config.workers, reward=config.reward,
+        building,
+        config.strategy,
+        config.level,
+        range(config.seed, config.seed + config.episodes),
+        population=config.population,
+        csv_path=out / "episodes.csv",
+        resume=True,
+        progress=progress,
+        workers=config.workers,
+        reward=config.reward,
     )
     wall_s = time.perf_counter() - started
     R = np.array([float(r["group_return"]) for r in rows])
@@ -188,8 +214,15 @@ def run_exp1(config: Exp1Config, out_dir: str | os.PathLike[str], *, progress: b
     bar_charts(table, config, plot)
     trends = rising(table, config)
     write_text_atomic(out / "report.md", report(config, table, constants, E, trends, wall_s, building.name))
-    return {"table": table, "constants": constants, "E": E, "rows": rows, "trends": trends,
-            "wall_s": wall_s, "plot": plot}
+    return {
+        "table": table,
+        "constants": constants,
+        "E": E,
+        "rows": rows,
+        "trends": trends,
+        "wall_s": wall_s,
+        "plot": plot,
+    }
 
 
 def rising(table: list[dict[str, Any]], config: Exp1Config) -> dict[int, dict[str, bool | None]]:
@@ -226,8 +259,12 @@ def bar_charts(table: list[dict[str, Any]], config: Exp1Config, path: Path) -> N
             ax.bar(x, means, yerr=sems, capsize=2, color="tab:blue" if i == 0 else "tab:green")
             for xi, c, mv in zip(x, cells, means, strict=True):
                 ax.text(xi, mv, f"n={c['n']}", ha="center", va="bottom", fontsize=7)
-            ax.set_xticks(x, [f"{c['h_low'] / 1000:.1f}-{c['h_high'] / 1000:.1f}K" for c in cells],
-                          rotation=45, fontsize=7)
+            ax.set_xticks(
+                x,
+                [f"{c['h_low'] / 1000:.1f}-{c['h_high'] / 1000:.1f}K" for c in cells],
+                rotation=45,
+                fontsize=7,
+            )
             ax.set_title(f"E >= {t:g}: {title}", fontsize=9)
             ax.grid(axis="y", alpha=0.3)
     fig.suptitle(f"Experiment 1: {config.strategy}, outcomes by difficulty band (h) and E threshold")

@@ -325,14 +325,15 @@ class LearnedEpisodes:
         ):
             # the policy saw more fire-source slots (e.g. trained on random fire, 8 slots) than this level
             # has: the missing slots are absent sources, zeros, as before a source is placed in training
-            self._pad_at = 4 * sim.n_people + 5 * sim.n_robots + 1 + 4 * sim.fire_slots
+            self._pad_at = 4 * sim.n_people + 5 * sim.n_robots + 1 + 4 * self.env.source_slots
             self._pad = extra
         elif grid != policy.grid_shape or vector != policy.vector_dim:
             trained = ", ".join(f"{k} {policy.env.get(k)!r}" for k in ("building", "population"))
             raise LearnedStrategyError(
                 f"{policy.path}: the policy expects observations grid {policy.grid_shape} and vector "
                 f"({policy.vector_dim},), but building '{building.name}' with {sim.n_people} people and "
-                f"fire '{level}' ({sim.fire_slots} source slots) gives grid {grid} and vector ({vector},) "
+                f"fire '{level}' ({self.env.source_slots} source slots) gives grid {grid} and vector "
+                f"({vector},) "
                 f"(the policy was trained with {trained})"
             )
         self.n_people = sim.n_people

@@ -117,7 +117,13 @@ META_KEYS: tuple[str, ...] = (
 )
 # required keys of ``building`` (``n_floors`` is optional on load: it defaults to the number of maps)
 BUILDING_KEYS: tuple[str, ...] = (
-    "name", "cell_size_m", "rows", "cols", "floors", "floor_names", "stairwells",
+    "name",
+    "cell_size_m",
+    "rows",
+    "cols",
+    "floors",
+    "floor_names",
+    "stairwells",
 )
 _TIME_DECIMALS = 6
 _EPS_T = 1e-6
@@ -392,8 +398,10 @@ class TraceRecorder:
         }
         full_meta.update(meta or {})
         building = building_dict(b)
-        result = {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-                  for k, v in sim.result().as_row().items()}
+        result = {
+            k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+            for k, v in sim.result().as_row().items()
+        }
         return Trace(
             meta=_json_safe(full_meta),
             building=building,
@@ -453,15 +461,20 @@ class TraceRecorder:
 
     def _record_events(self, t: float, ev) -> None:
         out = self._events
-        for kind, people in (("evacuated", ev.evacuated), ("died_smoke", ev.died_smoke),
-                             ("died_fire", ev.died_fire)):
+        for kind, people in (
+            ("evacuated", ev.evacuated),
+            ("died_smoke", ev.died_smoke),
+            ("died_fire", ev.died_fire),
+        ):
             for i in people.tolist():
                 out.append([t, kind, int(i), -1])
         for i, robot in ev.navigated:
             out.append([t, "navigated", int(i), int(robot)])
-        for kind, robots in (("robot_reached_target", ev.robot_reached_target),
-                             ("robot_encountered_fire", ev.robot_encountered_fire),
-                             ("robot_destroyed", ev.robot_destroyed)):
+        for kind, robots in (
+            ("robot_reached_target", ev.robot_reached_target),
+            ("robot_encountered_fire", ev.robot_encountered_fire),
+            ("robot_destroyed", ev.robot_destroyed),
+        ):
             for r in robots.tolist():
                 out.append([t, kind, -1, int(r)])
 
@@ -487,8 +500,9 @@ def building_dict(b) -> dict[str, Any]:
             {
                 "name": w.name,
                 "rect": [w.rect.row0, w.rect.col0, w.rect.row1, w.rect.col1],
-                "interior_cells": [None if cell is None else [int(cell[0]), int(cell[1])]
-                                   for cell in w.interior_cells],
+                "interior_cells": [
+                    None if cell is None else [int(cell[0]), int(cell[1])] for cell in w.interior_cells
+                ],
             }
             for w in b.stairwells
         ],
@@ -629,8 +643,9 @@ def _from_dict(data: Any, source: str) -> Trace:
             raise fail(where, "expected [t_s, kind, person, robot]")
         if e[1] not in EVENT_KINDS:
             raise fail(where + "[1]", f"unknown event kind {e[1]!r}")
-        events.append([number(e[0], where + "[0]"), e[1], integer(e[2], where + "[2]"),
-                       integer(e[3], where + "[3]")])
+        events.append(
+            [number(e[0], where + "[0]"), e[1], integer(e[2], where + "[2]"), integer(e[3], where + "[3]")]
+        )
 
     result = obj(need(data, "result", ""), "result")
     return Trace(

@@ -120,10 +120,12 @@ def trace_frame(trace: Trace, k: int, px: int = 6) -> np.ndarray:
             img[y0:y1, x0:x1] = colour
 
     def hollow(cy: int, cx: int, radius: int, colour) -> None:
-        for y0, y1, x0, x1 in ((cy - radius, cy - radius, cx - radius, cx + radius),
-                               (cy + radius, cy + radius, cx - radius, cx + radius),
-                               (cy - radius, cy + radius, cx - radius, cx - radius),
-                               (cy - radius, cy + radius, cx + radius, cx + radius)):
+        for y0, y1, x0, x1 in (
+            (cy - radius, cy - radius, cx - radius, cx + radius),
+            (cy + radius, cy + radius, cx - radius, cx + radius),
+            (cy - radius, cy + radius, cx - radius, cx - radius),
+            (cy - radius, cy + radius, cx + radius, cx + radius),
+        ):
             ya, yb = max(hh, y0), min(height, y1 + 1)
             xa, xb = max(0, x0), min(width, x1 + 1)
             if ya < yb and xa < xb:
@@ -196,7 +198,7 @@ def _draw_header(img: np.ndarray, trace: Trace, k: int, hh: int) -> None:
     frac = min(1.0, float(trace.t_s[k]) / limit) if limit > 0 else 1.0
     bits_w = _FRAME_BITS * max(1, third)
     bar_w = max(1, width - bits_w - 2)
-    img[1 : third, : int(round(frac * bar_w))] = (170, 170, 170)
+    img[1:third, : int(round(frac * bar_w))] = (170, 170, 170)
     # head counts as one stacked bar over the population
     counts = trace.counters_at(k)
     total = max(1, trace.n_people)
@@ -211,7 +213,7 @@ def _draw_header(img: np.ndarray, trace: Trace, k: int, hh: int) -> None:
     for b in range(_FRAME_BITS):
         on = (k >> (_FRAME_BITS - 1 - b)) & 1
         xs = width - bits_w + b * bw
-        img[1 : third, xs : xs + bw] = (200, 200, 90) if on else (60, 60, 66)
+        img[1:third, xs : xs + bw] = (200, 200, 90) if on else (60, 60, 66)
 
 
 def _even(frame: np.ndarray) -> np.ndarray:
@@ -240,8 +242,9 @@ def write_gif(trace: Trace, path: str | Path, fps: float = 10, every: int = 1, p
     images = [Image.fromarray(trace_frame(trace, k, px)) for k in _indices(trace, every)]
     duration = max(10, int(round(1000.0 / fps)))
     path.parent.mkdir(parents=True, exist_ok=True)
-    images[0].save(path, format="GIF", save_all=True, append_images=images[1:], duration=duration, loop=0,
-                   optimize=False)
+    images[0].save(
+        path, format="GIF", save_all=True, append_images=images[1:], duration=duration, loop=0, optimize=False
+    )
     return path
 
 
@@ -255,8 +258,16 @@ def write_mp4(trace: Trace, path: str | Path, fps: float = 10, every: int = 1, p
         raise ValueError(f"fps must be > 0, got {fps}")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    writer = imageio.get_writer(str(path), format="FFMPEG", mode="I", fps=fps, codec="libx264",
-                                pixelformat="yuv420p", macro_block_size=1, quality=8)
+    writer = imageio.get_writer(
+        str(path),
+        format="FFMPEG",
+        mode="I",
+        fps=fps,
+        codec="libx264",
+        pixelformat="yuv420p",
+        macro_block_size=1,
+        quality=8,
+    )
     try:
         for k in _indices(trace, every):
             writer.append_data(_even(trace_frame(trace, k, px)))

@@ -69,8 +69,13 @@ def _template() -> str:
 def _script_safe_json(data: Mapping[str, Any]) -> str:
     """JSON that cannot end its ``<script>`` element early: ``<``, ``>`` and ``&`` as ``\\u`` escapes."""
     text = json.dumps(data, separators=(",", ":"), allow_nan=False, ensure_ascii=False)
-    return (text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
-            .replace("\u2028", "\\u2028").replace("\u2029", "\\u2029"))
+    return (
+        text.replace("<", "\\u003c")
+        .replace(">", "\\u003e")
+        .replace("&", "\\u0026")
+        .replace("\u2028", "\\u2028")
+        .replace("\u2029", "\\u2029")
+    )
 
 
 def replay_html(trace: Any) -> str:
@@ -147,8 +152,9 @@ class ReplayServer:
         bound_host, bound_port = self._httpd.server_address[:2]
         self.host, self.port = str(bound_host), int(bound_port)
         self.url = f"http://{self.host}:{self.port}/"
-        self._thread = threading.Thread(target=self._httpd.serve_forever, name="firescape-replay",
-                                        daemon=True)
+        self._thread = threading.Thread(
+            target=self._httpd.serve_forever, name="firescape-replay", daemon=True
+        )
         self._thread.start()
 
     def wait(self) -> None:
