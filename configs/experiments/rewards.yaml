@@ -12,3 +12,4 @@ runs: 5                  # training runs per method, seeds seed .. seed + runs -
 seed: 0
 max_steps: null          # training steps per run; null: each training config's own
 num_envs: null           # parallel environments per run; null: each training config's own
+summary_freq: null       # steps between logged curve points; null: each training config's own

@@ -49,8 +49,12 @@ def test_generated_buildings_are_valid_over_several_seeds_and_sizes(n_floors, ro
 
 
 @settings(max_examples=40, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), n_floors=st.integers(1, 5), rows=st.integers(20, 70),
-       cols=st.integers(24, 100))
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    n_floors=st.integers(1, 5),
+    rows=st.integers(20, 70),
+    cols=st.integers(24, 100),
+)
 def test_any_seed_and_size_gives_a_valid_building(seed, n_floors, rows, cols):
     check_structure(generate_building(seed, n_floors=n_floors, rows=rows, cols=cols), n_floors, rows, cols)
 

@@ -295,8 +295,11 @@ def test_missing_stairwell_key_error_names_the_key(write_building, building_data
 def test_wrong_type_error_names_the_key_and_what_was_expected(
     write_building, building_data, where, key, value, expected
 ):
-    target = {"floor": building_data["floors"][0], "top": building_data,
-              "stairwell": building_data["stairwells"][0]}[where]
+    target = {
+        "floor": building_data["floors"][0],
+        "top": building_data,
+        "stairwell": building_data["stairwells"][0],
+    }[where]
     target[key] = value
     path = write_building(building_data)
     msg = assert_located(load_error(path), path, key=key)

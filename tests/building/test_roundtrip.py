@@ -48,8 +48,9 @@ def test_saved_file_is_readable_yaml_with_map_blocks(building_data, write_buildi
     assert "{name: west, rows: [1, 3], cols: [1, 3]}" in text
 
 
-def test_save_replaces_an_existing_file_and_leaves_no_temporary_file(building_data, write_building,
-                                                                      tmp_path: Path):
+def test_save_replaces_an_existing_file_and_leaves_no_temporary_file(
+    building_data, write_building, tmp_path: Path
+):
     b = load_building(write_building(building_data))
     out = tmp_path / "saved.yaml"
     out.write_text("old content\n")

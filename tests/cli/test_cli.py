@@ -34,14 +34,32 @@ def csv_rows(path: Path) -> list[dict[str, str]]:
 
 def test_run_prints_one_summary_row_per_strategy_and_level(capsys, building_file, tmp_path):
     out = tmp_path / "results.csv"
-    code, stdout, _ = run_cli(capsys, "run", "--building", str(building_file), "--strategy", "none", "greedy",
-                              "--level", "random", "none", "--episodes", "2", "--out", str(out),
-                              "--no-progress")
+    code, stdout, _ = run_cli(
+        capsys,
+        "run",
+        "--building",
+        str(building_file),
+        "--strategy",
+        "none",
+        "greedy",
+        "--level",
+        "random",
+        "none",
+        "--episodes",
+        "2",
+        "--out",
+        str(out),
+        "--no-progress",
+    )
     assert code == 0
     table = [line.split() for line in stdout.splitlines()]
     body = [cells[:3] for cells in table if cells[:1] in (["none"], ["greedy"])]
-    assert body == [["none", "random", "2"], ["none", "none", "2"], ["greedy", "random", "2"],
-                    ["greedy", "none", "2"]]
+    assert body == [
+        ["none", "random", "2"],
+        ["none", "none", "2"],
+        ["greedy", "random", "2"],
+        ["greedy", "none", "2"],
+    ]
     assert any("±" in line for line in stdout.splitlines())
     rows = csv_rows(out)
     assert list(rows[0]) == list(COLUMNS)
@@ -50,16 +68,41 @@ def test_run_prints_one_summary_row_per_strategy_and_level(capsys, building_file
 
 def test_seeds_run_from_seed_to_seed_plus_episodes_minus_one(capsys, building_file, tmp_path):
     out = tmp_path / "results.csv"
-    code, _, _ = run_cli(capsys, "run", "--building", str(building_file), "--strategy", "none", "--level",
-                         "random", "--episodes", "3", "--seed", "4", "--out", str(out), "--no-progress")
+    code, _, _ = run_cli(
+        capsys,
+        "run",
+        "--building",
+        str(building_file),
+        "--strategy",
+        "none",
+        "--level",
+        "random",
+        "--episodes",
+        "3",
+        "--seed",
+        "4",
+        "--out",
+        str(out),
+        "--no-progress",
+    )
     assert code == 0
     assert [r["seed"] for r in csv_rows(out)] == ["4", "5", "6"]
 
 
 def test_an_existing_out_file_needs_resume_or_force(capsys, building_file, tmp_path):
     out = tmp_path / "results.csv"
-    common = ["run", "--building", str(building_file), "--strategy", "none", "--level", "random",
-              "--no-progress", "--out", str(out)]
+    common = [
+        "run",
+        "--building",
+        str(building_file),
+        "--strategy",
+        "none",
+        "--level",
+        "random",
+        "--no-progress",
+        "--out",
+        str(out),
+    ]
     assert run_cli(capsys, *common, "--episodes", "2")[0] == 0
     first = out.read_text(encoding="utf-8").splitlines()
 
@@ -81,8 +124,19 @@ def test_an_existing_out_file_needs_resume_or_force(capsys, building_file, tmp_p
 def test_a_bad_building_file_exits_2_with_the_file_name_in_one_line(capsys, tmp_path):
     bad = tmp_path / "broken-building.yaml"
     bad.write_text("firescape_building: 1\nfloors:\n  - map: |\n      #E#\n      #?#\n", encoding="utf-8")
-    code, stdout, err = run_cli(capsys, "run", "--building", str(bad), "--strategy", "none", "--level",
-                                "random", "--episodes", "1", "--no-progress")
+    code, stdout, err = run_cli(
+        capsys,
+        "run",
+        "--building",
+        str(bad),
+        "--strategy",
+        "none",
+        "--level",
+        "random",
+        "--episodes",
+        "1",
+        "--no-progress",
+    )
     assert code == 2
     assert stdout == ""
     assert err.startswith("firescape: error: ")
@@ -105,8 +159,18 @@ def test_a_bad_building_file_exits_2_with_the_file_name_in_one_line(capsys, tmp_
     ],
 )
 def test_bad_inputs_exit_2_with_one_clear_line(capsys, building_file, args, message):
-    base = ["run", "--building", str(building_file), "--strategy", "none", "--level", "random",
-            "--episodes", "1", "--no-progress"]
+    base = [
+        "run",
+        "--building",
+        str(building_file),
+        "--strategy",
+        "none",
+        "--level",
+        "random",
+        "--episodes",
+        "1",
+        "--no-progress",
+    ]
     code, stdout, err = run_cli(capsys, *base, *args)
     assert code == 2
     assert stdout == ""
@@ -132,7 +196,9 @@ def test_the_installed_command_reports_errors_without_a_traceback(tmp_path):
     bad.write_text("floors: [\n", encoding="utf-8")
     proc = subprocess.run(
         [sys.executable, "-m", "firescape.cli", "run", "--building", str(bad), "--no-progress"],
-        capture_output=True, text=True, timeout=120,
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert proc.returncode == 2
     assert proc.stderr.startswith("firescape: error: ")

@@ -89,14 +89,41 @@ def test_exp2_bad_input_is_one_line_and_exit_2(tmp_path: Path, capsys) -> None:
 
 def test_exp1_and_calibrate_from_the_command_line(building_file: str, tmp_path: Path, capsys) -> None:
     constants = tmp_path / "constants.yaml"
-    code = main(["calibrate", "--strategy", "greedy", "--episodes", "12", "--candidates", "2",
-                 "--building", building_file, "--out", str(constants), "--no-progress"])
+    code = main(
+        [
+            "calibrate",
+            "--strategy",
+            "greedy",
+            "--episodes",
+            "12",
+            "--candidates",
+            "2",
+            "--building",
+            building_file,
+            "--out",
+            str(constants),
+            "--no-progress",
+        ]
+    )
     assert code == 0
     printed = capsys.readouterr().out
     assert "r_best" in printed and "GWC" in printed and constants.exists()
     out = tmp_path / "exp1"
-    args = ["experiment", "exp1", "--out", str(out), "--episodes", "8", "--workers", "1", "--building",
-            building_file, "--constants", str(constants), "--no-progress"]
+    args = [
+        "experiment",
+        "exp1",
+        "--out",
+        str(out),
+        "--episodes",
+        "8",
+        "--workers",
+        "1",
+        "--building",
+        building_file,
+        "--constants",
+        str(constants),
+        "--no-progress",
+    ]
     assert main(args) == 0
     assert "# Experiment 1" in capsys.readouterr().out
     assert (out / "exp1.png").exists() and len((out / "episodes.csv").read_text().splitlines()) == 1 + 8

@@ -40,8 +40,23 @@ def embedded_trace(html: str) -> dict:
 def replay_and_trace(tmp_path_factory: pytest.TempPathFactory, building_file: Path) -> tuple[Path, Path, str]:
     out_dir = tmp_path_factory.mktemp("replay")
     html, trace = out_dir / "x.html", out_dir / "x.json.gz"
-    argv = ["replay", "--building", str(building_file), "--strategy", "greedy", "--level", "random",
-            "--seed", "3", "--sample-every", "10", "--out", str(html), "--trace", str(trace)]
+    argv = [
+        "replay",
+        "--building",
+        str(building_file),
+        "--strategy",
+        "greedy",
+        "--level",
+        "random",
+        "--seed",
+        "3",
+        "--sample-every",
+        "10",
+        "--out",
+        str(html),
+        "--trace",
+        str(trace),
+    ]
     assert main(argv) == 0
     return html, trace, ""
 
@@ -69,8 +84,18 @@ def test_replay_also_saves_the_trace_it_embeds(replay_and_trace):
 
 def test_replay_reports_what_it_wrote(capsys, building_file, tmp_path):
     out = tmp_path / "deep" / "r.html"
-    code, stdout, stderr = run_cli(capsys, "replay", "--building", str(building_file), "--level", "none",
-                                   "--population", "3", "--out", str(out))
+    code, stdout, stderr = run_cli(
+        capsys,
+        "replay",
+        "--building",
+        str(building_file),
+        "--level",
+        "none",
+        "--population",
+        "3",
+        "--out",
+        str(out),
+    )
     assert code == 0, stderr
     assert str(out) in stdout and "survival" in stdout
     assert embedded_trace(out.read_text(encoding="utf-8"))["meta"]["population"] == 3
@@ -80,8 +105,9 @@ def test_render_writes_a_gif_from_a_trace(capsys, replay_and_trace, tmp_path):
     pytest.importorskip("PIL")
     _, trace_path, _ = replay_and_trace
     out = tmp_path / "x.gif"
-    code, stdout, stderr = run_cli(capsys, "render", "--trace", str(trace_path), "--out", str(out),
-                                   "--fps", "5")
+    code, stdout, stderr = run_cli(
+        capsys, "render", "--trace", str(trace_path), "--out", str(out), "--fps", "5"
+    )
     assert code == 0, stderr
     assert out.read_bytes()[:6] in (b"GIF87a", b"GIF89a")
     n_frames = len(json.loads(gzip.decompress(trace_path.read_bytes()))["frames"]["t_s"])
@@ -95,29 +121,46 @@ def test_render_writes_a_gif_from_a_trace(capsys, replay_and_trace, tmp_path):
 def test_render_records_an_episode_into_a_gif(capsys, building_file, tmp_path):
     pytest.importorskip("PIL")
     out = tmp_path / "episode.gif"
-    code, _, stderr = run_cli(capsys, "render", "--building", str(building_file), "--strategy", "none",
-                              "--level", "random", "--seed", "1", "--sample-every", "20", "--out", str(out))
+    code, _, stderr = run_cli(
+        capsys,
+        "render",
+        "--building",
+        str(building_file),
+        "--strategy",
+        "none",
+        "--level",
+        "random",
+        "--seed",
+        "1",
+        "--sample-every",
+        "20",
+        "--out",
+        str(out),
+    )
     assert code == 0, stderr
     assert out.read_bytes()[:6] in (b"GIF87a", b"GIF89a")
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["replay", "--out", "x.html", "--strategy", "bogus"], "unknown strategy"),
-    (["replay", "--out", "x.html", "--level", "L9"], "L9"),
-    (["replay", "--out", "x.html", "--seed", "-1"], "integer >= 0"),
-    (["replay", "--out", "x.html", "--sample-every", "0"], "positive integer"),
-    (["replay", "--out", "x.html", "--population", "zero"], "positive integer"),
-    (["replay", "--out", "x.txt"], ".html"),
-    (["replay", "--out", "x.html", "--trace", "t.csv"], ".json"),
-    (["replay"], "--out"),
-    (["replay", "--out", "x.html", "--building", "no/such/building.yaml"], "building.yaml"),
-    (["render", "--out", "x.avi"], ".gif or .mp4"),
-    (["render", "--out", "x.gif", "--fps", "0"], "positive number"),
-    (["render", "--out", "x.gif", "--trace", "no/such/trace.json"], "trace.json"),
-    (["view", "no/such/replay.html"], "no such file"),
-    (["view", "x.html", "--port", "70000"], "port"),
-    (["view"], "TRACE_OR_HTML"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["replay", "--out", "x.html", "--strategy", "bogus"], "unknown strategy"),
+        (["replay", "--out", "x.html", "--level", "L9"], "L9"),
+        (["replay", "--out", "x.html", "--seed", "-1"], "integer >= 0"),
+        (["replay", "--out", "x.html", "--sample-every", "0"], "positive integer"),
+        (["replay", "--out", "x.html", "--population", "zero"], "positive integer"),
+        (["replay", "--out", "x.txt"], ".html"),
+        (["replay", "--out", "x.html", "--trace", "t.csv"], ".json"),
+        (["replay"], "--out"),
+        (["replay", "--out", "x.html", "--building", "no/such/building.yaml"], "building.yaml"),
+        (["render", "--out", "x.avi"], ".gif or .mp4"),
+        (["render", "--out", "x.gif", "--fps", "0"], "positive number"),
+        (["render", "--out", "x.gif", "--trace", "no/such/trace.json"], "trace.json"),
+        (["view", "no/such/replay.html"], "no such file"),
+        (["view", "x.html", "--port", "70000"], "port"),
+        (["view"], "TRACE_OR_HTML"),
+    ],
+)
 def test_bad_arguments_exit_2_with_one_line(capsys, tmp_path, monkeypatch, argv, message):
     monkeypatch.chdir(tmp_path)
     code, stdout, stderr = run_cli(capsys, *argv)
@@ -139,8 +182,12 @@ def test_render_refuses_a_file_that_is_not_a_trace(capsys, tmp_path):
 def test_view_serves_on_loopback_until_interrupted(replay_and_trace, which):
     html_path, trace_path, _ = replay_and_trace
     source = html_path if which == "html" else trace_path
-    proc = subprocess.Popen([sys.executable, "-m", "firescape.cli", "view", str(source)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "firescape.cli", "view", str(source)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
         line = proc.stdout.readline()
         match = re.search(r"http://127\.0\.0\.1:(\d+)/", line)

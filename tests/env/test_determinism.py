@@ -71,8 +71,10 @@ def test_different_actions_give_different_episodes() -> None:
     a = rollout(7, 3, fire="adversary")
     b = rollout(7, 4, fire="adversary")
     assert_same(a[0], b[0])  # the same start
-    assert any(not np.array_equal(x[0]["robot_0"]["vector"], y[0]["robot_0"]["vector"])
-               for x, y in zip(a[1:], b[1:], strict=False))
+    assert any(
+        not np.array_equal(x[0]["robot_0"]["vector"], y[0]["robot_0"]["vector"])
+        for x, y in zip(a[1:], b[1:], strict=False)
+    )
 
 
 def vector_rollout(workers: int, num_envs: int = 3, seed: int = 21) -> list:

@@ -23,16 +23,19 @@ def test_rgb_array_render_is_an_h_by_w_by_3_uint8_frame() -> None:
 def test_rgb_array_render_changes_when_people_move() -> None:
     # nothing else changes: no fire (the fire agent aims at a wall, in training: no source) and the
     # robots are told to stay where they are
-    env = firescape.parallel_env(render_mode="rgb_array", fire="adversary", training=True,
-                                 sim={"spread_rate_per_s": 0.0}, **SMALL)
+    env = firescape.parallel_env(
+        render_mode="rgb_array", fire="adversary", training=True, sim={"spread_rate_per_s": 0.0}, **SMALL
+    )
     env.reset(seed=0)
     b = env.building
     scale = np.array([b.width_m, b.depth_m])
     rows, cols = np.nonzero(b.cells[0] == CellType.WALL)
     wall = (np.array([cols[0], rows[0]]) + 0.5) * b.cell_size_m / scale * 2 - 1
     before, people, robots = env.render(), env.sim.people_pos.copy(), env.sim.robot_pos.copy()
-    actions = {f"robot_{k}": {"target": (robots[k] / scale * 2 - 1).astype(np.float32), "command": 0}
-               for k in range(3)}
+    actions = {
+        f"robot_{k}": {"target": (robots[k] / scale * 2 - 1).astype(np.float32), "command": 0}
+        for k in range(3)
+    }
     actions["fire"] = {"floor": 0, "position": wall.astype(np.float32)}
     env.step(actions)
     after = env.render()

@@ -88,18 +88,20 @@ def record_ticks(env) -> list[Tick]:
         health = np.array(sim.people_health)
         active = sim.people_status == PersonStatus.ACTIVE
         teams = np.bincount(sim.people_team[active & (sim.people_team >= 0)], minlength=sim.n_robots)
-        log.append(Tick(
-            agents=agents,
-            dt_s=sim.config.dt_s,
-            evacuated_health=[float(health[i]) for i in ev.evacuated],
-            deaths=len(ev.died_smoke) + len(ev.died_fire),
-            navigations=[(int(r), float(health[p]), int(teams[r])) for p, r in ev.navigated],
-            active_per_floor=np.bincount(sim.people_floor[active], minlength=sim.building.n_floors),
-            encountered=[int(r) for r in ev.robot_encountered_fire],
-            destroyed=[int(r) for r in ev.robot_destroyed],
-            invalid_placements=sum(not p.outcome.made_fire for p in ev.placements),
-            robots_alive_before=alive_before,
-        ))
+        log.append(
+            Tick(
+                agents=agents,
+                dt_s=sim.config.dt_s,
+                evacuated_health=[float(health[i]) for i in ev.evacuated],
+                deaths=len(ev.died_smoke) + len(ev.died_fire),
+                navigations=[(int(r), float(health[p]), int(teams[r])) for p, r in ev.navigated],
+                active_per_floor=np.bincount(sim.people_floor[active], minlength=sim.building.n_floors),
+                encountered=[int(r) for r in ev.robot_encountered_fire],
+                destroyed=[int(r) for r in ev.robot_destroyed],
+                invalid_placements=sum(not p.outcome.made_fire for p in ev.placements),
+                robots_alive_before=alive_before,
+            )
+        )
 
     sim.step = step
     return log
@@ -125,8 +127,11 @@ def play(seed: int, variant: str, fire_policy=None, **config) -> Episode:
 # ------------------------------------------------------------------ the formulas, from the record
 def group_of(tick: Tick, variant: str) -> float:
     w = GROUP[variant]
-    return (sum(h + w["evacuated"] for h in tick.evacuated_health) + tick.deaths * w["died"]
-            + sum(w["navigation"] * h for _, h, _ in tick.navigations))
+    return (
+        sum(h + w["evacuated"] for h in tick.evacuated_health)
+        + tick.deaths * w["died"]
+        + sum(w["navigation"] * h for _, h, _ in tick.navigations)
+    )
 
 
 def individual_of(tick: Tick, robot: int, variant: str) -> float:
@@ -140,8 +145,11 @@ def individual_of(tick: Tick, robot: int, variant: str) -> float:
 
 
 def fire_of(tick: Tick) -> float:
-    return (sum(fire_evacuation_reward(h) for h in tick.evacuated_health) + FIRE_DEATH * tick.deaths
-            + FIRE_INVALID * tick.invalid_placements)
+    return (
+        sum(fire_evacuation_reward(h) for h in tick.evacuated_health)
+        + FIRE_DEATH * tick.deaths
+        + FIRE_INVALID * tick.invalid_placements
+    )
 
 
 # ------------------------------------------------------------------ the episodes under test
@@ -199,8 +207,9 @@ def test_robot_rewards_match_the_group_and_individual_formulas_step_by_step(epis
             info = step.infos[agent]
             assert info["group_reward"] == pytest.approx(group, rel=1e-9, abs=1e-6), (n, agent)
             assert info["individual_reward"] == pytest.approx(individual, rel=1e-9, abs=1e-6), (n, agent)
-            assert step.rewards[agent] == pytest.approx(info["group_reward"] + info["individual_reward"],
-                                                        rel=1e-12, abs=1e-9)
+            assert step.rewards[agent] == pytest.approx(
+                info["group_reward"] + info["individual_reward"], rel=1e-12, abs=1e-9
+            )
             totals[agent] += info["group_reward"]
             expected_totals[agent] += group
     for agent in robots:

@@ -21,8 +21,15 @@ def small_building(tmp_path_factory) -> str:
 
 def _config(building: str, episodes: int, **extra):
     return exp1_config_from_dict(
-        {"episodes": episodes, "workers": 1, "candidates": 2, "calibration_episodes": 12,
-         "building": building, "bands": 3, **extra}
+        {
+            "episodes": episodes,
+            "workers": 1,
+            "candidates": 2,
+            "calibration_episodes": 12,
+            "building": building,
+            "bands": 3,
+            **extra,
+        }
     )
 
 

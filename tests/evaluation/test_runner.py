@@ -154,14 +154,16 @@ def test_resume_refuses_rows_of_another_population(small_building, tmp_path):
     out = tmp_path / "results.csv"
     run_episodes(small_building, "none", "random", [0], csv_path=out, progress=False)
     with pytest.raises(ResultsFileError, match="people"):
-        run_episodes(small_building, "none", "random", [0], population=6, csv_path=out, resume=True,
-                     progress=False)
+        run_episodes(
+            small_building, "none", "random", [0], population=6, csv_path=out, resume=True, progress=False
+        )
 
 
 def test_every_strategy_and_level_runs_every_seed_and_gives_one_summary_row(small_building, tmp_path):
     out = tmp_path / "results.csv"
-    rows = run_episodes(small_building, ["none", "greedy"], ["random", "none"], [0, 1], csv_path=out,
-                        progress=False)
+    rows = run_episodes(
+        small_building, ["none", "greedy"], ["random", "none"], [0, 1], csv_path=out, progress=False
+    )
     pairs = [("none", "random"), ("none", "none"), ("greedy", "random"), ("greedy", "none")]
     assert [(r["strategy"], r["level"], r["seed"]) for r in rows] == [(*p, s) for p in pairs for s in (0, 1)]
     assert len(lines_of(out)) == 1 + 8
@@ -185,8 +187,9 @@ def test_pickled_buildings_get_their_read_only_arrays_back(small_building):
 def test_parallel_workers_give_the_same_rows_as_serial(small_building, tmp_path):
     serial = run_episodes(small_building, "none", ["random", "none"], range(3), progress=False)
     out = tmp_path / "parallel.csv"
-    parallel = run_episodes(small_building, "none", ["random", "none"], range(3), csv_path=out, workers=2,
-                            progress=False)
+    parallel = run_episodes(
+        small_building, "none", ["random", "none"], range(3), csv_path=out, workers=2, progress=False
+    )
     assert all(same_row(a, b) for a, b in zip(serial, parallel, strict=True))
     assert len(lines_of(out)) == 1 + 6
 
@@ -200,8 +203,11 @@ def test_unknown_names_and_bad_values_fail_before_any_episode_runs(small_buildin
     with pytest.raises(ValueError, match="population"):
         run_episodes(small_building, "none", "random", [0], population=0, csv_path=out, progress=False)
     level_file = tmp_path / "my-level.yaml"
-    level_file.write_text("firescape_level: 1\nname: random\nspread_rate_per_s: 0.1\nspread_seed: 1\n"
-                          "sources: [{time_s: 0, floor: 1, x: 2.5, y: 6.5}]\n", encoding="utf-8")
+    level_file.write_text(
+        "firescape_level: 1\nname: random\nspread_rate_per_s: 0.1\nspread_seed: 1\n"
+        "sources: [{time_s: 0, floor: 1, x: 2.5, y: 6.5}]\n",
+        encoding="utf-8",
+    )
     with pytest.raises(ValueError, match="both named 'random'"):
         run_episodes(small_building, "none", ["random", str(level_file)], [0], csv_path=out, progress=False)
     with pytest.raises(ValueError, match="distinct"):
@@ -211,11 +217,17 @@ def test_unknown_names_and_bad_values_fail_before_any_episode_runs(small_buildin
 
 def hand_made_rows() -> list[dict]:
     values = {
-        ("none", "L1"): [(3, 1, 0.5, 60.0, 70.0, 35.0), (5, 0, 0.25, 80.0, 60.0, 15.0),
-                         (4, 2, 0.75, 50.0, 75.0, 56.25)],
+        ("none", "L1"): [
+            (3, 1, 0.5, 60.0, 70.0, 35.0),
+            (5, 0, 0.25, 80.0, 60.0, 15.0),
+            (4, 2, 0.75, 50.0, 75.0, 56.25),
+        ],
         ("greedy", "L1"): [(1, 0, 0.9, 40.0, 80.0, 72.0), (2, 1, 0.8, 45.0, 78.0, 62.4)],
-        ("none", "L5"): [(6, 4, 0.0, math.nan, math.nan, 0.0), (5, 3, 0.2, 90.0, 50.0, 10.0),
-                         (4, 4, 0.1, 100.0, 40.0, 4.0)],
+        ("none", "L5"): [
+            (6, 4, 0.0, math.nan, math.nan, 0.0),
+            (5, 3, 0.2, 90.0, 50.0, 10.0),
+            (4, 4, 0.1, 100.0, 40.0, 4.0),
+        ],
     }
     rows = []
     for (strategy, level), episodes in values.items():
@@ -229,8 +241,11 @@ def hand_made_rows() -> list[dict]:
 def test_the_summary_means_and_sems_match_numpy_on_hand_made_rows():
     rows = hand_made_rows()
     table = summarise(rows)
-    assert [(e["strategy"], e["level"], e["n"]) for e in table] == [("none", "L1", 3), ("greedy", "L1", 2),
-                                                                     ("none", "L5", 3)]
+    assert [(e["strategy"], e["level"], e["n"]) for e in table] == [
+        ("none", "L1", 3),
+        ("greedy", "L1", 2),
+        ("none", "L5", 3),
+    ]
     for entry in table:
         group = [r for r in rows if (r["strategy"], r["level"]) == (entry["strategy"], entry["level"])]
         for metric in METRICS:

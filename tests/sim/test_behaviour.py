@@ -18,8 +18,9 @@ DT = SimConfig().dt_s
 
 
 def one_floor(text: str, population: int, spawn: list[Rect] | None = None) -> Building:
-    return Building.from_maps([text], stairwells=[], population_per_floor=[population],
-                              spawn_rects=[spawn] if spawn else None)
+    return Building.from_maps(
+        [text], stairwells=[], population_per_floor=[population], spawn_rects=[spawn] if spawn else None
+    )
 
 
 def run_until(sim: Simulation, cond, max_s: float) -> bool:
@@ -56,8 +57,9 @@ def test_lone_explorer_finds_the_exit_of_a_corridor(seed: int) -> None:
 
 def test_health_is_frozen_at_evacuation() -> None:
     b = one_floor(CORRIDOR, 1, [Rect(1, 20, 1, 22)])
-    sim = Simulation(b, fire=FireScenario(FireMode.NONE), robots=False,
-                     config=SimConfig(max_duration_s=120.0))
+    sim = Simulation(
+        b, fire=FireScenario(FireMode.NONE), robots=False, config=SimConfig(max_duration_s=120.0)
+    )
     sim.reset(3)
     assert run_until(sim, lambda s: s.people_status[0] == PersonStatus.EVACUATED, 60.0)
     t_evac = float(sim.people_event_time[0])
@@ -103,8 +105,13 @@ def test_smoke_alone_kills_at_200_s() -> None:
 def _walk_into_fire(seed: int, avoid_m: float) -> Simulation:
     """An explorer committed to the corridor's exit; a flame appears 2 m ahead of it."""
     b = one_floor(CORRIDOR, 1, [Rect(1, 1, 1, 2)])
-    cfg = SimConfig(flame_avoid_radius_m=avoid_m, fire_sources=1, first_fire_s=2.0, spread_rate_per_s=0.0,
-                    max_duration_s=80.0)
+    cfg = SimConfig(
+        flame_avoid_radius_m=avoid_m,
+        fire_sources=1,
+        first_fire_s=2.0,
+        spread_rate_per_s=0.0,
+        max_duration_s=80.0,
+    )
     sim = Simulation(b, config=cfg, fire=FireScenario(FireMode.EXTERNAL), robots=False)
     sim.reset(seed)
     assert run_until(sim, lambda s: s.fire_due and s.people_target_kind[0] == TargetKind.EXIT, 30.0)
@@ -187,8 +194,9 @@ def _led_to_exit(seed: int, command: Command) -> tuple[Simulation, list[tuple[fl
             sent = True
         sim.step()
         navigated.extend(sim.events.navigated)
-        log.append((sim.t_s, int(sim.people_mode[0]), int(sim.people_team[0]),
-                    int(sim.people_target_kind[0])))
+        log.append(
+            (sim.t_s, int(sim.people_mode[0]), int(sim.people_team[0]), int(sim.people_target_kind[0]))
+        )
     sim.navigated_log = navigated
     return sim, log
 
@@ -197,8 +205,11 @@ def _led_to_exit(seed: int, command: Command) -> tuple[Simulation, list[tuple[fl
 def test_follower_leaves_its_robot_for_a_visible_matching_door(seed: int) -> None:
     sim, log = _led_to_exit(seed, Command.EXIT)
     # it followed robot 0, then left the team with the exit as its target, in one tick
-    leave = [k for k in range(1, len(log))
-             if log[k - 1][1:3] == (PersonMode.FOLLOWER, 0) and log[k][1] == PersonMode.EXPLORER]
+    leave = [
+        k
+        for k in range(1, len(log))
+        if log[k - 1][1:3] == (PersonMode.FOLLOWER, 0) and log[k][1] == PersonMode.EXPLORER
+    ]
     assert leave, "the person never followed the robot"
     k = leave[-1]
     assert log[k][2] == -1 and log[k][3] == TargetKind.EXIT
@@ -291,8 +302,9 @@ WELL = Rect(1, 1, 2, 5)  # centre (3.5, 2.0) m; the main cell nearest it is (row
 
 
 def two_floors(pop: tuple[int, int], spawn: list[list[Rect] | None] | None = None) -> Building:
-    return Building.from_maps(TWO_FLOORS, stairwells=[("west", WELL)], population_per_floor=list(pop),
-                              spawn_rects=spawn)
+    return Building.from_maps(
+        TWO_FLOORS, stairwells=[("west", WELL)], population_per_floor=list(pop), spawn_rects=spawn
+    )
 
 
 def test_stairwell_snap_radius() -> None:

@@ -150,7 +150,9 @@ def run_episode(b_seed: int, rows: int, cols: int, pop: int, seed: int) -> Recor
             fail(f"status counts {counts} do not add up to {n}")
         res = sim.result()
         if (res.evacuated, res.smoke_deaths, res.fire_deaths) != (
-            counts[PersonStatus.EVACUATED], counts[PersonStatus.DEAD_SMOKE], counts[PersonStatus.DEAD_FIRE]
+            counts[PersonStatus.EVACUATED],
+            counts[PersonStatus.DEAD_SMOKE],
+            counts[PersonStatus.DEAD_FIRE],
         ):
             fail("result() disagrees with people_status")
 
@@ -162,8 +164,11 @@ def run_episode(b_seed: int, rows: int, cols: int, pop: int, seed: int) -> Recor
             if np.any(health[was] != prev_health[was]):
                 fail(f"health changed after {s.name}")
         # status changes to DEAD_*/EVACUATED are exactly the tick's events
-        for s, got in ((PersonStatus.DEAD_SMOKE, ev.died_smoke), (PersonStatus.DEAD_FIRE, ev.died_fire),
-                       (PersonStatus.EVACUATED, ev.evacuated)):
+        for s, got in (
+            (PersonStatus.DEAD_SMOKE, ev.died_smoke),
+            (PersonStatus.DEAD_FIRE, ev.died_fire),
+            (PersonStatus.EVACUATED, ev.evacuated),
+        ):
             became = np.nonzero((status == s) & (prev_status != s))[0]
             if not np.array_equal(np.sort(got), became):
                 fail(f"{s.name}: events {got.tolist()} vs status changes {became.tolist()}")

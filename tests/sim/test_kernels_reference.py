@@ -49,8 +49,10 @@ def _sample(x0: float, y0: float, angle: float, max_dist: float, cs: float):
     change = np.nonzero((col[1:] != col[:-1]) | (row[1:] != row[:-1]))[0] + 1
     closest = np.minimum.accumulate(near)
     # the exact entry distance lies between two samples: take the midpoint (error <= STEP / 2)
-    return [(float(s[k] - STEP / 2), int(row[k]), int(col[k]), float(closest[min(k + 1, len(s) - 1)]))
-            for k in change]
+    return [
+        (float(s[k] - STEP / 2), int(row[k]), int(col[k]), float(closest[min(k + 1, len(s) - 1)]))
+        for k in change
+    ]
 
 
 def reference_cast_ray(cells_f, burning_f, sign_f, x0, y0, angle, max_dist, cs):
@@ -84,8 +86,14 @@ def _random_rays(b, n: int, seed: int):
     rng = np.random.default_rng(seed)
     walk = np.argwhere(b.cells != CellType.WALL)
     exits = np.argwhere(b.cells == CellType.EXIT)
-    near_exit = walk[np.min(np.abs(walk[:, None, :] - exits[None, :, :]).sum(-1)
-                            + 100 * (walk[:, None, 0] != exits[None, :, 0]), axis=1) <= 6]
+    near_exit = walk[
+        np.min(
+            np.abs(walk[:, None, :] - exits[None, :, :]).sum(-1)
+            + 100 * (walk[:, None, 0] != exits[None, :, 0]),
+            axis=1,
+        )
+        <= 6
+    ]
     for k in range(n):
         pool = near_exit if k % 4 == 0 and len(near_exit) else walk
         f, r, c = pool[rng.integers(len(pool))]
@@ -208,8 +216,9 @@ def call_spread_fire(cells, burning, seed, tick, p_ignite, new_burning, spread_c
     """``kernels.spread_fire`` with the per-floor "has fire" mask and a zeroed exposure scratch,
     which must come back all zero."""
     exposure = np.zeros(cells.shape, dtype=np.int8)
-    made = K.spread_fire(cells, burning, burning.any(axis=(1, 2)), seed, tick, p_ignite, new_burning,
-                         spread_count, exposure)
+    made = K.spread_fire(
+        cells, burning, burning.any(axis=(1, 2)), seed, tick, p_ignite, new_burning, spread_count, exposure
+    )
     assert not exposure.any()
     return made
 

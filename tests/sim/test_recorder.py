@@ -98,8 +98,12 @@ def test_last_frame_counters_equal_metrics(recorded):
     assert sim.done
     res = sim.result()
     last = trace.counters_at(-1)
-    assert last == {"inside": 0, "evacuated": res.evacuated, "smoke_deaths": res.smoke_deaths,
-                    "fire_deaths": res.fire_deaths}
+    assert last == {
+        "inside": 0,
+        "evacuated": res.evacuated,
+        "smoke_deaths": res.smoke_deaths,
+        "fire_deaths": res.fire_deaths,
+    }
     assert trace.counters_at(trace.n_frames - 1) == last
     assert trace.result["evacuated"] == res.evacuated
     assert trace.result["population"] == res.population

@@ -7,20 +7,24 @@ from typing import Any
 
 import pytest
 
-FLOOR_1 = "\n".join([
-    "############",
-    "#....D:::::E",
-    "#....#:::::#",
-    "#....#:::^:#",
-    "############",
-])
-FLOOR_2 = "\n".join([
-    "############",
-    "#..........#",
-    "#....D:::::#",
-    "#....#:::v:#",
-    "############",
-])
+FLOOR_1 = "\n".join(
+    [
+        "############",
+        "#....D:::::E",
+        "#....#:::::#",
+        "#....#:::^:#",
+        "############",
+    ]
+)
+FLOOR_2 = "\n".join(
+    [
+        "############",
+        "#..........#",
+        "#....D:::::#",
+        "#....#:::v:#",
+        "############",
+    ]
+)
 
 # status per frame (rows) and person (columns): 0 active, 1 in stairs, 2 evacuated, 3 smoke, 4 fire
 STATUS = [
@@ -47,8 +51,15 @@ def make_trace() -> dict[str, Any]:
     return {
         "format": "firescape-trace",
         "version": 1,
-        "meta": {"strategy": "greedy", "level": "test", "seed": 7, "dt_s": 0.1, "sample_every_ticks": 5,
-                 "population": n_people, "n_robots": 2},
+        "meta": {
+            "strategy": "greedy",
+            "level": "test",
+            "seed": 7,
+            "dt_s": 0.1,
+            "sample_every_ticks": 5,
+            "population": n_people,
+            "n_robots": 2,
+        },
         "building": {
             "name": "Test </script><b>house</b>",
             "cell_size_m": 1.0,
@@ -60,9 +71,17 @@ def make_trace() -> dict[str, Any]:
         },
         "frames": {
             "t_s": t_s,
-            "people": {"x": xs, "y": ys, "floor": floor, "status": copy.deepcopy(STATUS), "mode": mode,
-                       "leader": leader, "team": [[-1, 0, 0, -1, -1] for _ in range(n_frames)],
-                       "health": health, "heading": heading},
+            "people": {
+                "x": xs,
+                "y": ys,
+                "floor": floor,
+                "status": copy.deepcopy(STATUS),
+                "mode": mode,
+                "leader": leader,
+                "team": [[-1, 0, 0, -1, -1] for _ in range(n_frames)],
+                "health": health,
+                "heading": heading,
+            },
             "robots": {
                 "x": [[7.0 + 0.2 * k, 6.5] for k in range(n_frames)],
                 "y": [[2.0, 2.5] for _ in range(n_frames)],
@@ -74,8 +93,13 @@ def make_trace() -> dict[str, Any]:
         },
         "fire": [[0.0, 0, 2, 2], [0.0, 1, 1, 3], [1.0, 0, 2, 3], [2.0, 0, 3, 3], [2.5, 1, 1, 4]],
         "events": [[1.5, "evacuated", 1, -1], [2.0, "smoke_death", 2, -1]],
-        "result": {"smoke_deaths": 1, "fire_deaths": 1, "survival_rate": 0.4, "evacuated": 2,
-                   "population": 5},
+        "result": {
+            "smoke_deaths": 1,
+            "fire_deaths": 1,
+            "survival_rate": 0.4,
+            "evacuated": 2,
+            "population": 5,
+        },
     }
 
 

@@ -16,7 +16,7 @@ from firescape.viz.replay import ReplayError, read_trace_file, replay_html, serv
 
 def embedded_trace(html: str) -> dict:
     match = re.search(r'<script type="application/json" id="trace-data">(.*?)</script>', html, re.DOTALL)
-    assert match, "the trace must be embedded in a <script type=\"application/json\"> tag"
+    assert match, 'the trace must be embedded in a <script type="application/json"> tag'
     return json.loads(match.group(1))
 
 
@@ -41,8 +41,18 @@ def test_the_page_is_self_contained(trace):
     assert "http://" not in html and "https://" not in html
     assert not re.search(r"<script[^>]+src=", html) and "<link" not in html
     assert "@import" not in html
-    for element_id in ("canvas", "play", "scrub", "time", "inside", "evacuated", "smoke", "fire", "cones",
-                       "speed"):
+    for element_id in (
+        "canvas",
+        "play",
+        "scrub",
+        "time",
+        "inside",
+        "evacuated",
+        "smoke",
+        "fire",
+        "cones",
+        "speed",
+    ):
         assert f'id="{element_id}"' in html
 
 
@@ -66,11 +76,14 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(trace, tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["replay.html"]
 
 
-@pytest.mark.parametrize("change, message", [
-    (lambda t: t.update(format="something-else"), "not a firescape trace"),
-    (lambda t: t.update(version=2), "version"),
-    (lambda t: t.pop("frames"), "frames"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda t: t.update(format="something-else"), "not a firescape trace"),
+        (lambda t: t.update(version=2), "version"),
+        (lambda t: t.pop("frames"), "frames"),
+    ],
+)
 def test_a_bad_trace_is_refused(trace, change, message):
     change(trace)
     with pytest.raises(ReplayError, match=message):

@@ -197,6 +197,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--workers", type=_non_negative_int, metavar="K", help="override the env worker processes"
     )
     tr.add_argument("--max-steps", type=_positive_int, metavar="N", help="override the number of steps")
+    tr.add_argument(
+        "--summary-freq", type=_positive_int, metavar="N", help="override the steps between summaries"
+    )
     group = tr.add_mutually_exclusive_group()
     group.add_argument(
         "--resume", action="store_true", help="continue an existing run from its newest checkpoint"
@@ -254,6 +257,9 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--building", metavar="FILE", help="a building file (default: the shipped building)")
     exp.add_argument("--runs", type=_positive_int, metavar="N", help="rewards: training runs per method")
     exp.add_argument("--max-steps", type=_positive_int, metavar="N", help="rewards: training steps per run")
+    exp.add_argument(
+        "--summary-freq", type=_positive_int, metavar="N", help="rewards: steps between logged curve points"
+    )
     exp.add_argument("--methods", nargs="+", metavar="M", help="rewards: some of the configured methods")
     exp.add_argument("--num-envs", type=_positive_int, metavar="N", help="rewards: environments per run")
     exp.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
@@ -373,7 +379,7 @@ def _cmd_calibrate(args: argparse.Namespace) -> int:
 _EXP_ONLY = {
     "exp1": ("strategy", "constants", "candidates"),
     "exp2": ("strategies", "levels", "backend", "address"),
-    "rewards": ("runs", "max_steps", "methods", "num_envs"),
+    "rewards": ("runs", "max_steps", "methods", "num_envs", "summary_freq"),
 }
 
 
@@ -424,7 +430,7 @@ def _cmd_experiment_rewards(args: argparse.Namespace) -> int:
     wrong = [key for key in others if getattr(args, key) is not None]
     if wrong:
         raise UsageError(f"--{wrong[0]} is not an option of rewards")
-    keys = ("runs", "max_steps", "seed", "num_envs")
+    keys = ("runs", "max_steps", "seed", "num_envs", "summary_freq")
     overrides = {key: getattr(args, key) for key in keys if getattr(args, key) is not None}
     try:
         config = (
@@ -553,6 +559,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
             max_steps=args.max_steps,
             num_envs=args.num_envs,
             workers=args.workers,
+            summary_freq=args.summary_freq,
             resume=args.resume,
             force=args.force,
             progress=not args.no_progress,

@@ -83,6 +83,7 @@ class RewardsConfig:
     seed: int = 0
     max_steps: int | None = None  # per run; None: the training config's own
     num_envs: int | None = None  # None: the training config's own
+    summary_freq: int | None = None  # steps between logged points; None: the training config's own
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -91,6 +92,7 @@ class RewardsConfig:
             "seed": self.seed,
             "max_steps": self.max_steps,
             "num_envs": self.num_envs,
+            "summary_freq": self.summary_freq,
         }
 
     def select(self, names: Sequence[str]) -> RewardsConfig:
@@ -138,7 +140,7 @@ def rewards_config_from_dict(data: dict[str, Any], *, where: str = "rewards conf
             value = dict(value)
         else:  # integers
             least = 0 if key == "seed" else 1
-            if value is None and key in ("max_steps", "num_envs"):
+            if value is None and key in ("max_steps", "num_envs", "summary_freq"):
                 clean[key] = value
                 continue
             if isinstance(value, bool) or not isinstance(value, int) or value < least:
@@ -206,6 +208,7 @@ def train_runs(
                 verb = "resuming" if state == "unfinished" else "training"
                 print(f"{method} seed {seed}: {verb} into {run_dir}", file=sys.stderr, flush=True)
             run_dir.parent.mkdir(parents=True, exist_ok=True)
+            extra = {} if config.summary_freq is None else {"summary_freq": config.summary_freq}
             returned = trainer(
                 train_config,
                 run_dir,
@@ -213,6 +216,7 @@ def train_runs(
                 max_steps=config.max_steps,
                 num_envs=config.num_envs,
                 resume=state == "unfinished",
+                **extra,
             )
             if returned is not None and Path(returned) != run_dir:
                 records[-1]["run_dir"] = Path(returned)

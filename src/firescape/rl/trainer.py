@@ -478,6 +478,7 @@ def train(
     max_steps: int | None = None,
     num_envs: int | None = None,
     workers: int | None = None,
+    summary_freq: int | None = None,
     resume: bool = False,
     force: bool = False,
     progress: bool = True,
@@ -485,8 +486,8 @@ def train(
 ) -> Path:
     """Train from ``config`` (a YAML path or a :class:`TrainConfig`) into ``run_dir``; returns it.
 
-    ``seed``, ``max_steps``, ``num_envs`` and ``workers`` override the config. An existing run
-    folder needs ``resume`` (continue from its newest checkpoint, with its saved config; only
+    ``seed``, ``max_steps``, ``num_envs``, ``workers`` and ``summary_freq`` override the config. An
+    existing run folder needs ``resume`` (continue from its newest checkpoint, with its saved config; only
     ``max_steps`` may change) or ``force`` (start again, deleting it).
     """
     if resume and force:
@@ -513,6 +514,7 @@ def train(
             ("max_steps", max_steps),
             ("num_envs", num_envs),
             ("workers", workers),
+            ("summary_freq", summary_freq),
         ):
             if value is not None:
                 changes[key] = int(value)
