@@ -208,6 +208,17 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     tr.set_defaults(handler=_cmd_train)
 
+    curves = sub.add_parser(
+        "curves",
+        help="plot training curves of runs from their TensorBoard scalars (PNG and SVG)",
+        description="Plot each run's logged scalars (group reward, survival, global health, ...) vs step.",
+    )
+    curves.add_argument("runs", nargs="+", metavar="RUN", help="run folders (results/ID)")
+    curves.add_argument(
+        "--out", required=True, metavar="STEM", help="output file stem: STEM.png and STEM.svg"
+    )
+    curves.set_defaults(handler=_cmd_curves)
+
     export = sub.add_parser(
         "export",
         help="export a learned policy to ONNX and check it against PyTorch",
@@ -576,6 +587,20 @@ def _cmd_train(args: argparse.Namespace) -> int:
         f"trained policy: {run_dir / 'policy.pt'} "
         f"(TensorBoard: tensorboard --logdir {run_dir / 'tensorboard'})"
     )
+    return 0
+
+
+def _cmd_curves(args: argparse.Namespace) -> int:
+    from firescape.evaluation.rewards import plot_runs
+
+    for run in args.runs:
+        if not Path(run).is_dir():
+            raise UsageError(f"{run}: no such run folder")
+    try:
+        paths = plot_runs(args.runs, Path(args.out).with_suffix(""))
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    print("wrote " + ", ".join(str(p) for p in paths))
     return 0
 
 

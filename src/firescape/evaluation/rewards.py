@@ -441,6 +441,30 @@ def plot_curves(
     return paths
 
 
+def plot_runs(run_dirs: Sequence[str | os.PathLike[str]], stem: str | os.PathLike[str]) -> list[Path]:
+    """Training curves of some runs (one line per run, its folder name as label) from their TensorBoard
+    scalars, one panel per scalar, as ``stem``.png and .svg; raises ValueError if no run logged any."""
+    curves: dict[str, dict[str, Any]] = {}
+    names = []
+    for run_dir in run_dirs:
+        name = Path(run_dir).name
+        names.append(name)
+        for tag, (steps, values) in read_scalars(run_dir).items():
+            curves.setdefault(tag, {})[name] = {
+                "grid": steps,
+                "mean": values,
+                "sem": np.full_like(values, np.nan),
+                "seeds": [0],
+            }
+    if not curves:
+        raise ValueError(
+            f"no training scalars in {', '.join(str(r) for r in run_dirs)} (tensorboard/ folder)"
+        )
+    tags = [t for t in SCALARS if t in curves]
+    ordered = {t: curves[t] for t in tags}
+    return plot_curves(ordered, names, Path(stem), title="training curves")
+
+
 def _pm(mean: float, sem: float) -> str:
     return f"{mean:.1f}" + (f" ± {sem:.1f}" if math.isfinite(sem) else "")
 

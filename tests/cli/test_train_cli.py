@@ -1,0 +1,61 @@
+"""`firescape train` end to end on every shipped config: train, resume, export, run the policy, plot."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+from firescape.cli.main import main
+from firescape.rl.policy_io import load_policy
+
+CONFIGS = Path(__file__).resolve().parents[2] / "configs" / "train"
+
+
+@pytest.mark.parametrize("name", ["rlr_basic", "rlr_optimized", "arlr_basic", "arlr_optimized"])
+def test_each_shipped_config_trains_resumes_exports_and_runs(tmp_path, capsys, name):
+    results = tmp_path / "results"
+    base = [
+        "train",
+        str(CONFIGS / f"{name}.yaml"),
+        "--run-id",
+        name,
+        "--results",
+        str(results),
+        "--num-envs",
+        "2",
+        "--workers",
+        "0",
+        "--summary-freq",
+        "64",
+        "--no-progress",
+    ]
+    assert main([*base, "--max-steps", "128"]) == 0
+    run = results / name
+    assert (run / "policy.pt").is_file() and (run / "policy.onnx").is_file()
+    assert load_policy(run).step == 128
+    assert main(base + ["--max-steps", "128"]) == 2  # the folder exists: --resume or --force
+    assert "--resume" in capsys.readouterr().err
+    assert main([*base, "--max-steps", "256", "--resume"]) == 0
+    assert load_policy(run).step == 256
+    assert sorted(p.name for p in (run / "checkpoints").glob("*.pt")) == ["step-128.pt", "step-256.pt"]
+    out = tmp_path / "rows.csv"
+    code = main(
+        ["run", "--strategy", str(run / "policy.pt"), "--level", "L1", "--episodes", "1", "--out", str(out)]
+        + ["--no-progress"]
+    )
+    assert code == 0
+    with out.open() as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 1 and rows[0]["strategy"] == str(run / "policy.pt")
+    assert main(["curves", str(run), "--out", str(tmp_path / "curves")]) == 0
+    assert (tmp_path / "curves.png").stat().st_size > 0
+
+
+def test_a_bad_training_config_is_a_one_line_error(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robots:\n  batch_sise: 12\n")
+    assert main(["train", str(bad), "--run-id", "x", "--results", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "bad.yaml" in err and "robots.batch_sise" in err
