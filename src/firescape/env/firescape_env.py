@@ -59,7 +59,7 @@ Termination
     many of these envs at once (``firescape.env.vector``).
 
 Arguments (``EnvConfig``)
-    building=None (file; None = default), fire="random"|"adversary"|"level", level="L3",
+    building=None (file; None = default), fire="random"|"adversary"|"level"|"none", level="L3",
     reward="optimized"|"basic", robot_command="learned"|"auto", training=True (an invalid fire
     placement is penalised and makes no fire; False relocates it), population=None,
     render_mode=None|"rgb_array", max_decision_interval_s=10.0, grid_size=40, rewards=RewardWeights
