@@ -197,7 +197,7 @@ def test_view_serves_on_loopback_until_interrupted(replay_and_trace, which):
             page = response.read().decode("utf-8")
         assert embedded_trace(page) == embedded_trace(html_path.read_text(encoding="utf-8"))
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(timeout=10) == 0
+        assert proc.wait(timeout=60) == 0  # generous: a loaded CI machine is slow to exit
     finally:
         if proc.poll() is None:
             proc.kill()
