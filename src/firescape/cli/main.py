@@ -15,6 +15,7 @@ Usage errors and bad inputs (a building file, a level, a strategy name, a popula
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from collections.abc import Sequence
 from importlib import metadata
@@ -524,6 +525,9 @@ def _cmd_view(args: argparse.Namespace) -> int:
         server = serve(args.source, host="127.0.0.1", port=args.port)
     except (ValueError, OSError) as exc:  # ReplayError, a port in use
         raise UsageError(str(exc)) from None
+    # Ctrl-C (SIGINT) stops the server even when started from a shell that ignores SIGINT in
+    # background jobs (nohup ... &), which Python would otherwise inherit
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     print(f"serving {args.source} at {server.url} (Ctrl-C to stop)", flush=True)
     try:
         server.wait()
