@@ -38,6 +38,7 @@ import numpy as np
 import yaml
 
 from firescape._atomic import write_text_atomic
+from firescape._yaml import read_yaml
 
 FORMAT = "firescape-efficiency-constants"
 _NUMBERS = ("alpha", "b", "c", "k", "beta", "r_best", "r_worst", "y_worst", "y_best")
@@ -433,12 +434,7 @@ def save_constants(constants: EfficiencyConstants, path: str | os.PathLike[str])
 def load_constants(path: str | os.PathLike[str]) -> EfficiencyConstants:
     """Read a constants file strictly (yaml.safe_load; exactly the keys :func:`save_constants` writes)."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as e:
-        raise ConstantsError(f"{path}: cannot read ({e.strerror})") from None
-    except (yaml.YAMLError, UnicodeDecodeError) as e:
-        raise ConstantsError(f"{path}: not valid YAML ({e})") from None
+    data = read_yaml(path, ConstantsError)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise ConstantsError(f"{path}: expected a mapping with 'format: {FORMAT}'")
     wanted = set(_NUMBERS) | {"how"}

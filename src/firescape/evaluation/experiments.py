@@ -20,6 +20,7 @@ from typing import Any
 import yaml
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
+from firescape._yaml import read_yaml
 from firescape.building import default_building, load_building
 from firescape.evaluation.runner import METRICS, run_episodes
 from firescape.evaluation.statistics import AnovaResult, anova_by_level, mean_sem
@@ -75,12 +76,7 @@ def read_experiment_file(
     """The settings of experiment file ``path`` (yaml.safe_load), which must say ``experiment: name``,
     with the ``overrides`` that are not None on top."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except OSError as e:
-        raise ExperimentConfigError(f"{path}: cannot read ({e.strerror})") from None
-    except yaml.YAMLError as e:
-        raise ExperimentConfigError(f"{path}: not valid YAML ({e})") from None
+    data = read_yaml(path, ExperimentConfigError) or {}
     if not isinstance(data, dict) or data.get("experiment") != name:
         raise ExperimentConfigError(f"{path}: expected a mapping with 'experiment: {name}'")
     data = {k: v for k, v in data.items() if k != "experiment"}

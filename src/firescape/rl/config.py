@@ -26,11 +26,9 @@ from __future__ import annotations
 import dataclasses
 import os
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
-import yaml
-
+from firescape._yaml import read_yaml
 from firescape.env.config import EnvConfig, FireControl
 from firescape.rl.models import NetworkSettings
 from firescape.sim.config import ConfigError
@@ -258,13 +256,5 @@ def _check_keys(data: dict, allowed: set[str], where: str, prefix: str) -> None:
 
 def load_train_config(path: str | os.PathLike[str]) -> TrainConfig:
     """Read a training config YAML (``yaml.safe_load``); errors name the file and the key."""
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read the training config ({exc.strerror})") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: not valid YAML ({exc})") from None
+    data = read_yaml(path, ConfigError, "the training config")
     return TrainConfig.from_dict(data, where=str(path))

@@ -90,16 +90,16 @@ def robot_action_vector(action: HybridAction | tuple[torch.Tensor, torch.Tensor]
     return torch.cat([cont.clamp(-1.0, 1.0), onehot], dim=-1)
 
 
-class RobotActor(nn.Module):
-    """The robots' shared policy: encoder -> LSTM (if ``memory_size``) -> target Gaussian + command."""
+class _Actor(nn.Module):
+    """Encoder -> LSTM (if ``memory_size``) -> a 2-d Gaussian and one categorical branch."""
 
-    def __init__(self, spec: ObsSpec, settings: NetworkSettings):
+    def __init__(self, spec: ObsSpec, settings: NetworkSettings, choices: int):
         super().__init__()
         self.spec = spec
         self.settings = settings
         encoder = _encoder(spec, settings, settings.normalize)
         memory = Memory(encoder.out_dim, settings.memory_size) if settings.memory_size > 0 else None
-        self.policy = HybridPolicy(encoder, memory, 2, (ROBOT_COMMANDS,))
+        self.policy = HybridPolicy(encoder, memory, 2, (choices,))
 
     @property
     def memory_size(self) -> int:
@@ -115,6 +115,13 @@ class RobotActor(nn.Module):
         starts: torch.Tensor | None = None,
     ) -> tuple[HybridDistribution, MemoryState | None]:
         return self.policy(obs, state, starts)
+
+
+class RobotActor(_Actor):
+    """The robots' shared policy: the target Gaussian and the command."""
+
+    def __init__(self, spec: ObsSpec, settings: NetworkSettings):
+        super().__init__(spec, settings, ROBOT_COMMANDS)
 
     def forward_group(
         self,
@@ -183,29 +190,13 @@ class RobotCritic(nn.Module):
         return self.poca.value(feats, present), self.poca.baseline(feats, actions, present)
 
 
-class FireActorCritic(nn.Module):
+class FireActorCritic(_Actor):
     """The adversary: PPO actor (position Gaussian + floor categorical) and a separate value net."""
 
     def __init__(self, spec: ObsSpec, settings: NetworkSettings):
-        super().__init__()
-        self.spec = spec
-        self.settings = settings
-        encoder = _encoder(spec, settings, settings.normalize)
-        memory = Memory(encoder.out_dim, settings.memory_size) if settings.memory_size > 0 else None
-        self.policy = HybridPolicy(encoder, memory, 2, (spec.n_floors,))
+        super().__init__(spec, settings, spec.n_floors)
         self.value_encoder = _encoder(spec, settings, settings.normalize)
         self.value_head = ValueHead(settings.hidden_units)
-
-    def initial_state(self, batch: int) -> MemoryState | None:
-        return self.policy.memory.initial_state(batch) if self.policy.memory is not None else None
-
-    def forward(
-        self,
-        obs: Mapping[str, torch.Tensor],
-        state: MemoryState | None = None,
-        starts: torch.Tensor | None = None,
-    ) -> tuple[HybridDistribution, MemoryState | None]:
-        return self.policy(obs, state, starts)
 
     def value(self, obs: Mapping[str, torch.Tensor]) -> torch.Tensor:
         return self.value_head(self.value_encoder(obs))

@@ -11,6 +11,7 @@ from typing import Any
 
 import yaml
 
+from firescape._yaml import read_yaml
 from firescape.building.model import Building
 
 LEVEL_NAMES = ("L1", "L2", "L3", "L4", "L5")
@@ -194,16 +195,7 @@ def parse_level(data: Any, source: str) -> Level:
 
 def load_level(path: str | Path) -> Level:
     """Load a level file (YAML, read with safe_load)."""
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as e:
-        raise LevelError(f"{path}: cannot read level file ({e.strerror})") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise LevelError(f"{path}: not valid YAML ({e})") from None
-    return parse_level(data, str(path))
+    return parse_level(read_yaml(path, LevelError, "level file"), str(Path(path)))
 
 
 def shipped_level(name: str) -> Level:
