@@ -1068,15 +1068,22 @@ def move_people(
         pred[i, 1] = y + uy * step
         heading[i] = math.atan2(uy, ux)
     # bodies: Jacobi passes of pairwise separation over predicted positions (neighbours from the
-    # old cell index), each followed by pushing bodies out of walls, which are hard
+    # old cell index), each followed by pushing bodies out of walls, which are hard. A body that
+    # neither moved nor had a neighbour move in one pass would repeat that pass exactly (same
+    # inputs, same result), so each later pass visits only the bodies next to one that moved.
     min_d = 2.0 * radius
     far_d2 = min_d * min_d * (1.0 + 1e-6)
     disp = np.zeros((n, 2))
-    for _ in range(3):
-        disp[:] = 0.0
+    todo = np.empty(n, dtype=np.bool_)
+    moved = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        todo[i] = status[i] == ACTIVE
+    for sweep in range(3):
         for i in range(n):
-            if status[i] != ACTIVE:
+            if not todo[i]:
                 continue
+            disp[i, 0] = 0.0
+            disp[i, 1] = 0.0
             f = floor[i]
             pc = min(cols - 1, max(0, int(pos[i, 0] / cs)))
             pr = min(rows - 1, max(0, int(pos[i, 1] / cs)))
@@ -1107,8 +1114,10 @@ def move_people(
                             push = 0.5 * (min_d - d)
                             disp[i, 0] += ddx * push
                             disp[i, 1] += ddy * push
+        any_moved = False
         for i in range(n):
-            if status[i] != ACTIVE:
+            moved[i] = False
+            if not todo[i]:
                 continue
             x, y = push_out_of_walls(
                 cells[floor[i]],
@@ -1118,8 +1127,28 @@ def move_people(
                 radius,
                 cs,
             )
+            if x != pred[i, 0] or y != pred[i, 1]:
+                moved[i] = True
+                any_moved = True
             pred[i, 0] = x
             pred[i, 1] = y
+        if not any_moved or sweep == 2:
+            break
+        for i in range(n):
+            todo[i] = False
+        for i in range(n):
+            if not moved[i]:
+                continue
+            todo[i] = True
+            f = floor[i]
+            pc = min(cols - 1, max(0, int(pos[i, 0] / cs)))
+            pr = min(rows - 1, max(0, int(pos[i, 1] / cs)))
+            for rr in range(max(0, pr - 1), min(rows, pr + 2)):
+                for cc in range(max(0, pc - 1), min(cols, pc + 2)):
+                    jn = cell_head[(f * rows + rr) * cols + cc]
+                    while jn >= 0:
+                        todo[jn] = True
+                        jn = cell_next[jn]
     for i in range(n):
         x = pred[i, 0]
         y = pred[i, 1]
