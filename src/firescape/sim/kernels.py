@@ -1339,45 +1339,51 @@ def update_people(
 # ----------------------------------------------------------------------------------------------
 @njit(cache=True, error_model="numpy")
 def bfs_field(passable, start_r, start_c, field):
-    """4-connected BFS distances (in cells) from one cell over ``passable``; -1 where unreached."""
+    """4-connected BFS distances (in cells) from one cell over ``passable``; -1 where unreached.
+
+    Both arrays must be C-contiguous. Distances do not depend on the order of the search; cells
+    are walked by flat index, ``field`` holding -2 for closed cells while it runs.
+    """
     rows, cols = passable.shape
-    field[:] = -1
-    if not passable[start_r, start_c]:
+    n = rows * cols
+    open_flat = passable.reshape(-1)
+    dist = field.reshape(-1)
+    start = start_r * cols + start_c
+    if not open_flat[start]:
+        dist[:] = -1
         return
-    # distances do not depend on the order of the queue; rows and columns travel with it (no division)
-    queue_r = np.empty(rows * cols, dtype=np.int32)
-    queue_c = np.empty(rows * cols, dtype=np.int32)
+    for k in range(n):
+        dist[k] = -1 if open_flat[k] else -2
+    queue = np.empty(n, dtype=np.int32)
+    queue[0] = start
+    dist[start] = 0
     head = 0
-    tail = 0
-    field[start_r, start_c] = 0
-    queue_r[tail] = start_r
-    queue_c[tail] = start_c
-    tail += 1
+    tail = 1
+    last_row = n - cols
     while head < tail:
-        r = queue_r[head]
-        c = queue_c[head]
+        k = queue[head]
         head += 1
-        d = field[r, c] + 1
-        if r + 1 < rows and passable[r + 1, c] and field[r + 1, c] < 0:
-            field[r + 1, c] = d
-            queue_r[tail] = r + 1
-            queue_c[tail] = c
+        d = dist[k] + 1
+        c = k % cols
+        if k < last_row and dist[k + cols] == -1:
+            dist[k + cols] = d
+            queue[tail] = k + cols
             tail += 1
-        if r > 0 and passable[r - 1, c] and field[r - 1, c] < 0:
-            field[r - 1, c] = d
-            queue_r[tail] = r - 1
-            queue_c[tail] = c
+        if k >= cols and dist[k - cols] == -1:
+            dist[k - cols] = d
+            queue[tail] = k - cols
             tail += 1
-        if c + 1 < cols and passable[r, c + 1] and field[r, c + 1] < 0:
-            field[r, c + 1] = d
-            queue_r[tail] = r
-            queue_c[tail] = c + 1
+        if c + 1 < cols and dist[k + 1] == -1:
+            dist[k + 1] = d
+            queue[tail] = k + 1
             tail += 1
-        if c > 0 and passable[r, c - 1] and field[r, c - 1] < 0:
-            field[r, c - 1] = d
-            queue_r[tail] = r
-            queue_c[tail] = c - 1
+        if c > 0 and dist[k - 1] == -1:
+            dist[k - 1] = d
+            queue[tail] = k - 1
             tail += 1
+    for k in range(n):
+        if dist[k] == -2:
+            dist[k] = -1
 
 
 @njit(cache=True, error_model="numpy")
@@ -1404,23 +1410,55 @@ def _passable(main_f, burning_f, clearance, rr, rc):
 
 
 @njit(cache=True, error_model="numpy")
-def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearance, field, scratch):
+def close_round_flame(open_f, field_f, clearance, r, c):
+    """A flame at (r, c): close the open planning cells within ``clearance`` cells of it.
+
+    ``open_f`` holds the main-area cells with no flame within ``clearance`` cells (what
+    ``_passable`` computes, without the robot's own cell forced open), kept up to date flame by
+    flame. Returns whether a closed cell was reached by ``field_f`` (the robot's current field),
+    i.e. whether the next replan can build a different field."""
+    rows, cols = open_f.shape
+    touched = False
+    for rr in range(max(0, r - clearance), min(rows, r + clearance + 1)):
+        for cc in range(max(0, c - clearance), min(cols, c + clearance + 1)):
+            if open_f[rr, cc]:
+                open_f[rr, cc] = False
+                if field_f[rr, cc] >= 0:
+                    touched = True
+    return touched
+
+
+@njit(cache=True, error_model="numpy")
+def plan_robot(main_f, open_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearance, field, scratch):
     """Distance field towards the goal cell over fire-free main-area cells.
 
-    Cells within ``clearance`` cells of a flame are avoided too while that still reaches the goal.
-    If the goal cannot be reached from the robot's cell, the goal becomes the reachable cell
-    nearest to it. Returns the flat index of the goal actually used (-1 if the robot is boxed in).
+    Cells within ``clearance`` cells of a flame are avoided too while that still reaches the goal
+    (``open_f``: the main-area cells clear of them, see ``close_round_flame``; the robot's own cell
+    is opened for the plan and closed again after). If the goal cannot be reached from the robot's
+    cell, the goal becomes the reachable cell nearest to it. Returns the flat index of the goal
+    actually used (-1 if the robot is boxed in) and whether the field is the usual one: from the
+    goal over the open cells with the robot's cell forced open, reaching the robot.
     """
     rows, cols = main_f.shape
     rr = min(rows - 1, max(0, int(robot_y / cs)))
     rc = min(cols - 1, max(0, int(robot_x / cs)))
-    passable = _passable(main_f, burning_f, clearance, rr, rc)
+    forced = not open_f[rr, rc]
+    open_f[rr, rc] = True
+    goal, usual = _plan_over(main_f, open_f, burning_f, rr, rc, goal_r, goal_c, clearance, field, scratch)
+    if forced:
+        open_f[rr, rc] = False
+    return goal, usual
+
+
+@njit(cache=True, error_model="numpy")
+def _plan_over(main_f, passable, burning_f, rr, rc, goal_r, goal_c, clearance, field, scratch):
+    rows, cols = main_f.shape
     # the usual case first: the goal's field reaches the robot (reachability is symmetric), and is
     # then the field that the full search below would build
     if passable[goal_r, goal_c]:
         bfs_field(passable, goal_r, goal_c, field)
         if field[rr, rc] >= 0:
-            return goal_r * cols + goal_c
+            return goal_r * cols + goal_c, True
     bfs_field(passable, rr, rc, scratch)
     if clearance > 0 and not (passable[goal_r, goal_c] and scratch[goal_r, goal_c] >= 0):
         passable = _passable(main_f, burning_f, 0, rr, rc)
@@ -1437,11 +1475,11 @@ def plan_robot(main_f, burning_f, robot_x, robot_y, goal_r, goal_c, cs, clearanc
                         best = r * cols + c
         if best < 0:
             field[:] = -1
-            return -1
+            return -1, False
         goal_r = best // cols
         goal_c = best % cols
     bfs_field(passable, goal_r, goal_c, field)
-    return goal_r * cols + goal_c
+    return goal_r * cols + goal_c, False
 
 
 @njit(cache=True, error_model="numpy")
@@ -1457,6 +1495,8 @@ def move_robots(
     robot_field,
     robot_dirty,
     robot_plan_wait,
+    robot_plan_cell,
+    robot_open,
     robot_near_fire,
     robot_reached_prev,
     speed,
@@ -1469,7 +1509,15 @@ def move_robots(
     ev_destroyed,
     scratch,
 ):
-    """Move each live robot one tick along its distance field and raise its events."""
+    """Move each live robot one tick along its distance field and raise its events.
+
+    ``fire_changed[f]``: 0 no new flame on floor f this tick, 1 new flames, 2 new flames that closed
+    a cell robot f's field reached. ``robot_plan_cell[r]``: the cell robot r's field was planned
+    from (forced open), or -1 when its next replan must run (before the first plan, after one that
+    was not the usual one, after flames closed a cell its field reached). A replan that would build
+    the same field is skipped: the open cells have only lost cells the field did not reach, the
+    robot's planning cell is the same or open anyway, and the field reaches the robot where it is
+    now. (The cells a field reaches are exactly the cells its shortest paths use.)"""
     n_robots = robot_pos.shape[0]
     n_floors, rows, cols = cells.shape
     for r in range(n_robots):
@@ -1506,6 +1554,8 @@ def move_robots(
         # a new target plans at once; new flames replan within a few ticks, at once if close by
         if fire_changed[f] and robot_plan_wait[r] < 0:
             robot_plan_wait[r] = 4
+        if fire_changed[f] == 2:
+            robot_plan_cell[r] = -1
         if robot_plan_wait[r] > 0:
             robot_plan_wait[r] -= 1
             for dr in range(-1, 2):
@@ -1514,19 +1564,30 @@ def move_robots(
                         robot_plan_wait[r] = 0
         if robot_dirty[r] or robot_plan_wait[r] == 0:
             robot_plan_wait[r] = -1
-            goal = robot_goal[r]
-            plan_robot(
-                main_area[f],
-                burning[f],
-                x,
-                y,
-                goal // cols,
-                goal % cols,
-                cs,
-                clearance,
-                robot_field[r],
-                scratch,
+            here_cell = pr * cols + pc
+            last = robot_plan_cell[r]
+            same = (
+                not robot_dirty[r]
+                and last >= 0
+                and robot_field[r, pr, pc] >= 0
+                and (last == here_cell or robot_open[f, last // cols, last % cols])
             )
+            if not same:
+                goal = robot_goal[r]
+                _, usual = plan_robot(
+                    main_area[f],
+                    robot_open[f],
+                    burning[f],
+                    x,
+                    y,
+                    goal // cols,
+                    goal % cols,
+                    cs,
+                    clearance,
+                    robot_field[r],
+                    scratch,
+                )
+                robot_plan_cell[r] = here_cell if usual else -1
             robot_dirty[r] = False
         field = robot_field[r]
         goal_x = x
@@ -1672,6 +1733,8 @@ def tick(
     robot_field,
     robot_dirty,
     robot_plan_wait,
+    robot_plan_cell,
+    robot_open,
     robot_near_fire,
     robot_reached_prev,
     ev_reached,
@@ -1728,8 +1791,6 @@ def tick(
         dead_words,
     )
     plane = rows * cols
-    for q in range(n_new):
-        fire_changed[fire_new[q] // plane] = True
     # people decide from the old state
     old_mode = mode.copy()
     old_team = team_robot.copy()
@@ -1823,6 +1884,15 @@ def tick(
     burning_flat = burning.reshape(-1)
     for q in range(n_new):
         burning_flat[fire_new[q]] = True
+        ff = fire_new[q] // plane
+        rem = fire_new[q] - ff * plane
+        level = 1
+        if ff < robot_open.shape[0] and close_round_flame(
+            robot_open[ff], robot_field[ff], robot_fire_clearance, rem // cols, rem % cols
+        ):
+            level = 2
+        if level > fire_changed[ff]:
+            fire_changed[ff] = level
     # robots plan round the fire as it now stands
     move_robots(
         dt,
@@ -1836,6 +1906,8 @@ def tick(
         robot_field,
         robot_dirty,
         robot_plan_wait,
+        robot_plan_cell,
+        robot_open,
         robot_near_fire,
         robot_reached_prev,
         robot_speed,
@@ -1893,7 +1965,7 @@ def tick(
         nav_event_robot,
         arrived,
     )
-    fire_changed[:] = False
+    fire_changed[:] = 0
     inside = 0
     n_events = 0
     for i in range(status.shape[0]):
@@ -1985,6 +2057,8 @@ def advance(
     robot_field,
     robot_dirty,
     robot_plan_wait,
+    robot_plan_cell,
+    robot_open,
     robot_near_fire,
     robot_reached_prev,
     ev_reached,
@@ -2106,6 +2180,8 @@ def advance(
             robot_field,
             robot_dirty,
             robot_plan_wait,
+            robot_plan_cell,
+            robot_open,
             robot_near_fire,
             robot_reached_prev,
             ev_reached,

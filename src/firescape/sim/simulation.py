@@ -223,7 +223,7 @@ class Simulation:
         self._cell_key = np.full(max(1, self.n_people), -1, dtype=np.int32)
         self._exposure = np.zeros((nf, rows, cols), dtype=np.int8)
         self._spread = np.zeros(nf, dtype=np.int64)
-        self._fire_changed = np.zeros(nf, dtype=np.bool_)
+        self._fire_changed = np.zeros(nf, dtype=np.int8)
         self._floor_on_fire = np.zeros(nf, dtype=np.bool_)
         self.sources: list[Placement] = []
         self._placements: list[Placement] = []
@@ -245,6 +245,8 @@ class Simulation:
         self._robot_field = np.full((self.n_robots, rows, cols), -1, dtype=np.int32)
         self._robot_dirty = np.ones(self.n_robots, dtype=np.bool_)
         self._robot_plan_wait = np.full(self.n_robots, -1, dtype=np.int32)
+        self._robot_plan_cell = np.full(self.n_robots, -1, dtype=np.int64)
+        self._robot_open = self._main[: self.n_robots].copy()  # see kernels.close_round_flame
         self._robot_near_fire = np.zeros(self.n_robots, dtype=np.bool_)
         self._robot_reached_prev = np.zeros(self.n_robots, dtype=np.bool_)
         self._robot_cmd = np.zeros(self.n_robots, dtype=np.int8)
@@ -369,6 +371,8 @@ class Simulation:
             self._robot_field,
             self._robot_dirty,
             self._robot_plan_wait,
+            self._robot_plan_cell,
+            self._robot_open,
             self._robot_near_fire,
             self._robot_reached_prev,
             self._ev_reached,
@@ -606,7 +610,10 @@ class Simulation:
         if outcome.made_fire:
             r, c = int(sy / cs), int(sx / cs)
             self._burning[floor, r, c] = True
-            self._fire_changed[floor] = True
+            touched = floor < self.n_robots and K.close_round_flame(
+                self._robot_open[floor], self._robot_field[floor], self.config.robot_fire_clearance_cells, r, c
+            )
+            self._fire_changed[floor] = max(int(self._fire_changed[floor]), 2 if touched else 1)
             self._floor_on_fire[floor] = True
             self.sources.append(placement)
         else:
