@@ -17,7 +17,8 @@ from envtools import SMALL, sample_actions, seed_action_spaces
 
 import firescape
 from firescape.building.model import CellType
-from firescape.sim.state import PersonStatus
+from firescape.sim import kernels as K
+from firescape.sim.state import PersonEvent, PersonStatus
 
 FRAME_S = 0.02  # the paper's frame
 RATE_PER_FRAME = 0.01
@@ -279,18 +280,41 @@ FIRE_TABLE = [
 ]
 
 
+def _fire_reward_of_one_evacuee(env, health: float) -> float:
+    """What the env's compiled tally (kernels.tally_events) credits the fire agent for one person
+    leaving with ``health``."""
+    n_robots = env.sim.n_robots
+    pending = np.zeros((n_robots + 1, 2))
+    live = np.ones(n_robots + 1, dtype=np.bool_)
+    K.tally_events(
+        env._tally_weights,
+        pending,
+        live,
+        np.zeros(1),
+        False,
+        np.array([PersonEvent.EVACUATED], dtype=np.int8),
+        np.array([-1], dtype=np.int32),
+        np.array([health]),
+        np.array([PersonStatus.EVACUATED], dtype=np.int8),
+        np.array([-1], dtype=np.int32),
+        np.zeros(n_robots, dtype=np.bool_),
+        np.zeros(n_robots, dtype=np.bool_),
+    )
+    return float(pending[n_robots, 1])
+
+
 @pytest.mark.parametrize(("health", "reward"), FIRE_TABLE)
 def test_fire_evacuation_reward_peaks_at_health_20(health: float, reward: float) -> None:
     env = firescape.parallel_env(fire="adversary", **SMALL)
-    assert env._fire_evacuation_reward(health) == pytest.approx(reward)
+    assert _fire_reward_of_one_evacuee(env, health) == pytest.approx(reward)
     assert fire_evacuation_reward(health) == pytest.approx(reward)  # the reference used above
 
 
 def test_fire_evacuation_reward_is_largest_at_health_20() -> None:
     env = firescape.parallel_env(fire="adversary", **SMALL)
     healths = np.linspace(0.5, 100.0, 200)
-    values = [env._fire_evacuation_reward(float(h)) for h in healths]
-    assert max(values) <= env._fire_evacuation_reward(20.0) == pytest.approx(100.0)
+    values = [_fire_reward_of_one_evacuee(env, float(h)) for h in healths]
+    assert max(values) <= _fire_reward_of_one_evacuee(env, 20.0) == pytest.approx(100.0)
 
 
 def _wall_cell_action(env) -> dict:

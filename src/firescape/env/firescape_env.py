@@ -80,9 +80,9 @@ from pettingzoo import ParallelEnv
 from firescape.building import default_building, load_building
 from firescape.building.model import CellType
 from firescape.env.config import EnvConfig, FireControl, RobotCommandMode
-from firescape.env.rewards import group_reward
+from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
-from firescape.sim.simulation import Simulation
+from firescape.sim.simulation import EventTally, Simulation
 from firescape.sim.state import Command, PersonStatus
 
 FRAME_S = 0.02  # the paper's frame
@@ -157,6 +157,30 @@ class FirescapeEnv(ParallelEnv):
             -1.0, 1.0, (self._world_dim + self.n_floors * cfg.grid_size * cfg.grid_size,), np.float32
         )
         self._scale = np.array([b.width_m, b.depth_m])
+        w = self.weights
+        weights = np.zeros(K.TW_SIZE)
+        weights[K.TW_EVACUATED_BONUS] = w.evacuated_bonus
+        weights[K.TW_DEATH_PENALTY] = w.death_penalty
+        weights[K.TW_NAVIGATION_GROUP] = w.navigation_group
+        weights[K.TW_NAVIGATION_INDIVIDUAL] = w.navigation_individual
+        weights[K.TW_ENCOUNTER_FIRE] = w.encounter_fire
+        weights[K.TW_DESTROYED] = w.destroyed
+        weights[K.TW_FIRE_DEATH] = w.fire_death
+        weights[K.TW_FIRE_PEAK_HEALTH] = w.fire_peak_health
+        weights[K.TW_FIRE_LOW_SLOPE] = w.fire_low_health_slope
+        weights[K.TW_FIRE_HIGH_SLOPE] = w.fire_high_health_slope
+        weights[K.TW_INITIAL_HEALTH] = self.sim.config.initial_health
+        self._tally_weights = weights
+        # pending rewards (group, individual): a row per robot, then the fire agent's
+        self._row = {a: k for k, a in enumerate(self.robot_agents)} | {"fire": self.sim.n_robots}
+        self._pending = np.zeros((self.sim.n_robots + 1, 2))
+        self._group_total = np.zeros(1)
+        self._live = np.zeros(self.sim.n_robots + 1, dtype=np.bool_)
+
+    @property
+    def _group_return(self) -> float:
+        """The sum of this episode's group rewards so far (R of eq. 12)."""
+        return float(self._group_total[0])
 
     @property
     def source_slots(self) -> int:
@@ -180,8 +204,9 @@ class FirescapeEnv(ParallelEnv):
         self.sim.reset(self._seed)
         self.agents = list(self.possible_agents)
         self._last_decision_t = np.zeros(self.sim.n_robots)
-        self._pending = {a: [0.0, 0.0] for a in self.possible_agents}  # [group, individual]
-        self._group_return = 0.0
+        self._pending[:] = 0.0
+        self._group_total[:] = 0.0
+        self._set_live()
         if self.config.robot_command == RobotCommandMode.AUTO:
             for r in range(self.sim.n_robots):
                 self.sim.set_robot_command(r, Command.EXIT if r == 0 else Command.DOWNSTAIRS)
@@ -225,19 +250,13 @@ class FirescapeEnv(ParallelEnv):
         frame_scale = sim.config.dt_s / FRAME_S
         active_before = sim.active_ticks_per_floor.copy()
         max_interval = self.config.max_decision_interval_s
+        tally = EventTally(self._tally_weights, self._pending, self._live, self._group_total)
         while True:
-            # every tick after which the checks below would all pass runs inside one compiled call
-            sim.advance(self._last_decision_t, max_interval)
-            if not sim.had_events:
-                if sim.done or sim.fire_due:
-                    break
-            else:
-                self._collect_event_rewards()
-                ev = sim.events
-                if sim.done or sim.fire_due:
-                    break
-                if len(ev.robot_reached_target) or len(ev.robot_encountered_fire) or len(ev.robot_destroyed):
-                    break
+            # every tick after which the checks below would all pass runs inside one compiled call,
+            # which adds the rewards of each tick's events (kernels.tally_events)
+            sim.advance(self._last_decision_t, max_interval, tally=tally)
+            if sim.done or sim.fire_due or sim.had_robot_events:
+                break
             live = sim.robot_alive
             if np.any(live & (sim.t_s - self._last_decision_t >= self.config.max_decision_interval_s - 1e-9)):
                 break
@@ -245,14 +264,13 @@ class FirescapeEnv(ParallelEnv):
         walked = sim.active_ticks_per_floor - active_before
         for k, agent in enumerate(self.robot_agents):
             if agent in self.agents:
-                self._pending[agent][1] -= self.weights.rate_per_frame * frame_scale * walked[k]
+                self._pending[k, 1] -= self.weights.rate_per_frame * frame_scale * walked[k]
         if not sim.done and not sim.robot_alive.any() and "fire" not in self.agents:
             # every robot is gone and no agent is left to act: play the episode out, crediting the
             # group's later rewards to the robots' last step (posthumous credit)
+            posthumous = EventTally(self._tally_weights, self._pending, self._live, self._group_total, True)
             while not sim.done:
-                sim.advance()
-                if sim.had_events:
-                    self._collect_event_rewards(group_only=True)
+                sim.advance(tally=posthumous)
         ended = sim.done
         timed_out = (
             ended
@@ -268,9 +286,10 @@ class FirescapeEnv(ParallelEnv):
             robot = agent != "fire"
             destroyed = robot and not sim.robot_alive[int(agent.split("_")[1])]
             deliver = ended or destroyed or robot or sim.fire_due
-            g, ind = self._pending[agent] if deliver else (0.0, 0.0)
+            row = self._row[agent]
+            g, ind = (float(self._pending[row, 0]), float(self._pending[row, 1])) if deliver else (0.0, 0.0)
             if deliver:
-                self._pending[agent] = [0.0, 0.0]
+                self._pending[row] = 0.0
             rewards[agent] = float(g + ind)
             terminations[agent] = bool((ended and not timed_out) or destroyed)
             truncations[agent] = bool(timed_out and not destroyed)
@@ -280,7 +299,13 @@ class FirescapeEnv(ParallelEnv):
                 episode["group_return"] = self._group_return
                 infos[agent]["episode"] = episode
         self.agents = [a for a in self.agents if not (terminations[a] or truncations[a])]
+        self._set_live()
         return obs, rewards, terminations, truncations, infos
+
+    def _set_live(self) -> None:
+        self._live[:] = False
+        for agent in self.agents:
+            self._live[self._row[agent]] = True
 
     # ------------------------------------------------------------------ actions
     def _place_fire(self, floor: int, pos: np.ndarray) -> None:
@@ -288,45 +313,7 @@ class FirescapeEnv(ParallelEnv):
         x, y = min(x, self._scale[0] - 1e-6), min(y, self._scale[1] - 1e-6)
         placement = self.sim.place_fire(floor, float(x), float(y))
         if placement.outcome != PlacementOutcome.PLACED:
-            self._pending["fire"][1] += self.weights.fire_invalid
-
-    # ------------------------------------------------------------------ rewards
-    def _collect_event_rewards(self, group_only: bool = False) -> None:
-        """Add the rewards of the last tick's events to every live agent's pending reward."""
-        sim, w = self.sim, self.weights
-        ev = sim.events
-        health = sim.people_health
-        group = group_reward(ev, health, w)
-        fire = 0.0
-        individual = np.zeros(sim.n_robots)
-        for i in ev.evacuated:
-            fire += self._fire_evacuation_reward(float(health[i]))
-        deaths = len(ev.died_smoke) + len(ev.died_fire)
-        fire += deaths * w.fire_death
-        if ev.navigated:
-            teams = sim.team_sizes()
-            for person, robot in ev.navigated:
-                individual[robot] += w.navigation_individual * float(health[person]) * teams[robot]
-        for r in ev.robot_encountered_fire:
-            individual[r] += w.encounter_fire
-        for r in ev.robot_destroyed:
-            individual[r] += w.destroyed
-        self._group_return += group
-        for k, agent in enumerate(self.robot_agents):
-            if agent in self.agents:
-                self._pending[agent][0] += group
-                if not group_only:
-                    self._pending[agent][1] += individual[k]
-        if "fire" in self.agents:
-            self._pending["fire"][1] += fire
-
-    def _fire_evacuation_reward(self, health: float) -> float:
-        w = self.weights
-        if health <= 0.0:
-            return 0.0
-        if health <= w.fire_peak_health:
-            return w.fire_low_health_slope * health
-        return w.fire_high_health_slope * (self.sim.config.initial_health - health)
+            self._pending[self._row["fire"], 1] += self.weights.fire_invalid
 
     # ------------------------------------------------------------------ observations
     def _grid_mapping(self) -> tuple[np.ndarray, np.ndarray]:

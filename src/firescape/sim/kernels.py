@@ -1982,6 +1982,95 @@ def tick(
     return inside, n_events
 
 
+# the weights vector of ``tally_events`` (filled by the env from its RewardWeights)
+TW_EVACUATED_BONUS = 0
+TW_DEATH_PENALTY = 1
+TW_NAVIGATION_GROUP = 2
+TW_NAVIGATION_INDIVIDUAL = 3
+TW_ENCOUNTER_FIRE = 4
+TW_DESTROYED = 5
+TW_FIRE_DEATH = 6
+TW_FIRE_PEAK_HEALTH = 7
+TW_FIRE_LOW_SLOPE = 8
+TW_FIRE_HIGH_SLOPE = 9
+TW_INITIAL_HEALTH = 10
+TW_SIZE = 11
+
+
+@njit(cache=True, error_model="numpy")
+def tally_events(
+    weights,
+    pending,
+    live,
+    group_total,
+    group_only,
+    person_event,
+    nav_event_robot,
+    health,
+    status,
+    team_robot,
+    ev_fire,
+    ev_destroyed,
+):
+    """Add the rewards of the last tick's events to the agents' pending rewards (SPEC §2.4).
+
+    The learning interface's event terms (eq. 3-6 and 10) computed where the events are, so that
+    ``advance`` need not stop at every evacuation or death. ``pending[k] = (group, individual)`` of
+    robot k, row ``n_robots`` the fire agent's; ``live[k]``: whether that agent is still in the
+    episode; ``group_total[0]`` sums the group reward (R); ``group_only`` credits the group terms
+    alone (a robot's posthumous credit). The operations and their order are those of
+    ``FirescapeEnv._collect_event_rewards`` with ``group_reward``, so the sums are the same bit
+    for bit (tested against it)."""
+    n = person_event.shape[0]
+    n_robots = ev_fire.shape[0]
+    group = 0.0
+    fire = 0.0
+    deaths = 0
+    any_nav = False
+    for i in range(n):
+        e = person_event[i]
+        if e == E_EVACUATED:
+            h = health[i]
+            group += h + weights[TW_EVACUATED_BONUS]
+            if h <= 0.0:
+                fire += 0.0
+            elif h <= weights[TW_FIRE_PEAK_HEALTH]:
+                fire += weights[TW_FIRE_LOW_SLOPE] * h
+            else:
+                fire += weights[TW_FIRE_HIGH_SLOPE] * (weights[TW_INITIAL_HEALTH] - h)
+        elif e == E_DIED_SMOKE or e == E_DIED_FIRE:
+            deaths += 1
+        if nav_event_robot[i] >= 0:
+            any_nav = True
+    group += deaths * weights[TW_DEATH_PENALTY]
+    fire += deaths * weights[TW_FIRE_DEATH]
+    individual = np.zeros(n_robots)
+    if any_nav:
+        teams = np.zeros(n_robots, dtype=np.int64)
+        for i in range(n):
+            if status[i] == ACTIVE and team_robot[i] >= 0:
+                teams[team_robot[i]] += 1
+        for i in range(n):
+            r = nav_event_robot[i]
+            if r >= 0:
+                group += weights[TW_NAVIGATION_GROUP] * health[i]
+                individual[r] += weights[TW_NAVIGATION_INDIVIDUAL] * health[i] * float(teams[r])
+    for r in range(n_robots):
+        if ev_fire[r]:
+            individual[r] += weights[TW_ENCOUNTER_FIRE]
+    for r in range(n_robots):
+        if ev_destroyed[r]:
+            individual[r] += weights[TW_DESTROYED]
+    group_total[0] += group
+    for r in range(n_robots):
+        if live[r]:
+            pending[r, 0] += group
+            if not group_only:
+                pending[r, 1] += individual[r]
+    if live[n_robots]:
+        pending[n_robots, 1] += fire
+
+
 @njit(cache=True, error_model="numpy")
 def advance(
     tick_index,
@@ -1991,6 +2080,12 @@ def advance(
     scheduled_fire_t,
     last_decision_t,
     max_interval_s,
+    tally,
+    tally_weights,
+    tally_pending,
+    tally_live,
+    tally_group,
+    tally_group_only,
     dt,
     seed,
     fire_seed,
@@ -2101,6 +2196,10 @@ def advance(
     which a scheduled source is due (``t + 1e-9 >= scheduled_fire_t``, placed by the caller).
     Returns (ticks run, people inside, events of the last tick). The time after k ticks is
     ``(tick_index + k) * dt``, exactly as ``Simulation.step`` computes it.
+
+    With ``tally`` set, each tick's events are added to the pending rewards (``tally_events``, with
+    the ``tally_*`` arrays) and only robot events stop the loop; the count returned is then of the
+    last tick's robot events.
     """
     n_ticks = 0
     inside = 0
@@ -2217,6 +2316,25 @@ def advance(
         )
         tick_index += 1
         n_ticks += 1
+        if tally and n_events > 0:
+            tally_events(
+                tally_weights,
+                tally_pending,
+                tally_live,
+                tally_group,
+                tally_group_only,
+                person_event,
+                nav_event_robot,
+                health,
+                status,
+                team_robot,
+                ev_fire,
+                ev_destroyed,
+            )
+            n_events = 0
+            for r in range(robot_pos.shape[0]):
+                if ev_reached[r] or ev_fire[r] or ev_destroyed[r]:
+                    n_events += 1
         if n_events > 0 or inside == 0 or t_end >= max_duration_s - 1e-9:
             break
         if t_end + 1e-9 >= fire_due_t or n_ticks >= max_ticks:

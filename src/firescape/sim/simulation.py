@@ -55,6 +55,24 @@ class TickEvents:
 
 
 @dataclass(frozen=True)
+class EventTally:
+    """Where ``Simulation.advance`` adds each tick's event rewards (``kernels.tally_events``).
+
+    ``weights``: float64 (``kernels.TW_SIZE``,), the reward weights by ``kernels.TW_*`` index;
+    ``pending``: float64 (n_robots + 1, 2), each robot's (group, individual) and, last, the fire
+    agent's; ``live``: bool (n_robots + 1,), which of them are still in the episode;
+    ``group_total``: float64 (1,), the sum of the group reward; ``group_only``: credit the group
+    terms alone. The arrays are updated in place.
+    """
+
+    weights: np.ndarray
+    pending: np.ndarray
+    live: np.ndarray
+    group_total: np.ndarray
+    group_only: bool = False
+
+
+@dataclass(frozen=True)
 class EpisodeResult:
     """The metrics of SPEC §5 for one finished (or stopped) episode."""
 
@@ -299,6 +317,12 @@ class Simulation:
         self._n_inside = self.n_people
         self._n_events = 0
         self._no_decisions = np.zeros(self.n_robots)
+        self._no_tally = EventTally(
+            np.zeros(K.TW_SIZE),
+            np.zeros((self.n_robots + 1, 2)),
+            np.zeros(self.n_robots + 1, np.bool_),
+            np.zeros(1),
+        )
 
     def _kernel_args(self) -> tuple:
         """Everything ``kernels.tick`` takes after (tick, t_s, t_end): the state arrays (updated in
@@ -611,7 +635,11 @@ class Simulation:
             r, c = int(sy / cs), int(sx / cs)
             self._burning[floor, r, c] = True
             touched = floor < self.n_robots and K.close_round_flame(
-                self._robot_open[floor], self._robot_field[floor], self.config.robot_fire_clearance_cells, r, c
+                self._robot_open[floor],
+                self._robot_field[floor],
+                self.config.robot_fire_clearance_cells,
+                r,
+                c,
             )
             self._fire_changed[floor] = max(int(self._fire_changed[floor]), 2 if touched else 1)
             self._floor_on_fire[floor] = True
@@ -675,6 +703,7 @@ class Simulation:
         last_decision_t: np.ndarray | None = None,
         max_interval_s: float = math.inf,
         max_ticks: int = 1 << 30,
+        tally: EventTally | None = None,
     ) -> int:
         """Advance one or more ticks in one compiled call; returns how many ticks ran.
 
@@ -685,6 +714,9 @@ class Simulation:
         be read (its ``events``, ``had_events``), so the ticks skipped over are exactly those a
         ``step()`` loop would have passed without looking. A tick that places fire, or any tick
         while ``step`` is replaced on the instance, runs through ``step()`` itself.
+
+        With ``tally``, every tick's events are added to its pending rewards and only robot events
+        (``had_robot_events``) stop the run; the other stops are the same.
         """
         if self._seed is None:
             raise RuntimeError("call reset(seed) before advance()")
@@ -699,10 +731,13 @@ class Simulation:
             or "step" in self.__dict__  # a hook on step() (tests, tools) sees every tick
         ):
             self.step()  # placements of this tick: the plain path
+            if tally is not None and self._n_events > 0:
+                self._tally(tally)
             return 1
         if last_decision_t is None:
             last_decision_t = self._no_decisions
         self._events_cache = None
+        t = tally if tally is not None else self._no_tally
         n, self._n_inside, self._n_events = K.advance(
             self.tick,
             int(max_ticks),
@@ -711,6 +746,12 @@ class Simulation:
             next_fire if scheduled else math.inf,
             np.asarray(last_decision_t, dtype=np.float64),
             float(max_interval_s),
+            tally is not None,
+            t.weights,
+            t.pending,
+            t.live,
+            t.group_total,
+            bool(t.group_only),
             *self._tick_args,
         )
         self._last_placements = []
@@ -718,7 +759,28 @@ class Simulation:
         self.t_s = self.tick * cfg.dt_s
         return n
 
+    def _tally(self, tally: EventTally) -> None:
+        K.tally_events(
+            tally.weights,
+            tally.pending,
+            tally.live,
+            tally.group_total,
+            bool(tally.group_only),
+            self._person_event,
+            self._nav_event,
+            self._health,
+            self._status,
+            self._team,
+            self._ev_fire,
+            self._ev_destroyed,
+        )
+
     # ------------------------------------------------------------------ reading
+    @property
+    def had_robot_events(self) -> bool:
+        """Whether a robot reached its target, came near fire or was destroyed in the last tick."""
+        return bool(self._ev_reached.any() or self._ev_fire.any() or self._ev_destroyed.any())
+
     @property
     def had_events(self) -> bool:
         """Whether the last tick had any person or robot event (cheaper than building ``events``)."""
