@@ -80,6 +80,7 @@ from pettingzoo import ParallelEnv
 from firescape.building import default_building, load_building
 from firescape.building.model import CellType
 from firescape.env.config import EnvConfig, FireControl, RobotCommandMode
+from firescape.env.observation import fill_flame_grid, fill_world_vector
 from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
 from firescape.sim.simulation import EventTally, Simulation
@@ -206,6 +207,7 @@ class FirescapeEnv(ParallelEnv):
         self._last_decision_t = np.zeros(self.sim.n_robots)
         self._pending[:] = 0.0
         self._group_total[:] = 0.0
+        self._sources_seen = -1
         self._set_live()
         if self.config.robot_command == RobotCommandMode.AUTO:
             for r in range(self.sim.n_robots):
@@ -330,50 +332,42 @@ class FirescapeEnv(ParallelEnv):
 
     def _flame_grid(self) -> np.ndarray:
         g = self.config.grid_size
-        out = np.zeros((self.n_floors, g * g), dtype=np.float32)
-        for f in range(self.n_floors):
-            burning = self.sim.burning[f]
-            if burning.any():
-                out[f] = np.bincount(self._grid_index[burning], minlength=g * g) > 0
-        return out.reshape(self.n_floors, g, g)
+        out = np.empty((self.n_floors, g, g), dtype=np.float32)
+        fill_flame_grid(out, self.sim.burning, self._grid_index)
+        return out
 
     def _world_vector(self) -> np.ndarray:
         sim = self.sim
-        nf = self.n_floors
-        n, r, slots = sim.n_people, sim.n_robots, self._source_slots
-        out = np.zeros(self._world_dim)  # float64, filled part by part, then clipped and cast
-        status = sim.people_status
-        inside = (status == PersonStatus.ACTIVE) | (status == PersonStatus.IN_STAIRS)
-        people = out[: 4 * n].reshape(n, 4)
-        people[:, :2] = sim.people_pos / self._scale * 2.0 - 1.0
-        people[:, 2] = _floor_norm(sim.people_floor, nf)
-        people[:, 3] = 1.0
-        people[~inside] = 0.0
-        at = 4 * n
-        robots = out[at : at + 4 * r].reshape(r, 4)
-        robots[:, :2] = sim.robot_pos / self._scale * 2.0 - 1.0
-        robots[:, 2] = _floor_norm(np.arange(r), nf)
-        robots[:, 3] = 1.0
-        robots[~sim.robot_alive] = 0.0
-        at += 4 * r
-        out[at : at + r] = sim.team_sizes() / max(1, n)
-        at += r
-        out[at] = min(1.0, sim.t_s / sim.config.max_duration_s)
-        at += 1
-        sources = out[at : at + 4 * slots].reshape(slots, 4)
-        width, depth = float(self._scale[0]), float(self._scale[1])
-        for k, p in enumerate(sim.sources[:slots]):
-            # scalar arithmetic, the same IEEE operations as _floor_norm's
-            floor = (float(p.floor) / max(1, nf - 1)) * 2.0 - 1.0 if nf > 1 else 0.0
-            sources[k] = ((p.x_m / width) * 2 - 1, (p.y_m / depth) * 2 - 1, floor, 1.0)
-        at += 4 * slots
-        out[at:] = sim.burning.reshape(nf, -1).mean(axis=1)
-        np.clip(out, -1.0, 1.0, out=out)
-        return out.astype(np.float32)
+        if len(sim.sources) != self._sources_seen:
+            # the source block changes only when a source is placed
+            nf, slots = self.n_floors, self._source_slots
+            width, depth = float(self._scale[0]), float(self._scale[1])
+            self._source_block = np.zeros((slots, 4))
+            for k, p in enumerate(sim.sources[:slots]):
+                floor = (float(p.floor) / max(1, nf - 1)) * 2.0 - 1.0 if nf > 1 else 0.0
+                self._source_block[k] = ((p.x_m / width) * 2 - 1, (p.y_m / depth) * 2 - 1, floor, 1.0)
+            self._sources_seen = len(sim.sources)
+        out = np.empty(self._world_dim, dtype=np.float32)
+        fill_world_vector(
+            out,
+            sim.people_pos,
+            sim.people_floor,
+            sim.people_status,
+            sim.robot_pos,
+            sim.robot_alive,
+            sim.people_team,
+            sim.t_s,
+            sim.config.max_duration_s,
+            self._source_block,
+            sim.burning,
+            float(self._scale[0]),
+            float(self._scale[1]),
+        )
+        return out
 
     def _observations(self) -> dict[str, dict[str, np.ndarray]]:
         grid = self._static_grid.copy()
-        grid[:, 1] = self._flame_grid()
+        fill_flame_grid(grid[:, 1], self.sim.burning, self._grid_index)
         world = self._world_vector()
         obs = {}
         for agent in self.agents:
@@ -449,14 +443,6 @@ def render_frame(sim: Simulation, px: int = 6) -> np.ndarray:
     for r in np.nonzero(sim.robot_alive)[0]:
         dot(int(r), *sim.robot_pos[r], (200, 0, 200), max(2, px // 2))
     return img
-
-
-def _floor_norm(floor, n_floors: int):
-    return (
-        (np.asarray(floor, dtype=float) / max(1, n_floors - 1)) * 2.0 - 1.0
-        if n_floors > 1
-        else np.zeros_like(np.asarray(floor, dtype=float))
-    )
 
 
 def _vector(agent: str, action: Any, key: str, size: int) -> np.ndarray:

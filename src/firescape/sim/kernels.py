@@ -251,6 +251,22 @@ def line_of_sight(cells_f, x0, y0, x1, y1, cs):
 
 
 @njit(cache=True, error_model="numpy")
+def nearest_cell(rows, cols, cs, x, y):
+    """The index k of the cell (rows[k], cols[k]) whose centre is nearest to (x, y); the first one
+    of equally near cells."""
+    best = 0
+    best_d = INF
+    for k in range(rows.shape[0]):
+        dx = (cols[k] + 0.5) * cs - x
+        dy = (rows[k] + 0.5) * cs - y
+        d = dx * dx + dy * dy
+        if d < best_d:
+            best_d = d
+            best = k
+    return best
+
+
+@njit(cache=True, error_model="numpy")
 def build_cell_index(
     pos, floor, status, n_floors, rows, cols, cs, cell_head, cell_count, cell_next, cell_key
 ):

@@ -536,7 +536,7 @@ class Simulation:
             raise ValueError(
                 f"floor {floor + 1} of building '{self.building.name}' has no main area (':') for its robot"
             )
-        k = int(np.argmin(((cc + 0.5) * cs - x_m) ** 2 + ((rr + 0.5) * cs - y_m) ** 2))
+        k = K.nearest_cell(rr, cc, cs, float(x_m), float(y_m))
         return int(rr[k]), int(cc[k])
 
     def _main_cells(self, floor: int) -> tuple[np.ndarray, np.ndarray]:
