@@ -108,15 +108,60 @@ def cast_ray_flat(kinds, burn, sign, base, rows, cols, x0, y0, angle, max_dist, 
     """``cast_ray`` on flattened grids: the floor's cells are ``kinds[base : base + rows * cols]`` (and
     the same for ``burn``; ``sign`` holds 4 entries per cell from ``4 * base``). Flat indices in
     ``hits`` are within the floor, as ``cast_ray`` reports them."""
+    gx = x0 / cs
+    gy = y0 / cs
+    free, flame_d, flame_c, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
+        kinds,
+        burn,
+        sign,
+        base,
+        rows,
+        cols,
+        gx,
+        gy,
+        int(math.floor(gx)),
+        int(math.floor(gy)),
+        math.cos(angle),
+        math.sin(angle),
+        max_dist / cs,
+        max_dist,
+        cs,
+    )
     for k in range(6):
         hits[k, 0] = -1.0
         hits[k, 1] = -1.0
-    dx = math.cos(angle)
-    dy = math.sin(angle)
-    gx = x0 / cs
-    gy = y0 / cs
-    cx = int(math.floor(gx))
-    cy = int(math.floor(gy))
+    hits[1, 0] = flame_d
+    hits[1, 1] = flame_c
+    hits[EXIT, 0] = exit_d
+    hits[EXIT, 1] = exit_c
+    hits[STAIR_DOWN, 0] = down_d
+    hits[STAIR_DOWN, 1] = down_c
+    hits[STAIR_UP, 0] = up_d
+    hits[STAIR_UP, 1] = up_c
+    hits[DOOR, 0] = door_d
+    hits[DOOR, 1] = door_c
+    return free
+
+
+@njit(cache=True, error_model="numpy")
+def march_ray(kinds, burn, sign, base, rows, cols, gx, gy, cx, cy, dx, dy, limit, max_dist, cs):
+    """The DDA march of ``cast_ray_flat`` from grid point (gx, gy) in cell (cx, cy) along the unit
+    direction (dx, dy), up to ``limit`` cells (``max_dist`` metres), with the per-person parts
+    computed by the caller once for all its rays.
+
+    Returns (free distance, first flame, its cell, exit, its cell, stair-down, its cell, stair-up,
+    its cell, door, its cell): distances in metres, -1 (and cell -1) for what the ray did not pass.
+    """
+    flame_d = -1.0
+    flame_c = -1
+    exit_d = -1.0
+    exit_c = -1
+    down_d = -1.0
+    down_c = -1
+    up_d = -1.0
+    up_c = -1
+    door_d = -1.0
+    door_c = -1
     if dx > 0:
         step_x = 1
         t_max_x = (cx + 1 - gx) / dx
@@ -141,12 +186,11 @@ def cast_ray_flat(kinds, burn, sign, base, rows, cols, x0, y0, angle, max_dist, 
         step_y = 0
         t_max_y = INF
         t_dy = INF
-    limit = max_dist / cs
     t = 0.0
     # flat indexing: ``flat = cy * cols + cx`` follows the steps
     flat = cy * cols + cx
     step_flat_y = step_y * cols
-    flame_seen = False
+    free = 0.0
     while True:
         if t_max_x < t_max_y:
             cx += step_x
@@ -159,37 +203,52 @@ def cast_ray_flat(kinds, burn, sign, base, rows, cols, x0, y0, angle, max_dist, 
             t = t_max_y
             t_max_y += t_dy
         if t > limit:
-            return max_dist
+            free = max_dist
+            break
         if cx < 0 or cy < 0 or cx >= cols or cy >= rows:
-            return t * cs
+            free = t * cs
+            break
         g = base + flat
         s4 = 4 * g
         if sign[s4 + 3] == 1:
             # plain floor with no sign: only a flame can be reported here
-            if not flame_seen and burn[g]:
-                flame_seen = True
-                hits[1, 0] = t * cs
-                hits[1, 1] = flat
+            if flame_d < 0 and burn[g]:
+                flame_d = t * cs
+                flame_c = flat
             continue
         ct = kinds[g]
         if ct == WALL:
-            return t * cs
-        if not flame_seen and burn[g]:
-            flame_seen = True
-            hits[1, 0] = t * cs
-            hits[1, 1] = flat
-        if ct >= DOOR and hits[ct, 0] < 0:
-            hits[ct, 0] = t * cs
-            hits[ct, 1] = flat
-        if sign[s4] >= 0 and hits[STAIR_DOWN, 0] < 0:
-            hits[STAIR_DOWN, 0] = t * cs
-            hits[STAIR_DOWN, 1] = sign[s4]
-        if sign[s4 + 1] >= 0 and hits[STAIR_UP, 0] < 0:
-            hits[STAIR_UP, 0] = t * cs
-            hits[STAIR_UP, 1] = sign[s4 + 1]
-        if sign[s4 + 2] >= 0 and hits[EXIT, 0] < 0:
-            hits[EXIT, 0] = t * cs
-            hits[EXIT, 1] = sign[s4 + 2]
+            free = t * cs
+            break
+        if flame_d < 0 and burn[g]:
+            flame_d = t * cs
+            flame_c = flat
+        if ct == DOOR:
+            if door_d < 0:
+                door_d = t * cs
+                door_c = flat
+        elif ct == EXIT:
+            if exit_d < 0:
+                exit_d = t * cs
+                exit_c = flat
+        elif ct == STAIR_DOWN:
+            if down_d < 0:
+                down_d = t * cs
+                down_c = flat
+        elif ct == STAIR_UP:
+            if up_d < 0:
+                up_d = t * cs
+                up_c = flat
+        if sign[s4] >= 0 and down_d < 0:
+            down_d = t * cs
+            down_c = sign[s4]
+        if sign[s4 + 1] >= 0 and up_d < 0:
+            up_d = t * cs
+            up_c = sign[s4 + 1]
+        if sign[s4 + 2] >= 0 and exit_d < 0:
+            exit_d = t * cs
+            exit_c = sign[s4 + 2]
+    return free, flame_d, flame_c, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c
 
 
 @njit(cache=True, error_model="numpy")
@@ -558,7 +617,6 @@ def think(
     n = pos.shape[0]
     n_floors, rows, cols = cells.shape
     n_robots = robot_pos.shape[0]
-    hits = np.empty((6, 2))
     ray_free = np.empty(3 * n_rays)
     ray_angle = np.empty(3 * n_rays)
     ray_new = np.empty(3 * n_rays, dtype=np.bool_)
@@ -609,6 +667,13 @@ def think(
                 if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
                     n_cones = 3
         n_all = n_rays * n_cones
+        # what every ray of this person shares (as cast_ray_flat computes it)
+        gx = x / cs
+        gy = y / cs
+        gcx = int(math.floor(gx))
+        gcy = int(math.floor(gy))
+        limit = sign_range_m / cs
+        base = f * plane
         for k in range(n_all):
             cone = k // n_rays
             kk = k % n_rays
@@ -616,41 +681,54 @@ def think(
             if n_rays > 1:
                 a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
             ray_angle[k] = a
-            free = cast_ray_flat(
-                kinds_all, burn_all, signs_all, f * plane, rows, cols, x, y, a, sign_range_m, cs, hits
+            free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
+                kinds_all,
+                burn_all,
+                signs_all,
+                base,
+                rows,
+                cols,
+                gx,
+                gy,
+                gcx,
+                gcy,
+                math.cos(a),
+                math.sin(a),
+                limit,
+                sign_range_m,
+                cs,
             )
-            flame_d = hits[1, 0]
             if flame_d >= 0 and flame_d < free:
                 free = flame_d
             if free > view_range_m:
                 free = view_range_m
             ray_free[k] = free
             # a door counts as seen only if no flame lies before it
-            d = hits[EXIT, 0]
+            d = exit_d
             if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
                 best_exit_d = d
-                best_exit = int(hits[EXIT, 1])
-            d = hits[STAIR_DOWN, 0]
+                best_exit = exit_c
+            d = down_d
             if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = int(hits[STAIR_DOWN, 1])
+                cell = down_c
                 if not in_memory(memory, i, cell):
                     if d < best_down_d:
                         best_down_d = d
                         best_down = cell
                 else:
                     best_down_mem = cell
-            d = hits[STAIR_UP, 0]
+            d = up_d
             if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = int(hits[STAIR_UP, 1])
+                cell = up_c
                 if not in_memory(memory, i, cell):
                     if d < best_up_d:
                         best_up_d = d
                         best_up = cell
                 else:
                     best_up_mem = cell
-            d = hits[DOOR, 0]
+            d = door_d
             if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = int(hits[DOOR, 1])
+                cell = door_c
                 if d > 0.6 and d <= view_range_m:
                     # the door with the longest view through it (a corridor rather than a cupboard)
                     beyond = d - free
@@ -666,23 +744,36 @@ def think(
             # glances to either side: exit and stair signs in the corner of one's eye
             for g in range(2):
                 a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
-                cast_ray_flat(
-                    kinds_all, burn_all, signs_all, f * plane, rows, cols, x, y, a, sign_range_m, cs, hits
+                _, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, _, _ = march_ray(
+                    kinds_all,
+                    burn_all,
+                    signs_all,
+                    base,
+                    rows,
+                    cols,
+                    gx,
+                    gy,
+                    gcx,
+                    gcy,
+                    math.cos(a),
+                    math.sin(a),
+                    limit,
+                    sign_range_m,
+                    cs,
                 )
-                flame_d = hits[1, 0]
-                d = hits[EXIT, 0]
+                d = exit_d
                 if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
                     best_exit_d = d
-                    best_exit = int(hits[EXIT, 1])
-                d = hits[STAIR_DOWN, 0]
+                    best_exit = exit_c
+                d = down_d
                 if d >= 0 and (flame_d < 0 or d < flame_d):
-                    cell = int(hits[STAIR_DOWN, 1])
+                    cell = down_c
                     if not in_memory(memory, i, cell) and d < best_down_d:
                         best_down_d = d
                         best_down = cell
-                d = hits[STAIR_UP, 0]
+                d = up_d
                 if d >= 0 and (flame_d < 0 or d < flame_d):
-                    cell = int(hits[STAIR_UP, 1])
+                    cell = up_c
                     if not in_memory(memory, i, cell) and d < best_up_d:
                         best_up_d = d
                         best_up = cell
