@@ -9,7 +9,8 @@ Rewards, dones          ``float32 / bool (N, n_agents)``, columns in ``possible_
 State                   ``state()``: float32 (N, D_state)
 ======================  ==================================================================
 
-N = ``num_envs``. Each row is one ``FirescapeEnv`` with the single env's semantics (see
+N = ``num_envs``. The grids are read-only; agents observed in every env share one grid array (they
+all see the same world). Each row is one ``FirescapeEnv`` with the single env's semantics (see
 ``firescape.env.firescape_env``): event-driven decisions, rewards summed between an agent's
 decisions, robots destroyed by fire leaving the episode. The batch adds three things:
 
@@ -566,20 +567,25 @@ def _join(parts: list[dict[str, Any]] | list[np.ndarray]) -> Any:
 def expand_grids(out: dict[str, Any], static_grid: np.ndarray, agents: list[str]) -> None:
     """Replace a slice result's compact ``flames``/``grid_rows`` by ``out["grid"][agent]``: float32
     (N, F, 3, G, G), the static channels of ``static_grid`` and the env's flames where the agent was
-    observed, zeros elsewhere (as the single env's observations would have been written)."""
+    observed, zeros elsewhere (as the single env's observations would have been written).
+
+    Every agent sees the same world, so the agents observed in every env share one read-only
+    array; an agent absent from some envs gets its own (read-only too)."""
     flames = out.pop("flames")
     rows = out.pop("grid_rows")
     n = flames.shape[0]
     full = np.empty((n, *static_grid.shape), np.float32)
     full[:] = static_grid
     full[:, :, 1] = flames
+    full.flags.writeable = False
     grids = {}
     for agent in agents:
         live = rows[agent]
         if live.all():
-            grids[agent] = full.copy()
+            grids[agent] = full
         else:
             grid = np.zeros_like(full)
             grid[live] = full[live]
+            grid.flags.writeable = False
             grids[agent] = grid
     out["grid"] = grids
