@@ -1174,10 +1174,32 @@ def move_people(
         pred[i, 0] = x + ux * step
         pred[i, 1] = y + uy * step
         heading[i] = math.atan2(uy, ux)
-    # bodies: Jacobi passes of pairwise separation over predicted positions (neighbours from the
-    # old cell index), each followed by pushing bodies out of walls, which are hard. A body that
-    # neither moved nor had a neighbour move in one pass would repeat that pass exactly (same
-    # inputs, same result), so each later pass visits only the bodies next to one that moved.
+    separate_bodies(pred, pos, floor, status, cells, near_solid, cell_head, cell_next, radius, cs)
+    for i in range(n):
+        x = pred[i, 0]
+        y = pred[i, 1]
+        if status[i] == ACTIVE:
+            pc = int(math.floor(x / cs))
+            pr = int(math.floor(y / cs))
+            if pc < 0 or pr < 0 or pc >= cols or pr >= rows or cells[floor[i], pr, pc] == WALL:
+                x = pos[i, 0]
+                y = pos[i, 1]
+        new_pos[i, 0] = x
+        new_pos[i, 1] = y
+
+
+@njit(cache=True, error_model="numpy")
+def separate_bodies(pred, pos, floor, status, cells, near_solid, cell_head, cell_next, radius, cs):
+    """Three Jacobi passes of pairwise separation over the predicted positions ``pred`` (updated in
+    place; neighbours from the cell index of the old positions ``pos``), each followed by pushing
+    bodies out of walls, which are hard.
+
+    A body that neither moved nor had a neighbour move in one pass would repeat that pass exactly
+    (same inputs, same result), so each later pass visits only the bodies next to one that moved;
+    the result is that of three full passes (tested against them).
+    """
+    n = pos.shape[0]
+    n_floors, rows, cols = cells.shape
     min_d = 2.0 * radius
     far_d2 = min_d * min_d * (1.0 + 1e-6)
     disp = np.zeros((n, 2))
@@ -1256,17 +1278,6 @@ def move_people(
                     while jn >= 0:
                         todo[jn] = True
                         jn = cell_next[jn]
-    for i in range(n):
-        x = pred[i, 0]
-        y = pred[i, 1]
-        if status[i] == ACTIVE:
-            pc = int(math.floor(x / cs))
-            pr = int(math.floor(y / cs))
-            if pc < 0 or pr < 0 or pc >= cols or pr >= rows or cells[floor[i], pr, pc] == WALL:
-                x = pos[i, 0]
-                y = pos[i, 1]
-        new_pos[i, 0] = x
-        new_pos[i, 1] = y
 
 
 @njit(cache=True, error_model="numpy")
