@@ -58,8 +58,9 @@ def full_separation_passes(
             if status[i] != PersonStatus.ACTIVE:
                 continue
             pred[i] = K.push_out_of_walls(
-                cells[floor[i]],
-                near_solid[floor[i]],
+                cells,
+                near_solid,
+                floor[i],
                 pred[i, 0] + disp[i, 0],
                 pred[i, 1] + disp[i, 1],
                 radius,

@@ -1249,8 +1249,9 @@ def separate_bodies(pred, pos, floor, status, cells, near_solid, cell_head, cell
             if not todo[i]:
                 continue
             x, y = push_out_of_walls(
-                cells[floor[i]],
-                near_solid[floor[i]],
+                cells,
+                near_solid,
+                floor[i],
                 pred[i, 0] + disp[i, 0],
                 pred[i, 1] + disp[i, 1],
                 radius,
@@ -1281,25 +1282,26 @@ def separate_bodies(pred, pos, floor, status, cells, near_solid, cell_head, cell
 
 
 @njit(cache=True, error_model="numpy")
-def push_out_of_walls(cells_f, near_solid_f, x, y, radius, cs):
-    """Move a body of ``radius`` at (x, y) out of the wall cells (and the grid's edge) around it.
+def push_out_of_walls(cells, near_solid, f, x, y, radius, cs):
+    """Move a body of ``radius`` at (x, y) on floor f out of the wall cells (and the grid's edge)
+    around it.
 
-    ``near_solid_f[r, c]``: some cell of the 3 x 3 block round (r, c) is a wall or off the grid
+    ``near_solid[f, r, c]``: some cell of the 3 x 3 block round (r, c) is a wall or off the grid
     (nothing to push from otherwise; a pass that moves nothing ends the loop, as the rest would
     repeat it).
     """
-    rows, cols = cells_f.shape
+    _, rows, cols = cells.shape
     for _ in range(3):
         pc = int(math.floor(x / cs))
         pr = int(math.floor(y / cs))
-        if 0 <= pr < rows and 0 <= pc < cols and not near_solid_f[pr, pc]:
+        if 0 <= pr < rows and 0 <= pc < cols and not near_solid[f, pr, pc]:
             break
         moved = False
         for rr in range(pr - 1, pr + 2):
             for cc in range(pc - 1, pc + 2):
                 solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
                 if not solid:
-                    solid = cells_f[rr, cc] == WALL
+                    solid = cells[f, rr, cc] == WALL
                 if not solid:
                     continue
                 qx = min(max(x, cc * cs), (cc + 1) * cs)
