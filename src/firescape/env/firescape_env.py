@@ -71,6 +71,7 @@ Version history
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import gymnasium
@@ -158,6 +159,7 @@ class FirescapeEnv(ParallelEnv):
             -1.0, 1.0, (self._world_dim + self.n_floors * cfg.grid_size * cfg.grid_size,), np.float32
         )
         self._scale = np.array([b.width_m, b.depth_m])
+        self._extent = (float(b.width_m), float(b.depth_m))
         w = self.weights
         weights = np.zeros(K.TW_SIZE)
         weights[K.TW_EVACUATED_BONUS] = w.evacuated_bonus
@@ -239,11 +241,10 @@ class FirescapeEnv(ParallelEnv):
                 _discrete("fire", actions["fire"], "floor", self.n_floors),
                 _vector("fire", actions["fire"], "position", 2),
             )
-        for k, target, command in robot_moves:
-            x, y = (target + 1.0) * 0.5 * self._scale
-            sim.set_robot_target(
-                k, float(min(x, self._scale[0] - 1e-6)), float(min(y, self._scale[1] - 1e-6))
-            )
+        width, depth = self._extent
+        for k, (tx, ty), command in robot_moves:
+            x, y = (tx + 1.0) * 0.5 * width, (ty + 1.0) * 0.5 * depth
+            sim.set_robot_target(k, min(x, width - 1e-6), min(y, depth - 1e-6))
             if command is not None:
                 sim.set_robot_command(k, command)
             self._last_decision_t[k] = sim.t_s
@@ -310,10 +311,10 @@ class FirescapeEnv(ParallelEnv):
             self._live[self._row[agent]] = True
 
     # ------------------------------------------------------------------ actions
-    def _place_fire(self, floor: int, pos: np.ndarray) -> None:
-        x, y = (pos + 1.0) * 0.5 * self._scale
-        x, y = min(x, self._scale[0] - 1e-6), min(y, self._scale[1] - 1e-6)
-        placement = self.sim.place_fire(floor, float(x), float(y))
+    def _place_fire(self, floor: int, pos: tuple[float, float]) -> None:
+        width, depth = self._extent
+        x, y = (pos[0] + 1.0) * 0.5 * width, (pos[1] + 1.0) * 0.5 * depth
+        placement = self.sim.place_fire(floor, min(x, width - 1e-6), min(y, depth - 1e-6))
         if placement.outcome != PlacementOutcome.PLACED:
             self._pending[self._row["fire"], 1] += self.weights.fire_invalid
 
@@ -445,29 +446,41 @@ def render_frame(sim: Simulation, px: int = 6) -> np.ndarray:
     return img
 
 
-def _vector(agent: str, action: Any, key: str, size: int) -> np.ndarray:
+def _vector(agent: str, action: Any, key: str, size: int) -> tuple[float, ...]:
+    """The checked action part as floats in [-1, 1] (values within 1e-6 outside are clipped)."""
     if not isinstance(action, dict) or key not in action:
         raise ValueError(f"{agent}: action must be a dict with key '{key}', got {action!r}")
-    try:
-        value = np.asarray(action[key], dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"{agent}: action '{key}' must be {size} numbers, got {action[key]!r}") from None
-    if value.shape != (size,):
-        raise ValueError(f"{agent}: action '{key}' must have shape ({size},), got {value.shape}")
-    if not np.all(np.isfinite(value)):
-        raise ValueError(f"{agent}: action '{key}' is not finite: {value.tolist()}")
-    if np.any(np.abs(value) > 1.0 + 1e-6):
-        raise ValueError(f"{agent}: action '{key}' must lie in [-1, 1], got {value.tolist()}")
-    return np.clip(value, -1.0, 1.0)
+    raw = action[key]
+    if isinstance(raw, np.ndarray) and raw.dtype.kind == "f" and raw.shape == (size,):
+        values = raw.tolist()  # exact: float32 and float64 both widen to Python floats
+    else:
+        try:
+            value = np.asarray(raw, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{agent}: action '{key}' must be {size} numbers, got {raw!r}") from None
+        if value.shape != (size,):
+            raise ValueError(f"{agent}: action '{key}' must have shape ({size},), got {value.shape}")
+        values = value.tolist()
+    for v in values:
+        if not math.isfinite(v):
+            raise ValueError(f"{agent}: action '{key}' is not finite: {values}")
+    for v in values:
+        if abs(v) > 1.0 + 1e-6:
+            raise ValueError(f"{agent}: action '{key}' must lie in [-1, 1], got {values}")
+    return tuple(min(1.0, max(-1.0, v)) for v in values)
 
 
 def _discrete(agent: str, action: Any, key: str, n: int) -> int:
     if not isinstance(action, dict) or key not in action:
         raise ValueError(f"{agent}: action must be a dict with key '{key}', got {action!r}")
-    value = np.asarray(action[key])
-    if value.shape not in ((), (1,)) or not np.issubdtype(value.dtype, np.integer):
-        raise ValueError(f"{agent}: action '{key}' must be an integer in 0..{n - 1}, got {action[key]!r}")
-    k = int(value.reshape(()))
+    raw = action[key]
+    if isinstance(raw, (int, np.integer)) and not isinstance(raw, bool):
+        k = int(raw)
+    else:
+        value = np.asarray(raw)
+        if value.shape not in ((), (1,)) or not np.issubdtype(value.dtype, np.integer):
+            raise ValueError(f"{agent}: action '{key}' must be an integer in 0..{n - 1}, got {raw!r}")
+        k = int(value.reshape(()))
     if not 0 <= k < n:
         raise ValueError(f"{agent}: action '{key}' must be in 0..{n - 1}, got {k}")
     return k

@@ -316,6 +316,7 @@ class Simulation:
         self._tick_args = self._kernel_args()
         self._n_inside = self.n_people
         self._n_events = 0
+        self._n_robot_events = -1
         self._no_decisions = np.zeros(self.n_robots)
         self._no_tally = EventTally(
             np.zeros(K.TW_SIZE),
@@ -693,6 +694,7 @@ class Simulation:
         self._handle_scheduled_fire()
         t_end = (self.tick + 1) * cfg.dt_s
         self._n_inside, self._n_events = K.tick(self.tick, self.t_s, t_end, *self._tick_args)
+        self._n_robot_events = -1
         # placements requested since the last tick (scheduled or by place_fire) belong to this one
         self._last_placements, self._placements = self._placements, []
         self.t_s = t_end
@@ -738,7 +740,7 @@ class Simulation:
             last_decision_t = self._no_decisions
         self._events_cache = None
         t = tally if tally is not None else self._no_tally
-        n, self._n_inside, self._n_events = K.advance(
+        n, self._n_inside, n_events = K.advance(
             self.tick,
             int(max_ticks),
             cfg.max_duration_s,
@@ -754,6 +756,9 @@ class Simulation:
             bool(t.group_only),
             *self._tick_args,
         )
+        # with a tally the count is of the last tick's robot events only (-1: count on demand)
+        self._n_events = n_events if tally is None else -1
+        self._n_robot_events = n_events if tally is not None else -1
         self._last_placements = []
         self.tick += n
         self.t_s = self.tick * cfg.dt_s
@@ -779,11 +784,19 @@ class Simulation:
     @property
     def had_robot_events(self) -> bool:
         """Whether a robot reached its target, came near fire or was destroyed in the last tick."""
+        if self._n_robot_events >= 0:
+            return self._n_robot_events > 0
         return bool(self._ev_reached.any() or self._ev_fire.any() or self._ev_destroyed.any())
 
     @property
     def had_events(self) -> bool:
         """Whether the last tick had any person or robot event (cheaper than building ``events``)."""
+        if self._n_events < 0:
+            self._n_events = int(
+                np.count_nonzero(self._person_event)
+                + np.count_nonzero(self._nav_event >= 0)
+                + np.count_nonzero(self._ev_reached | self._ev_fire | self._ev_destroyed)
+            )
         return self._n_events > 0 or bool(self._last_placements)
 
     @property
