@@ -682,22 +682,9 @@ def think(
                 a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
             ray_angle[k] = a
             free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
-                kinds_all,
-                burn_all,
-                signs_all,
-                base,
-                rows,
-                cols,
-                gx,
-                gy,
-                gcx,
-                gcy,
-                math.cos(a),
-                math.sin(a),
-                limit,
-                sign_range_m,
-                cs,
-            )
+                kinds_all, burn_all, signs_all, base, rows, cols,
+                gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
+            )  # fmt: skip
             if flame_d >= 0 and flame_d < free:
                 free = flame_d
             if free > view_range_m:
@@ -745,22 +732,9 @@ def think(
             for g in range(2):
                 a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
                 _, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, _, _ = march_ray(
-                    kinds_all,
-                    burn_all,
-                    signs_all,
-                    base,
-                    rows,
-                    cols,
-                    gx,
-                    gy,
-                    gcx,
-                    gcy,
-                    math.cos(a),
-                    math.sin(a),
-                    limit,
-                    sign_range_m,
-                    cs,
-                )
+                    kinds_all, burn_all, signs_all, base, rows, cols,
+                    gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
+                )  # fmt: skip
                 d = exit_d
                 if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
                     best_exit_d = d
