@@ -1,8 +1,10 @@
 """The group reward of one tick's events (eq. 3 / eq. 5), shared by the env and the evaluation.
 
 ``group_reward`` is a pure function of the tick's events, the people's health after the tick and
-the resolved reward weights; ``FirescapeEnv`` adds it to every robot's pending reward and the
-evaluation runner sums it over an episode into the ``group_return`` column (R of eq. 12).
+the resolved reward weights; the evaluation runner sums it over an episode into the
+``group_return`` column (R of eq. 12). ``FirescapeEnv`` gets the same sums, and the individual and
+fire terms, from the simulator's compiled loop (``firescape.sim.kernels.tally_events``, given the
+weights by the env); ``tests/env/test_compiled_parts.py`` checks the two agree bit for bit.
 """
 
 from __future__ import annotations
@@ -34,8 +36,8 @@ def group_reward(events: TickEvents, health: np.ndarray, weights: RewardWeights)
     """The group reward of one tick: per evacuee its health plus the evacuation bonus, per death
     the death penalty, per navigation event ``navigation_group`` x the navigated person's health.
 
-    ``weights`` must be resolved (no ``None`` fields). The terms are added in this order, so that
-    the env's rewards stay bit-identical to what they were before this function existed.
+    ``weights`` must be resolved (no ``None`` fields). The terms are added in this order, the
+    order of ``kernels.tally_events`` too, so that both give the same sum bit for bit.
     """
     group = 0.0
     for i in events.evacuated:
