@@ -2165,6 +2165,20 @@ def tally_events(
         pending[n_robots, 1] += fire
 
 
+# positions in the tuple of tick's arguments after (tick_index, t_s, t_end) that advance reads
+_TICK_STATE = tick.py_func.__code__.co_varnames[3 : tick.py_func.__code__.co_argcount]
+S_DT = _TICK_STATE.index("dt")
+S_STATUS = _TICK_STATE.index("status")
+S_HEALTH = _TICK_STATE.index("health")
+S_TEAM = _TICK_STATE.index("team_robot")
+S_PERSON_EVENT = _TICK_STATE.index("person_event")
+S_NAV_EVENT = _TICK_STATE.index("nav_event_robot")
+S_ROBOT_ALIVE = _TICK_STATE.index("robot_alive")
+S_EV_REACHED = _TICK_STATE.index("ev_reached")
+S_EV_FIRE = _TICK_STATE.index("ev_fire")
+S_EV_DESTROYED = _TICK_STATE.index("ev_destroyed")
+
+
 @njit(cache=True, error_model="numpy")
 def advance(
     tick_index,
@@ -2180,106 +2194,7 @@ def advance(
     tally_live,
     tally_group,
     tally_group_only,
-    dt,
-    seed,
-    fire_seed,
-    think_every,
-    cs,
-    cells,
-    main_area,
-    signs,
-    floor_has_exit,
-    burning,
-    floor_on_fire,
-    fire_cand,
-    fire_new,
-    burn_words,
-    burn_dead,
-    dead_words,
-    exposure,
-    p_ignite,
-    spread_count,
-    fire_changed,
-    door_index,
-    door_partner,
-    door_floor,
-    door_row,
-    door_col,
-    door_land_row,
-    door_land_col,
-    door_well,
-    well_down_cell,
-    well_next_free,
-    stair_flow_per_s,
-    stair_transit_s,
-    pos,
-    new_pos,
-    floor,
-    status,
-    health,
-    mode,
-    heading,
-    speed_free,
-    leader_kind,
-    leader_id,
-    team_robot,
-    leader_seen_t,
-    leader_last,
-    target,
-    target_kind,
-    target_cell,
-    memory,
-    memory_head,
-    progress_dist,
-    progress_t,
-    nav_robot,
-    stair_door,
-    stair_arrive_t,
-    event_time,
-    person_event,
-    nav_event_robot,
-    arrived,
-    robot_pos,
-    robot_alive,
-    robot_cmd,
-    robot_goal,
-    robot_field,
-    robot_dirty,
-    robot_plan_wait,
-    robot_plan_cell,
-    robot_open,
-    robot_near_fire,
-    robot_reached_prev,
-    ev_reached,
-    ev_fire,
-    ev_destroyed,
-    cell_head,
-    cell_count,
-    cell_next,
-    cell_key,
-    scratch,
-    near_solid,
-    active_ticks,
-    fov_rad,
-    n_rays,
-    view_range_m,
-    sign_range_m,
-    follow_radius_m,
-    leader_grace_s,
-    door_preference,
-    room_door_preference,
-    stuck_time_s,
-    trust_probability,
-    radius,
-    follow_distance_m,
-    rho_max,
-    gamma,
-    flame_radius_m,
-    smoke_damage,
-    robot_speed,
-    robot_fire_radius_m,
-    robot_reach_m,
-    robot_fire_clearance,
+    state,
 ):
     """Run ``tick`` again and again, stopping after the first tick that the caller has to look at.
 
@@ -2291,10 +2206,18 @@ def advance(
     Returns (ticks run, people inside, events of the last tick). The time after k ticks is
     ``(tick_index + k) * dt``, exactly as ``Simulation.step`` computes it.
 
+    ``state`` is the tuple of everything ``tick`` takes after (tick_index, t_s, t_end), in its order
+    (``Simulation._kernel_args``); the ``S_*`` constants index it.
+
     With ``tally`` set, each tick's events are added to the pending rewards (``tally_events``, with
     the ``tally_*`` arrays) and only robot events stop the loop; the count returned is then of the
     last tick's robot events.
     """
+    dt = state[S_DT]
+    robot_alive = state[S_ROBOT_ALIVE]
+    ev_reached = state[S_EV_REACHED]
+    ev_fire = state[S_EV_FIRE]
+    ev_destroyed = state[S_EV_DESTROYED]
     n_ticks = 0
     inside = 0
     n_events = 0
@@ -2303,111 +2226,7 @@ def advance(
         if n_ticks > 0 and t_s + 1e-9 >= scheduled_fire_t:
             break
         t_end = (tick_index + 1) * dt
-        inside, n_events = tick(
-            tick_index,
-            t_s,
-            t_end,
-            dt,
-            seed,
-            fire_seed,
-            think_every,
-            cs,
-            cells,
-            main_area,
-            signs,
-            floor_has_exit,
-            burning,
-            floor_on_fire,
-            fire_cand,
-            fire_new,
-            burn_words,
-            burn_dead,
-            dead_words,
-            exposure,
-            p_ignite,
-            spread_count,
-            fire_changed,
-            door_index,
-            door_partner,
-            door_floor,
-            door_row,
-            door_col,
-            door_land_row,
-            door_land_col,
-            door_well,
-            well_down_cell,
-            well_next_free,
-            stair_flow_per_s,
-            stair_transit_s,
-            pos,
-            new_pos,
-            floor,
-            status,
-            health,
-            mode,
-            heading,
-            speed_free,
-            leader_kind,
-            leader_id,
-            team_robot,
-            leader_seen_t,
-            leader_last,
-            target,
-            target_kind,
-            target_cell,
-            memory,
-            memory_head,
-            progress_dist,
-            progress_t,
-            nav_robot,
-            stair_door,
-            stair_arrive_t,
-            event_time,
-            person_event,
-            nav_event_robot,
-            arrived,
-            robot_pos,
-            robot_alive,
-            robot_cmd,
-            robot_goal,
-            robot_field,
-            robot_dirty,
-            robot_plan_wait,
-            robot_plan_cell,
-            robot_open,
-            robot_near_fire,
-            robot_reached_prev,
-            ev_reached,
-            ev_fire,
-            ev_destroyed,
-            cell_head,
-            cell_count,
-            cell_next,
-            cell_key,
-            scratch,
-            near_solid,
-            active_ticks,
-            fov_rad,
-            n_rays,
-            view_range_m,
-            sign_range_m,
-            follow_radius_m,
-            leader_grace_s,
-            door_preference,
-            room_door_preference,
-            stuck_time_s,
-            trust_probability,
-            radius,
-            follow_distance_m,
-            rho_max,
-            gamma,
-            flame_radius_m,
-            smoke_damage,
-            robot_speed,
-            robot_fire_radius_m,
-            robot_reach_m,
-            robot_fire_clearance,
-        )
+        inside, n_events = tick(tick_index, t_s, t_end, *state)
         tick_index += 1
         n_ticks += 1
         if tally and n_events > 0:
@@ -2417,16 +2236,16 @@ def advance(
                 tally_live,
                 tally_group,
                 tally_group_only,
-                person_event,
-                nav_event_robot,
-                health,
-                status,
-                team_robot,
+                state[S_PERSON_EVENT],
+                state[S_NAV_EVENT],
+                state[S_HEALTH],
+                state[S_STATUS],
+                state[S_TEAM],
                 ev_fire,
                 ev_destroyed,
             )
             n_events = 0
-            for r in range(robot_pos.shape[0]):
+            for r in range(ev_reached.shape[0]):
                 if ev_reached[r] or ev_fire[r] or ev_destroyed[r]:
                     n_events += 1
         if n_events > 0 or inside == 0 or t_end >= max_duration_s - 1e-9:

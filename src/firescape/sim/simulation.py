@@ -754,7 +754,7 @@ class Simulation:
             t.live,
             t.group_total,
             bool(t.group_only),
-            *self._tick_args,
+            self._tick_args,
         )
         # with a tally the count is of the last tick's robot events only (-1: count on demand)
         self._n_events = n_events if tally is None else -1
