@@ -52,7 +52,11 @@ def decisions_table() -> dict[str, str]:
 def test_the_decisions_table_lists_every_config_default(field):
     table = decisions_table()
     assert field.name in table, f"README's Decisions table lacks {field.name}"
-    assert float(table[field.name]) == pytest.approx(getattr(SimConfig(), field.name))
+    default = getattr(SimConfig(), field.name)
+    if isinstance(default, bool):
+        assert table[field.name] == str(default).lower()
+    else:
+        assert float(table[field.name]) == pytest.approx(default)
 
 
 def test_the_decisions_table_names_no_unknown_key():

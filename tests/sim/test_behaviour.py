@@ -556,3 +556,61 @@ def test_follower_keeps_its_robot_round_a_corner() -> None:
         if lost:
             dropped.append((seed, round(lost[0], 1)))
     assert not dropped, f"(seed, time the follower left its team): {dropped}"
+
+
+# ----------------------------------------------------------------------------------------------
+# the robot's word counts (issue 11, step 6)
+# ----------------------------------------------------------------------------------------------
+def _making_for_the_stairs(trust: float) -> Simulation:
+    """One person on floor 2, east of the robot, already making for the stair-down door (as if they
+    had read its sign); robot 1 waits on the person's side of the floor."""
+    b = two_floors((0, 1), [None, [Rect(4, 16, 5, 18)]])
+    cfg = SimConfig(trust_probability=trust, max_duration_s=120.0)
+    sim = Simulation(b, config=cfg, fire=FireScenario(FireMode.NONE), robots=True)
+    sim.reset(0)
+    door = 1 * b.cols + 3
+    sim._target_kind[0] = TargetKind.STAIR_DOWN  # white-box: the door chosen from a sign
+    sim._target_cell[0] = door
+    sim._target[0] = (3.5, 1.5)
+    sim._progress_t[0] = 0.0
+    sim.set_robot_target(1, 13.5, 4.5)
+    sim.set_robot_command(1, Command.DOWNSTAIRS)
+    return sim
+
+
+def test_a_person_making_for_a_stair_door_from_a_sign_joins_a_robot_and_stays_until_its_landing() -> None:
+    sim = _making_for_the_stairs(trust=1.0)
+    assert run_until(sim, lambda s: s.people_mode[0] == PersonMode.FOLLOWER, 15.0)
+    assert sim.people_team[0] == 1
+    # the stair door is in view, but the robot is leading elsewhere (to and fro in the east): the
+    # team stays with it
+    t_joined = sim.t_s
+    ends = [(18.5, 4.5), (12.5, 4.5)]
+
+    def to_and_fro(s: Simulation) -> bool:
+        gx, gy = s.robot_target[1]
+        if math.hypot(s.robot_pos[1, 0] - gx, s.robot_pos[1, 1] - gy) < 0.5:
+            s.set_robot_target(1, *ends[0 if gx < 15.0 else 1])
+        return s.people_mode[0] != PersonMode.FOLLOWER
+
+    assert not run_until(sim, to_and_fro, t_joined + 10.0)
+    # the robot leads to its stairwell: the person leaves the team there and takes the stairs
+    sim.set_robot_target(1, 4.0, 2.5)
+    navigated = []
+
+    def down(s: Simulation) -> bool:
+        navigated.extend(s.events.navigated)
+        return s.people_status[0] == PersonStatus.IN_STAIRS
+
+    assert run_until(sim, down, sim.t_s + 30.0)
+    assert (0, 1) in navigated  # person 0 was navigated by robot 1
+
+
+def test_a_person_who_does_not_trust_robots_keeps_to_the_door_from_the_sign() -> None:
+    sim = _making_for_the_stairs(trust=0.0)
+
+    def down(s: Simulation) -> bool:
+        assert s.people_mode[0] == PersonMode.EXPLORER
+        return s.people_status[0] == PersonStatus.IN_STAIRS
+
+    assert run_until(sim, down, 30.0)

@@ -42,6 +42,8 @@ class SimConfig:
     sign_range_m: float = 40.0  # exits and stair doors are recognised this far (their signs)
     sign_reach_cells: int = 2  # a sign is read from cells this close to its door or landing
     memory_size: int = 20
+    look_round_looks: int = 3  # looks an explorer takes at a decision point, evenly round (1: ahead only)
+    side_glances: bool = True  # walking on, a glance to either side for exit and stair signs
     follow_radius_m: float = 6.0
     follow_distance_m: float = 1.5
     leader_grace_s: float = 3.0
@@ -55,7 +57,12 @@ class SimConfig:
     stair_down_speed_factor: float = 0.518  # stair speed / flat speed, down (Weidmann 1993: 0.694 / 1.34)
     stair_up_speed_factor: float = 0.455  # stair speed / flat speed, up (Weidmann 1993: 0.610 / 1.34)
     stair_flow_per_s: float = 1.2
-    trust_probability: float = 1.0  # chance a person who sees a leader joins it (1 = unconditional)
+    trust_probability: float = 1.0  # chance a person trusts robots (drawn once; 1 = unconditional, §III-B)
+    # a follower leaves its team for a door matching the command only this near the robot's goal or the robot
+    team_release_m: float = 6.0  # (anywhere in view once the robot stands at its goal)
+    # a seen exit or stair door behind a wall corner is reached by a short path round it, at most this
+    # many times the straight distance (+10 m); a door farther round than that is given up
+    door_path_max_ratio: float = 2.0
     # robots (§1.6)
     robot_speed_mps: float = 1.2
     snap_radius_m: float = 5.0
@@ -73,6 +80,8 @@ class SimConfig:
             value = getattr(self, f.name)
             if f.type == "int" and (not isinstance(value, int) or isinstance(value, bool)):
                 raise ConfigError(f"sim config key '{f.name}': expected an integer, got {value!r}")
+            if f.type == "bool" and not isinstance(value, bool):
+                raise ConfigError(f"sim config key '{f.name}': expected true or false, got {value!r}")
             if f.type == "float":
                 if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                     raise ConfigError(f"sim config key '{f.name}': expected a finite number, got {value!r}")
@@ -94,6 +103,8 @@ class SimConfig:
             "time_gap_s",
             "neighbour_repulsion_range_m",
             "wall_repulsion_range_m",
+            "door_path_max_ratio",
+            "team_release_m",
         ]
         for name in positive:
             if getattr(self, name) <= 0:
@@ -101,7 +112,7 @@ class SimConfig:
         for name in ["neighbour_repulsion", "wall_repulsion"]:
             if getattr(self, name) < 0:
                 raise ConfigError(f"sim config key '{name}': expected >= 0, got {getattr(self, name)}")
-        for name in ["n_rays", "memory_size", "spawn_tries"]:
+        for name in ["n_rays", "memory_size", "spawn_tries", "look_round_looks"]:
             if getattr(self, name) < 1:
                 raise ConfigError(f"sim config key '{name}': expected >= 1, got {getattr(self, name)}")
         for name in ["door_preference", "room_door_preference", "trust_probability"]:

@@ -14,7 +14,9 @@ from firescape.sim.kernels.constants import (
     C_DOWN,
     C_EXIT,
     C_UP,
+    DOOR,
     EXPLORER,
+    FLOOR,
     FOLLOWER,
     INF,
     L_HUMAN,
@@ -22,6 +24,7 @@ from firescape.sim.kernels.constants import (
     L_ROBOT,
     P_DIRECTION,
     P_DOOR_OR_DIR,
+    P_GAZE,
     P_TRUST,
     P_TURN,
     T_DOOR,
@@ -32,6 +35,7 @@ from firescape.sim.kernels.constants import (
     T_STAIR_DOWN,
     T_STAIR_UP,
     T_WAYPOINT,
+    WALL,
 )
 from firescape.sim.kernels.sight import line_of_sight, march_ray
 from firescape.sim.rng import uniform
@@ -93,6 +97,106 @@ def direction_ok(free, new, angle, heading, bar, tier):
 
 
 @njit(cache=True, error_model="numpy")
+def steer_to_door(cells_f, burning_f, x, y, door, cs, max_ratio, dist, queue):
+    """Where to walk now to reach the seen door (flat cell ``door``) from (x, y): its centre if it is in
+    plain sight, else the farthest cell in sight along a short path round the walls (a 4-connected
+    breadth-first search from the door, over floor and plain doors, avoiding flames and other stair
+    doors and exits). The path may be at most ``max_ratio`` times the straight distance plus 10
+    cells; returns (False, x, y) when there is none that short, and the door is to be given up.
+
+    ``dist`` and ``queue`` are scratch arrays of one floor's cell count.
+    """
+    rows, cols = cells_f.shape
+    dr = door // cols
+    dc = door % cols
+    cx = (dc + 0.5) * cs
+    cy = (dr + 0.5) * cs
+    if line_of_sight(cells_f, x, y, cx, cy, cs):
+        return True, cx, cy
+    pr = min(rows - 1, max(0, int(y / cs)))
+    pc = min(cols - 1, max(0, int(x / cs)))
+    start = pr * cols + pc
+    budget = int(max_ratio * math.hypot(x - cx, y - cy) / cs) + 10
+    dist[:] = -1
+    dist[door] = 0
+    queue[0] = door
+    head = 0
+    tail = 1
+    found = door == start
+    while head < tail and not found:
+        k = queue[head]
+        head += 1
+        dk = dist[k]
+        if dk >= budget:
+            break
+        kr = k // cols
+        kc = k % cols
+        for m in range(4):
+            nr = kr + (1 if m == 0 else (-1 if m == 1 else 0))
+            nc = kc + (1 if m == 2 else (-1 if m == 3 else 0))
+            if nr < 0 or nc < 0 or nr >= rows or nc >= cols:
+                continue
+            q = nr * cols + nc
+            if dist[q] >= 0:
+                continue
+            ct = cells_f[nr, nc]
+            if q != start and (ct == WALL or (ct != FLOOR and ct != DOOR) or burning_f[nr, nc]):
+                continue
+            dist[q] = dk + 1
+            if q == start:
+                found = True
+                break
+            queue[tail] = q
+            tail += 1
+    if not found:
+        return False, x, y
+    # down the distances from the person's cell; aim at the farthest step still in sight
+    k = start
+    wx = cx
+    wy = cy
+    for _ in range(12):
+        if k == door:
+            break
+        kr = k // cols
+        kc = k % cols
+        nxt = -1
+        for m in range(4):
+            nr = kr + (1 if m == 0 else (-1 if m == 1 else 0))
+            nc = kc + (1 if m == 2 else (-1 if m == 3 else 0))
+            if nr < 0 or nc < 0 or nr >= rows or nc >= cols:
+                continue
+            q = nr * cols + nc
+            if dist[q] >= 0 and dist[q] == dist[k] - 1:
+                nxt = q
+                break
+        if nxt < 0:
+            break
+        px = (nxt % cols + 0.5) * cs
+        py = (nxt // cols + 0.5) * cs
+        if k != start and not line_of_sight(cells_f, x, y, px, py, cs):
+            break
+        wx = px
+        wy = py
+        k = nxt
+    return True, wx, wy
+
+
+@njit(cache=True, error_model="numpy")
+def door_in_reach(door, door_mem, gx, gy, rx, ry, cols, cs, reach_m):
+    """The first of the seen doors ``door`` and ``door_mem`` (flat cells, -1 for none) that lies
+    within ``reach_m`` of (gx, gy) (the robot's goal) or of (rx, ry) (the robot); -1 if neither."""
+    for k in range(2):
+        d = door if k == 0 else door_mem
+        if d < 0:
+            continue
+        dx = (d % cols + 0.5) * cs
+        dy = (d // cols + 0.5) * cs
+        if math.hypot(dx - gx, dy - gy) <= reach_m or math.hypot(dx - rx, dy - ry) <= reach_m:
+            return d
+    return -1
+
+
+@njit(cache=True, error_model="numpy")
 def angle_diff(a, b):
     d = (a - b) % (2.0 * math.pi)
     if d > math.pi:
@@ -115,7 +219,6 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     main_area = state.main_area
     burning = state.burning
     signs = state.signs
-    floor_has_exit = state.floor_has_exit
     pos = state.pos
     floor = state.floor
     status = state.status
@@ -148,18 +251,27 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     room_door_preference = state.room_door_preference
     stuck_time_s = state.stuck_time_s
     trust_probability = state.trust_probability
+    door_path_max_ratio = state.door_path_max_ratio
+    team_release_m = state.team_release_m
+    robot_goal = state.robot_goal
+    robot_reached_prev = state.robot_reached_prev
+    memory_head = state.memory_head
     n = pos.shape[0]
     n_floors, rows, cols = cells.shape
     n_robots = robot_pos.shape[0]
-    ray_free = np.empty(3 * n_rays)
-    ray_angle = np.empty(3 * n_rays)
-    ray_new = np.empty(3 * n_rays, dtype=np.bool_)
+    looks = max(1, state.look_round_looks)
+    side_glances = state.side_glances
+    ray_free = np.empty(looks * n_rays)
+    ray_angle = np.empty(looks * n_rays)
+    ray_new = np.empty(looks * n_rays, dtype=np.bool_)
     mem_x = np.empty(memory.shape[1])
     kinds_all = cells.reshape(-1)
     burn_all = burning.reshape(-1)
     signs_all = signs.reshape(-1)
     plane = rows * cols
     mem_y = np.empty(memory.shape[1])
+    path_dist = np.empty(rows * cols, dtype=np.int32)
+    path_queue = np.empty(rows * cols, dtype=np.int32)
     for i in range(n):
         if status[i] != ACTIVE or (tick_index + i) % think_every != 0:
             continue
@@ -168,11 +280,8 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
         burning_f = burning[f]
         x = pos[i, 0]
         y = pos[i, 1]
-        if mode[i] == EXPLORER and (
-            target_kind[i] == T_EXIT or (target_kind[i] == T_STAIR_DOWN and not floor_has_exit[f])
-        ):
-            # heading for an exit (or for the stairs down on a floor with no exit): nothing in
-            # view would change that while the door stays clear
+        if mode[i] == EXPLORER and target_kind[i] == T_EXIT:
+            # heading for an exit: nothing in view would change that while the door stays clear
             tc = target_cell[i]
             if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
                 continue
@@ -188,17 +297,18 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
         best_door = -1
         best_old_door_d = INF
         best_old_door = -1
-        # an explorer at a decision point looks round (three looks); otherwise one look ahead
+        # an explorer at a decision point looks round (``look_round_looks`` looks, evenly round);
+        # otherwise one look ahead
         n_cones = 1
         if mode[i] == EXPLORER:
             tk = target_kind[i]
             if tk == T_NONE or tk == T_LEADER or tk == T_LEADER_LAST:
-                n_cones = 3
+                n_cones = looks
             elif tk == T_WAYPOINT or tk == T_DOOR:
                 tc = target_cell[i]
                 patience = stuck_time_s * (3.0 if tk == T_DOOR else 1.0)  # queueing at a door takes time
                 if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
-                    n_cones = 3
+                    n_cones = looks
         n_all = n_rays * n_cones
         # what every ray of this person shares (as cast_ray_flat computes it)
         gx = x / cs
@@ -207,10 +317,15 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
         gcy = int(math.floor(gy))
         limit = sign_range_m / cs
         base = f * plane
+        # the gaze wanders by up to half a ray's spacing, so that what falls between two rays (a door
+        # at a slant in a room's corner) is seen at one look or another
+        gaze = 0.0
+        if n_rays > 1:
+            gaze = (uniform(seed, tick_index, i, P_GAZE) - 0.5) * fov_rad / (n_rays - 1)
         for k in range(n_all):
             cone = k // n_rays
             kk = k % n_rays
-            a = heading[i] + cone * (2.0 * math.pi / 3.0)
+            a = heading[i] + gaze + cone * (2.0 * math.pi / n_cones)
             if n_rays > 1:
                 a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
             ray_angle[k] = a
@@ -257,7 +372,7 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
                         best_old_door_d = beyond
                         best_old_door = cell
 
-        if n_cones == 1:
+        if n_cones == 1 and side_glances:
             # glances to either side: exit and stair signs in the corner of one's eye
             for g in range(2):
                 a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
@@ -289,16 +404,28 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             match = -1
             match_kind = T_NONE
             if r >= 0 and robot_alive[r]:
-                if cmd == C_EXIT and best_exit >= 0:
-                    match = best_exit
+                # the team stays with its robot until the door the robot leads to is in reach: near
+                # the robot's goal or the robot itself, or anywhere in view once the robot is at its goal
+                gx_m = (robot_goal[r] % cols + 0.5) * cs
+                gy_m = (robot_goal[r] // cols + 0.5) * cs
+                door_seen = -1
+                door_seen_mem = -1
+                if cmd == C_EXIT:
+                    door_seen = best_exit
                     match_kind = T_EXIT
                 elif cmd == C_DOWN and f > 0:
                     # never back down a remembered stair door: the one just come up by
-                    match = best_down
+                    door_seen = best_down
                     match_kind = T_STAIR_DOWN
                 elif cmd == C_UP and f < n_floors - 1:
-                    match = best_up if best_up >= 0 else best_up_mem
+                    door_seen = best_up
+                    door_seen_mem = best_up_mem
                     match_kind = T_STAIR_UP
+                rx = robot_pos[r, 0]
+                ry = robot_pos[r, 1]
+                # a robot standing at its goal leads nowhere else: any matching door in view will do
+                release_m = INF if robot_reached_prev[r] else team_release_m
+                match = door_in_reach(door_seen, door_seen_mem, gx_m, gy_m, rx, ry, cols, cs, release_m)
             if match >= 0:
                 mode[i] = EXPLORER
                 leader_kind[i] = L_NONE
@@ -370,27 +497,13 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             target[i, 0] = (best_exit % cols + 0.5) * cs
             target[i, 1] = (best_exit // cols + 0.5) * cs
             continue
-        if target_kind[i] == T_EXIT or target_kind[i] == T_STAIR_DOWN or target_kind[i] == T_STAIR_UP:
-            # committed to a door; keep it unless it has burnt off or progress stalled
-            tc = target_cell[i]
-            if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
-                continue
-            target_kind[i] = T_NONE
-            nav_robot[i] = -1
-        if f > 0 and best_down >= 0:
-            target_kind[i] = T_STAIR_DOWN
-            target_cell[i] = best_down
-            target[i, 0] = (best_down % cols + 0.5) * cs
-            target[i, 1] = (best_down // cols + 0.5) * cs
-            progress_dist[i] = INF
-            progress_t[i] = t_s
-            continue
-        # a robot or a member of a robot-led team within the follow radius
+        # a robot or a member of a robot-led team within the follow radius; the robot's word counts
+        # even for one making for a door chosen from a sign (not for one a robot sent to its door)
         best_leader_d = INF
         best_kind = L_NONE
         best_id = -1
         half_fov = 0.5 * fov_rad
-        for r in range(n_robots):
+        for r in range(n_robots if nav_robot[i] < 0 else 0):
             if robot_alive[r] and r == f:
                 dxr = robot_pos[r, 0] - x
                 dyr = robot_pos[r, 1] - y
@@ -401,7 +514,7 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
                         best_leader_d = d
                         best_kind = L_ROBOT
                         best_id = r
-        if best_kind == L_NONE:
+        if best_kind == L_NONE and nav_robot[i] < 0:
             reach = int(math.ceil(follow_radius_m / cs))
             pc = int(x / cs)
             pr = int(y / cs)
@@ -427,9 +540,9 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
                             best_leader_d = d
                             best_kind = L_HUMAN
                             best_id = j
-        if best_kind != L_NONE and (
-            trust_probability >= 1.0 or uniform(seed, tick_index, i, P_TRUST) < trust_probability
-        ):
+        # whether this person trusts robots is drawn once for the episode
+        trusts = trust_probability >= 1.0 or uniform(seed, 0, i, P_TRUST) < trust_probability
+        if best_kind != L_NONE and trusts:
             mode[i] = FOLLOWER
             leader_kind[i] = best_kind
             leader_id[i] = best_id
@@ -446,6 +559,21 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             target_kind[i] = T_LEADER
             target[i, 0] = leader_last[i, 0]
             target[i, 1] = leader_last[i, 1]
+            continue
+        if target_kind[i] == T_EXIT or target_kind[i] == T_STAIR_DOWN or target_kind[i] == T_STAIR_UP:
+            # committed to a door; keep it unless it has burnt off or progress stalled
+            tc = target_cell[i]
+            if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
+                continue
+            target_kind[i] = T_NONE
+            nav_robot[i] = -1
+        if f > 0 and best_down >= 0:
+            target_kind[i] = T_STAIR_DOWN
+            target_cell[i] = best_down
+            target[i, 0] = (best_down % cols + 0.5) * cs
+            target[i, 1] = (best_down // cols + 0.5) * cs
+            progress_dist[i] = INF
+            progress_t[i] = t_s
             continue
         # explore: keep a current waypoint/door unless reached, burnt or stalled
         if target_kind[i] == T_WAYPOINT or target_kind[i] == T_DOOR:
@@ -549,3 +677,25 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             u = uniform(seed, tick_index, i, P_TURN)
             turn = 0.5 * math.pi if u < 0.4 else (-0.5 * math.pi if u < 0.8 else math.pi)
             heading[i] = heading[i] + turn
+    # a person making for a seen exit or stair door walks round what stands in the way (or gives the
+    # door up and explores on), rather than pressing against a wall in front of it
+    for i in range(n):
+        if status[i] != ACTIVE or (tick_index + i) % think_every != 0 or mode[i] != EXPLORER:
+            continue
+        tk = target_kind[i]
+        if tk != T_EXIT and tk != T_STAIR_DOWN and tk != T_STAIR_UP:
+            continue
+        f = floor[i]
+        tc = target_cell[i]
+        ok, wx, wy = steer_to_door(
+            cells[f], burning[f], pos[i, 0], pos[i, 1], tc, cs, door_path_max_ratio, path_dist, path_queue
+        )
+        if not ok:
+            push_memory(memory, memory_head, i, tc)
+            target_kind[i] = T_NONE
+            nav_robot[i] = -1
+            continue
+        if abs(wx - target[i, 0]) + abs(wy - target[i, 1]) > 0.5 * cs:
+            progress_dist[i] = INF  # a new point to walk to: progress is measured afresh
+        target[i, 0] = wx
+        target[i, 1] = wy

@@ -147,6 +147,10 @@ class TickState(NamedTuple):
     room_door_preference: float
     stuck_time_s: float
     trust_probability: float
+    door_path_max_ratio: float
+    team_release_m: float
+    look_round_looks: int
+    side_glances: bool
     # settings: walking, health and robots
     radius: float
     follow_distance_m: float
