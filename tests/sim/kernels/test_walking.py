@@ -215,6 +215,7 @@ def reference_step(b: Building, sim: Simulation, cfg: SimConfig) -> np.ndarray:
             ry += w * dy / d
             near.append((-dx, -dy, d))
         c0, r0 = int(x // cs), int(y // cs)
+        wx = wy = 0.0
         for rr in range(r0 - 1, r0 + 2):
             for cc in range(c0 - 1, c0 + 2):
                 if 0 <= rr < b.rows and 0 <= cc < b.cols and b.cells[0, rr, cc] != CellType.WALL:
@@ -226,12 +227,17 @@ def reference_step(b: Building, sim: Simulation, cfg: SimConfig) -> np.ndarray:
                     continue
                 overlap |= d < r
                 w = cfg.wall_repulsion * math.exp((r - d) / cfg.wall_repulsion_range_m)
-                rx += w * (x - qx) / d
-                ry += w * (y - qy) / d
+                wx += w * (x - qx) / d
+                wy += w * (y - qy) / d
         if not want and not overlap:
             continue
-        ex, ey = ux + rx, uy + ry
+        ex, ey = ux + rx + wx, uy + ry + wy
+        back = ex * ux + ey * uy
+        if want and (wx, wy) != (0.0, 0.0) and back < 0 and (ux + rx) * ux + (uy + ry) * uy >= 0:
+            ex, ey = ex - back * ux, ey - back * uy  # walls stop, they do not throw back
         norm = math.hypot(ex, ey)
+        if norm < 1e-9:
+            continue
         ex, ey = ex / norm, ey / norm
         gaps = [d - l2 for (dx, dy, d) in near if dx * ex + dy * ey >= 0 and abs(dx * ey - dy * ex) <= l2]
         v = min(v0, max(0.0, min(gaps, default=math.inf) / cfg.time_gap_s))
@@ -304,3 +310,43 @@ def test_the_compiled_step_matches_the_all_pairs_reference(seed: int) -> None:
     moved = np.hypot(*(new - sim._pos).T) > 1e-6
     assert moved.sum() >= 20
     np.testing.assert_allclose(new, expected, atol=1e-9)
+
+
+
+def test_a_wall_corner_stops_a_step_into_it_but_does_not_throw_the_walker_back() -> None:
+    """A person pressed against the wall corner beside a 1 m exit, aiming at the exit's middle (where
+    two people once swung back and forth for 100 s in an IMO 9 hall): the wall's push may turn the
+    step sideways, never back against the wish, so each step slides them into the opening."""
+    b = room(width=20, depth=12, door=1, population=1)
+    cfg = SimConfig()
+    r_exit = (12 - 1) // 2 + 1  # the exit's row (the room starts below the top wall row)
+    sim = Simulation(
+        b, config=cfg, fire=FireScenario(FireMode.NONE), robots=False,
+        start_positions=np.array([[0, 20.73, r_exit + 0.95]]),
+    )  # fmt: skip
+    sim.reset(0)
+    k = r_exit * b.cols + 21
+    assert b.cells[0, r_exit, 21] == CellType.EXIT
+    sim._target_kind[0] = TargetKind.EXIT
+    sim._target_cell[0] = k
+    sim._target[0] = (21.5, r_exit + 0.5)
+    gx, gy = 21.5 + sim._exit_dir[0, r_exit, 21, 0] * 0.5, r_exit + 0.5
+    for _ in range(20):
+        K.build_cell_index(
+            sim._pos, sim._floor, sim._status, b.n_floors, b.rows, b.cols, b.cell_size_m,
+            sim._cell_head, sim._cell_count, sim._cell_next, sim._cell_key,
+        )  # fmt: skip
+        new = np.zeros_like(sim._pos)
+        K.walk_people(
+            cfg.dt_s, sim.t_s, b.cell_size_m, sim._cells, sim._burning, sim._exit_dir, sim._pos,
+            sim._floor, sim._status, sim._heading, sim._speed, sim._target, sim._target_kind,
+            sim._target_cell, sim._memory, sim._memory_head, sim._progress_dist, sim._progress_t,
+            sim._cell_head, sim._cell_count, sim._cell_next, sim._near_solid, cfg.body_radius_m,
+            cfg.follow_distance_m, cfg.flame_avoid_radius_m, cfg.time_gap_s, cfg.neighbour_repulsion,
+            cfg.neighbour_repulsion_range_m, cfg.wall_repulsion, cfg.wall_repulsion_range_m, sim._nbr, new,
+        )  # fmt: skip
+        x, y = sim._pos[0]
+        wish = np.array([gx - x, gy - y])
+        assert float(np.dot(new[0] - sim._pos[0], wish)) >= -1e-12
+        sim._pos[:] = new
+    assert sim._pos[0, 0] > 21.0  # in the exit cell

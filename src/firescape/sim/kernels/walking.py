@@ -325,6 +325,8 @@ def walk_people(
                     nbr[k_n, 1] = -ddy * d
                     nbr[k_n, 2] = d
                     k_n += 1
+        wx = 0.0
+        wy = 0.0
         if near_solid[f, pr, pc]:
             for rr in range(pr - 1, pr + 2):
                 for cc in range(pc - 1, pc + 2):
@@ -343,12 +345,20 @@ def walk_people(
                     if d < radius:
                         overlap = True
                     w = wall_strength * math.exp((radius - d) / wall_range_m)
-                    rx += w * ddx / d
-                    ry += w * ddy / d
+                    wx += w * ddx / d
+                    wy += w * ddy / d
         if not want and not overlap:
             continue
-        ex = ux + rx
-        ey = uy + ry
+        ex = ux + rx + wx
+        ey = uy + ry + wy
+        if want and (wx != 0.0 or wy != 0.0):
+            back = ex * ux + ey * uy
+            if back < 0.0 and (ux + rx) * ux + (uy + ry) * uy >= 0.0:
+                # a wall stops a step into it but does not throw one back: what is left is the slide
+                # along it (a stiff wall term with a 0.1 s tick would otherwise swing a person at a
+                # door's corner back and forth for ever)
+                ex -= back * ux
+                ey -= back * uy
         norm = math.hypot(ex, ey)
         if norm < 1e-9:
             continue
