@@ -161,6 +161,8 @@ CASES = [
     (0, "optimized", {"fire": "adversary"}),
     (1, "optimized", {"fire": "adversary"}),
     (2, "optimized", {"fire": "random", "population": 30}),
+    # a hand-off with the rest of the team still in tow (a team leaves only near its robot's goal)
+    (3, "optimized", {"fire": "random", "population": 30}),
     (3, "basic", {"fire": "level", "level": "L5"}),
     # a fast fire, so that robots are destroyed (the optimized variant's -20)
     (0, "optimized", {"fire": "adversary", "sim": {"spread_rate_per_s": 2.0}}),
