@@ -5,7 +5,8 @@ episode (``--out``) and prints the mean ± standard error of the metrics per str
 ``firescape replay`` records one episode as a self-contained HTML replay (and optionally its trace),
 ``firescape view`` serves a replay or a trace on 127.0.0.1, and ``firescape render`` writes one
 episode (recorded now or read from ``--trace``) as a GIF or an MP4.
-``firescape train`` trains the robots from a YAML config. ``firescape calibrate`` fits the
+``firescape train`` trains the robots from a YAML config; ``firescape ship-policy`` puts a run's
+final policy in the package as ``rlr-b``, ``rlr-o``, ``arlr-b`` or ``arlr-o`` (then a strategy name). ``firescape calibrate`` fits the
 constants of the evaluation function E (eq. 12) and ``firescape experiment exp1|exp2`` runs the
 paper's experiments.
 Usage errors and bad inputs (a building file, a level, a strategy name, a population) print one line
@@ -88,7 +89,13 @@ def _port(text: str) -> int:
 def _add_episode_args(parser: argparse.ArgumentParser) -> None:
     """The arguments naming the one episode to record (``replay`` and ``render``)."""
     parser.add_argument(
-        "--strategy", default="greedy", metavar="NAME", help="the strategy: none, greedy (default: greedy)"
+        "--strategy",
+        default="greedy",
+        metavar="NAME",
+        help=(
+            "the strategy: none, greedy, a shipped policy (rlr, arlr, rlr-b, rlr-o, arlr-b, arlr-o) or a "
+            "policy path (default: greedy)"
+        ),
     )
     parser.add_argument(
         "--level", default="L3", metavar="LEVEL", help="L1..L5, random, none, or a level file (default: L3)"
@@ -134,9 +141,10 @@ def build_parser() -> argparse.ArgumentParser:
         default=["greedy"],
         metavar="NAME",
         help=(
-            "one or more strategies: none, greedy, or a learned policy (results/ID/policy.pt, a "
-            "checkpoint, a run folder, or an .onnx export; its actions are sampled, seeded by the "
-            "episode's seed; PATH:deterministic plays the mean action) (default: greedy)"
+            "one or more strategies: none, greedy, a shipped policy (rlr = rlr-o, arlr = arlr-o, rlr-b, "
+            "arlr-b), or a learned policy (results/ID/policy.pt, a checkpoint, a run folder, or an .onnx "
+            "export); a learned policy's actions are sampled, seeded by the episode's seed; "
+            "NAME:deterministic plays the mean action (default: greedy)"
         ),
     )
     run.add_argument(
@@ -232,6 +240,32 @@ def build_parser() -> argparse.ArgumentParser:
         "--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)"
     )
     demos.set_defaults(handler=_cmd_record_demos)
+
+    ship = sub.add_parser(
+        "ship-policy",
+        help="ship a training run's final robot policy in the package as rlr-b, rlr-o, arlr-b or arlr-o",
+        description=(
+            "Evaluate the run's final policy beside none and greedy (survival and global health per "
+            "level) and copy it with its card (config, seed, steps, updates, wall time, commit, machine, "
+            "evaluation) into the package's shipped policies (FIRESCAPE_POLICY_DIR overrides where)."
+        ),
+    )
+    ship.add_argument("run", metavar="RUN_FOLDER", help="the training run's folder (results/ID)")
+    ship.add_argument("--name", required=True, metavar="NAME", help="rlr-b, rlr-o, arlr-b or arlr-o")
+    ship.add_argument(
+        "--eval-episodes",
+        type=_positive_int,
+        default=20,
+        metavar="N",
+        help="episodes per strategy and level of the card's evaluation (default: 20)",
+    )
+    ship.add_argument(
+        "--levels", nargs="+", default=["L1", "L2", "L3", "L4", "L5"], metavar="L", help="(default: L1..L5)"
+    )
+    ship.add_argument("--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)")
+    ship.add_argument("--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)")
+    ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
+    ship.set_defaults(handler=_cmd_ship_policy)
 
     curves = sub.add_parser(
         "curves",
@@ -734,6 +768,29 @@ def _cmd_record_demos(args: argparse.Namespace) -> int:
         f"demonstrations: {args.out} ({args.episodes} episodes, {demos.steps:,} decision steps, greedy "
         f"survival {100 * demos.meta['greedy_survival']:.1f}%, {wall_s:.0f} s)"
     )
+    return 0
+
+
+def _cmd_ship_policy(args: argparse.Namespace) -> int:
+    from firescape.evaluation.shipping import ship_policy
+
+    try:
+        folder = ship_policy(
+            args.run,
+            args.name,
+            episodes=args.eval_episodes,
+            levels=args.levels,
+            seed=args.seed,
+            workers=args.workers,
+            progress=not args.no_progress,
+        )
+    except (ValueError, OSError) as exc:  # ShipError, LevelError, a bad policy, an unwritable folder
+        raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted; nothing shipped", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    print((folder / "card.md").read_text(encoding="utf-8"))
+    print(f"shipped {args.name}: {folder / 'policy.pt'} (card: {folder / 'card.yaml'})")
     return 0
 
 

@@ -45,10 +45,13 @@ PAPER_NOTES = (
 
 
 def strategy_label(name: str) -> str:
-    """How reports name a strategy: a scripted one by its name, a learned one by its run id
+    """How reports name a strategy: a scripted one or a shipped policy (``rlr-b``) by its name, a
+    learned one given by path by its run id
     (``results/ID/policy.pt``, a run folder ``results/ID``), its run id and checkpoint
     (``ID step-N``) or its file's stem, never by a path of the machine that ran it."""
-    if name in ("none", "greedy"):
+    from firescape.policies.shipped import is_shipped_name
+
+    if name in ("none", "greedy") or is_shipped_name(name):
         return name
     path = Path(name)
     if path.parent.name == "checkpoints" and path.parent.parent.name:

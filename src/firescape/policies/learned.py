@@ -72,11 +72,16 @@ def split_learned_name(name: str) -> tuple[str, bool]:
 
 
 def is_learned_name(name: str) -> bool:
-    """Whether ``name`` (not a scripted strategy's name) names a policy: an existing path (a ``.pt`` or
-    ``.onnx`` file, or a run folder; any other existing file is tried as a policy and refused),
-    optionally followed by ``:deterministic``."""
+    """Whether ``name`` (not a scripted strategy's name) names a policy: a shipped policy's name
+    (``rlr``, ``arlr``, ``rlr-b``, ..., :mod:`firescape.policies.shipped`, shipped in this release or
+    not) or an existing path (a ``.pt`` or ``.onnx`` file, or a run folder; any other existing file is
+    tried as a policy and refused), optionally followed by ``:deterministic``."""
+    from firescape.policies.shipped import is_shipped_name
+
     if not isinstance(name, str) or name in ("none", "greedy"):
         return False
+    if is_shipped_name(name):
+        return True
     return Path(split_learned_name(name)[0]).exists()
 
 
@@ -262,13 +267,18 @@ def _building_file(building: Building) -> str:
 
 
 class LearnedStrategy:
-    """A trained robot policy as a strategy; ``name`` is the path as given."""
+    """A trained robot policy as a strategy; ``name`` is the path or shipped policy's name as given
+    (a shipped name plays its file in :func:`~firescape.policies.shipped.shipped_policy_dir`)."""
 
     robots_present = True
 
     def __init__(self, name: str) -> None:
+        from firescape.policies.shipped import is_shipped_name, shipped_policy_path
+
         self.name = name
         path, self.deterministic = split_learned_name(name)
+        if is_shipped_name(path):
+            path = str(shipped_policy_path(path))  # ShippedPolicyMissing (a ValueError) if not shipped
         self.policy = load_learned(path)
 
     def reset(self, sim: Any) -> None:
@@ -391,9 +401,41 @@ class LearnedEpisodes:
 
     def play(self, seed: int):
         """Play one episode; returns ``(EpisodeResult, group_return)``."""
+        return self._play(seed, None)
+
+    def record(self, seed: int, *, sample_every_ticks: int = 5, meta: dict[str, Any] | None = None):
+        """Play one episode (the same as :meth:`play`) and return its ``Trace``, every tick captured.
+
+        While it records, ``step`` is replaced on the episode's ``Simulation``, so ``advance`` runs each
+        tick through it (the simulator's hook for tools) and the recorder sees every tick."""
+        from firescape.sim.recorder import TraceRecorder
+
+        recorders: list[TraceRecorder] = []
+
+        def started(sim: Any) -> None:
+            recorder = TraceRecorder(sim, sample_every_ticks=sample_every_ticks)
+            recorder.start()
+            plain = sim.step
+
+            def step() -> None:
+                plain()
+                recorder.capture()
+
+            sim.step = step
+            recorders.append(recorder)
+
+        try:
+            self._play(seed, started)
+        finally:
+            self.env.sim.__dict__.pop("step", None)
+        return recorders[0].finish(meta)
+
+    def _play(self, seed: int, started: Any):
         env, policy = self.env, self.strategy.policy
         m = policy.memory_size
         obs, _ = env.reset(seed=int(seed))
+        if started is not None:
+            started(env.sim)
         rng = np.random.default_rng([_SAMPLE_SEED, int(seed)])
         sampled = not self.strategy.deterministic
         state = {a: (np.zeros(m, np.float32), np.zeros(m, np.float32)) for a in env.agents}

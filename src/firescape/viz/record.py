@@ -20,10 +20,16 @@ def record_episode(
     config: SimConfig | None = None,
 ) -> Trace:
     """Play ``strategy_name`` on ``level_name`` (L1..L5, random, none or a level file) with ``seed``
-    to the end of the episode and return its trace (the same episode the evaluation runner plays)."""
+    to the end of the episode and return its trace (the same episode the evaluation runner plays; a
+    learned strategy, a policy path or a shipped policy's name, plays it through ``FirescapeEnv``)."""
     from firescape.policies import make_strategy  # late: policies import the simulator
 
     strategy = make_strategy(strategy_name)
+    meta = {"strategy": strategy_name, "level": level_name, "seed": int(seed), "building": building.name}
+    if hasattr(strategy, "bind"):  # a learned strategy plays through FirescapeEnv, as the runner does
+        FireScenario.from_name(level_name)  # a bad level is reported as for the scripted strategies
+        episodes = strategy.bind(building, level_name, population=population, config=config)
+        return episodes.record(seed, sample_every_ticks=sample_every_ticks, meta=meta)
     sim = Simulation(
         building,
         config=config,
@@ -39,6 +45,4 @@ def record_episode(
         strategy.act(sim)
         sim.step()
         recorder.capture()
-    return recorder.finish(
-        {"strategy": strategy_name, "level": level_name, "seed": int(seed), "building": building.name}
-    )
+    return recorder.finish(meta)

@@ -1,0 +1,332 @@
+"""``firescape ship-policy``: put a training run's final robot policy in the package, with its card.
+
+:func:`ship_policy` takes a run folder (``results/ID``: its ``policy.pt``, else the policy held in its
+newest checkpoint), plays it beside ``none`` and ``greedy`` on the chosen levels with the evaluation
+runner (:class:`~firescape.evaluation.runner.EpisodeRun`, ``workers`` processes), and writes
+``<shipped_policy_dir()>/<name>/`` (:mod:`firescape.policies.shipped`): ``card.yaml``, ``card.md``
+and, last, ``policy.pt``, each file atomically, so that a reader sees either the old or the new file.
+
+``card.yaml`` keys (read it with :func:`firescape.policies.shipped.load_card`, ``yaml.safe_load``):
+
+``format``            ``"firescape-policy-card v1"``
+``name``              the shipped name (``rlr-b``, ``rlr-o``, ``arlr-b``, ``arlr-o``)
+``description``       what the strategy is (RLR/ARLR, basic/optimized reward)
+``policy``            ``file`` (``policy.pt``), ``sha256`` of its bytes, ``step`` it was taken at,
+                      ``source`` (the run folder's name and the file it came from, relative to it)
+``training``          ``run_id``, ``seed``, ``env_steps``, ``updates`` (robot updates),
+                      ``fire_updates``, ``wall_time_s`` and ``sessions``, ``config`` (the run's saved
+                      ``config.yaml``, embedded)
+``commit``            ``git rev-parse HEAD`` of the checkout the package runs from, else ``"unknown"``
+``machine``           ``cpu_cores`` (``os.cpu_count()``), ``platform``, ``python``, ``torch`` of the
+                      machine ``ship-policy`` runs on (ship on the machine that trained), and
+                      ``hosts``, the host names in the run's TensorBoard event file names
+``evaluation``        ``episodes`` per cell, ``seed`` (the first), ``levels``, ``sampled`` (actions
+                      sampled as at inference), and ``rows``: one per (strategy, level) with
+                      ``strategy``, ``level``, ``n``, ``survival_pct``, ``survival_pct_sem``,
+                      ``global_health``, ``global_health_sem`` (means; SEM null for one episode)
+``shipped_at``        UTC time of shipping, ISO 8601
+
+``wall_time_s`` is read from the run's TensorBoard event files: each training session (the first
+run and every ``--resume``) writes its own file, and a file's span is from its first event to its
+last; the sum over the files leaves out the pauses between sessions and the seconds of each session
+before its first logged update, so it is a lower bound of the training time.
+"""
+
+from __future__ import annotations
+
+import datetime
+import hashlib
+import math
+import os
+import platform
+import subprocess
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from firescape._atomic import write_bytes_atomic, write_text_atomic
+from firescape.policies.shipped import (
+    CARD_FILE,
+    CARD_MD_FILE,
+    POLICY_FILE,
+    SHIPPED_NAMES,
+    shipped_policy_dir,
+)
+
+CARD_FORMAT = "firescape-policy-card v1"
+DEFAULT_LEVELS: tuple[str, ...] = ("L1", "L2", "L3", "L4", "L5")
+DESCRIPTIONS = {
+    "rlr-b": "RLR-B: robots trained (MA-POCA) against random fire, basic reward",
+    "rlr-o": "RLR-O: robots trained (MA-POCA) against random fire, optimized reward (the paper's RLR)",
+    "arlr-b": "ARLR-B: robots trained (MA-POCA) against the adversarial fire agent (PPO), basic reward",
+    "arlr-o": "ARLR-O: robots trained (MA-POCA) against the adversarial fire agent (PPO), optimized "
+    "reward (the paper's ARLR)",
+}
+
+__all__ = ["CARD_FORMAT", "DEFAULT_LEVELS", "ShipError", "card_markdown", "ship_policy"]
+
+
+class ShipError(ValueError):
+    """A run folder or name that cannot be shipped; the message names it."""
+
+
+def _policy_bytes(run_dir: Path) -> tuple[bytes, str, dict[str, Any]]:
+    """The final policy file's bytes, where they came from (relative to the run) and its dict."""
+    import io
+
+    import torch
+
+    from firescape.rl.policy_io import CHECKPOINT_FORMAT, PolicyFileError, load_policy
+    from firescape.rl.trainer import latest_checkpoint
+
+    try:
+        load_policy(run_dir)  # refuses what is not a usable policy, naming the file
+    except PolicyFileError as exc:
+        raise ShipError(str(exc).splitlines()[0]) from None
+    policy = run_dir / POLICY_FILE
+    if policy.is_file():
+        data = policy.read_bytes()
+        return data, POLICY_FILE, torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
+    ckpt = latest_checkpoint(run_dir)
+    assert ckpt is not None  # load_policy found it
+    held = torch.load(ckpt, map_location="cpu", weights_only=True)
+    assert held.get("format") == CHECKPOINT_FORMAT
+    buf = io.BytesIO()
+    torch.save(held["policy"], buf)  # the policy file the trainer would have written at that step
+    return buf.getvalue(), str(ckpt.relative_to(run_dir)), held["policy"]
+
+
+def _counters(run_dir: Path, step: int) -> dict[str, int | None]:
+    """Env steps and updates from the newest checkpoint (the policy's step if there is none)."""
+    import torch
+
+    from firescape.rl.trainer import latest_checkpoint
+
+    ckpt = latest_checkpoint(run_dir)
+    out: dict[str, int | None] = {"env_steps": int(step), "updates": None, "fire_updates": None}
+    if ckpt is None:
+        return out
+    try:
+        data = torch.load(ckpt, map_location="cpu", weights_only=True)
+    except Exception:  # noqa: BLE001 - a damaged checkpoint leaves the counters unknown
+        return out
+    if isinstance(data, dict) and int(data.get("step", -1)) == int(step):
+        out.update(updates=int(data.get("updates", 0)), fire_updates=int(data.get("fire_updates", 0)))
+    return out
+
+
+def training_wall_time(run_dir: str | os.PathLike[str]) -> tuple[float | None, int, list[str]]:
+    """``(seconds, sessions, hosts)`` from the run's robot TensorBoard event files (module docstring);
+    seconds None without event files."""
+    from tensorboard.backend.event_processing.event_file_loader import EventFileLoader
+
+    files = sorted((Path(run_dir) / "tensorboard").glob("events.out.tfevents.*"))
+    total, sessions, hosts = 0.0, 0, []
+    for path in files:
+        times = [float(e.wall_time) for e in EventFileLoader(str(path)).Load()]
+        if not times:
+            continue
+        sessions += 1
+        total += max(times) - min(times)
+        parts = path.name.split(".")
+        if len(parts) >= 5 and parts[4] not in hosts:
+            hosts.append(parts[4])
+    return (round(total, 1) if sessions else None), sessions, hosts
+
+
+def git_commit() -> str:
+    """``git rev-parse HEAD`` of the checkout this package runs from, or ``"unknown"``."""
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"],
+            cwd=Path(__file__).resolve().parent,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=False,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    commit = out.stdout.strip()
+    return commit if out.returncode == 0 and len(commit) == 40 else "unknown"
+
+
+def _machine(hosts: list[str]) -> dict[str, Any]:
+    import torch
+
+    return {
+        "cpu_cores": os.cpu_count(),
+        "platform": platform.platform(),
+        "python": platform.python_version(),
+        "torch": torch.__version__,
+        "hosts": hosts,
+    }
+
+
+def _number(value: float, scale: float = 1.0) -> float | None:
+    return None if value is None or math.isnan(value) else round(float(value) * scale, 3)
+
+
+def _evaluate(
+    policy_file: Path,
+    name: str,
+    env: dict[str, Any],
+    *,
+    episodes: int,
+    levels: Sequence[str],
+    seed: int,
+    workers: int,
+    progress: bool,
+) -> list[dict[str, Any]]:
+    """none, greedy and the policy on ``levels`` (``episodes`` each) on the policy's own building."""
+    from firescape.building import default_building, load_building
+    from firescape.evaluation.runner import EpisodeRun, summarise
+
+    building = load_building(env["building"]) if env.get("building") else default_building()
+    plan = EpisodeRun(
+        building,
+        ["none", "greedy", str(policy_file)],
+        list(levels),
+        range(seed, seed + episodes),
+        population=env.get("population"),
+        progress=progress,
+        workers=workers,
+    )
+    rows = []
+    for entry in summarise(plan.run()):
+        rows.append(
+            {
+                "strategy": name if entry["strategy"] == str(policy_file) else entry["strategy"],
+                "level": entry["level"],
+                "n": int(entry["n"]),
+                "survival_pct": _number(entry["survival_rate_mean"], 100.0),
+                "survival_pct_sem": _number(entry["survival_rate_sem"], 100.0),
+                "global_health": _number(entry["global_health_mean"]),
+                "global_health_sem": _number(entry["global_health_sem"]),
+            }
+        )
+    return rows
+
+
+def card_markdown(card: dict[str, Any]) -> str:
+    """The card for people to read (``card.md``), made from ``card.yaml``'s dict."""
+    tr, ev, m = card["training"], card["evaluation"], card["machine"]
+    wall = tr["wall_time_s"]
+    lines = [
+        f"# {card['name']}",
+        "",
+        card["description"] + ".",
+        "",
+        f"- policy: `{card['policy']['file']}` (sha256 `{card['policy']['sha256'][:16]}…`), step "
+        f"{card['policy']['step']:,}, from run `{tr['run_id']}` (`{card['policy']['source']}`)",
+        f"- training: seed {tr['seed']}, {tr['env_steps']:,} env steps, "
+        f"{tr['updates'] if tr['updates'] is not None else 'unknown'} robot updates, "
+        + (f"{wall / 3600:.2f} h wall time" if wall is not None else "wall time unknown")
+        + f" over {tr['sessions']} session(s)",
+        f"- commit: `{card['commit']}`",
+        f"- machine: {m['cpu_cores']} CPU cores, {m['platform']}, Python {m['python']}, torch {m['torch']}",
+        f"- shipped: {card['shipped_at']}",
+        "",
+        f"## Evaluation ({ev['episodes']} episodes per cell from seed {ev['seed']}, actions "
+        f"{'sampled' if ev['sampled'] else 'deterministic'})",
+        "",
+        "| strategy | level | n | survival (%) | global health |",
+        "|---|---|---|---|---|",
+    ]
+
+    def pm(mean: float | None, sem: float | None, digits: int) -> str:
+        if mean is None:
+            return "n/a"
+        return f"{mean:.{digits}f}" + (f" ± {sem:.{digits}f}" if sem is not None else "")
+
+    for row in ev["rows"]:
+        lines.append(
+            f"| {row['strategy']} | {row['level']} | {row['n']} | "
+            f"{pm(row['survival_pct'], row['survival_pct_sem'], 1)} | "
+            f"{pm(row['global_health'], row['global_health_sem'], 2)} |"
+        )
+    lines += ["", "## Training config", "", "```yaml", yaml.safe_dump(tr["config"], sort_keys=False).rstrip()]
+    lines += ["```", ""]
+    return "\n".join(lines)
+
+
+def ship_policy(
+    run_dir: str | os.PathLike[str],
+    name: str,
+    *,
+    episodes: int = 20,
+    levels: Sequence[str] = DEFAULT_LEVELS,
+    seed: int = 0,
+    workers: int = 1,
+    progress: bool = True,
+) -> Path:
+    """Evaluate the run's final policy and ship it as ``name`` (module docstring); returns the folder."""
+    if name not in SHIPPED_NAMES:
+        raise ShipError(f"--name {name!r}: expected one of {', '.join(SHIPPED_NAMES)}")
+    run = Path(run_dir)
+    if not run.is_dir():
+        raise ShipError(f"{run}: no such run folder")
+    saved = run / "config.yaml"
+    try:
+        config = yaml.safe_load(saved.read_text(encoding="utf-8"))
+    except OSError:
+        raise ShipError(f"{saved}: no saved config in this run folder (made by 'firescape train')") from None
+    except yaml.YAMLError as exc:
+        raise ShipError(f"{saved}: not readable YAML ({exc})") from None
+    if not isinstance(config, dict):
+        raise ShipError(f"{saved}: expected a mapping of config keys")
+    data, source, policy = _policy_bytes(run)
+    step = int(policy.get("step", 0))
+    # the evaluation plays the very bytes that will ship
+    with tempfile.TemporaryDirectory(prefix="firescape-ship-") as tmp:
+        probe = Path(tmp) / f"{name}.pt"
+        probe.write_bytes(data)
+        rows = _evaluate(
+            probe,
+            name,
+            dict(policy.get("env", {})),
+            episodes=episodes,
+            levels=levels,
+            seed=seed,
+            workers=workers,
+            progress=progress,
+        )
+    wall_s, sessions, hosts = training_wall_time(run)
+    card = {
+        "format": CARD_FORMAT,
+        "name": name,
+        "description": DESCRIPTIONS[name],
+        "policy": {
+            "file": POLICY_FILE,
+            "sha256": hashlib.sha256(data).hexdigest(),
+            "step": step,
+            "source": f"{run.resolve().name}/{source}",
+        },
+        "training": {
+            "run_id": run.resolve().name,
+            "seed": config.get("seed"),
+            **_counters(run, step),
+            "wall_time_s": wall_s,
+            "sessions": sessions,
+            "config": config,
+        },
+        "commit": git_commit(),
+        "machine": _machine(hosts),
+        "evaluation": {
+            "episodes": int(episodes),
+            "seed": int(seed),
+            "levels": list(levels),
+            "sampled": True,
+            "rows": rows,
+        },
+        "shipped_at": datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat(),
+    }
+    folder = shipped_policy_dir() / name
+    folder.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(folder / CARD_FILE, yaml.safe_dump(card, sort_keys=False))
+    write_text_atomic(folder / CARD_MD_FILE, card_markdown(card))
+    write_bytes_atomic(folder / POLICY_FILE, data)
+    return folder
