@@ -6,9 +6,9 @@ episode (``--out``) and prints the mean ± standard error of the metrics per str
 ``firescape view`` serves a replay or a trace on 127.0.0.1, and ``firescape render`` writes one
 episode (recorded now or read from ``--trace``) as a GIF or an MP4.
 ``firescape train`` trains the robots from a YAML config; ``firescape ship-policy`` puts a run's
-final policy in the package as ``rlr-b``, ``rlr-o``, ``arlr-b`` or ``arlr-o`` (then a strategy name). ``firescape calibrate`` fits the
-constants of the evaluation function E (eq. 12) and ``firescape experiment exp1|exp2`` runs the
-paper's experiments.
+final policy in the package as ``rlr-b``, ``rlr-o``, ``arlr-b`` or ``arlr-o`` (then a strategy name).
+``firescape calibrate`` fits the constants of the evaluation function E (eq. 12) and
+``firescape experiment exp1|exp2`` runs the paper's experiments.
 Usage errors and bad inputs (a building file, a level, a strategy name, a population) print one line
 ``firescape: error: ...`` to stderr and exit with status 2.
 """
@@ -262,7 +262,9 @@ def build_parser() -> argparse.ArgumentParser:
     ship.add_argument(
         "--levels", nargs="+", default=["L1", "L2", "L3", "L4", "L5"], metavar="L", help="(default: L1..L5)"
     )
-    ship.add_argument("--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)")
+    ship.add_argument(
+        "--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)"
+    )
     ship.add_argument("--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)")
     ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     ship.set_defaults(handler=_cmd_ship_policy)
