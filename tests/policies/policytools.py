@@ -40,3 +40,17 @@ def save_policy(path: Path, actor: RobotActor | None = None, *, checkpoint: bool
     path.parent.mkdir(parents=True, exist_ok=True)
     save_torch(data, path)
     return path
+
+
+TRAIN_CONFIGS = Path(__file__).resolve().parents[2] / "configs" / "train"
+
+
+def train_tiny_run(results: Path, config: str = "rlr_basic", max_steps: int = 128) -> Path:
+    """A real training run of ``max_steps`` env steps (two envs, one update) with ``firescape train``;
+    returns its run folder ``results/tiny``."""
+    from firescape.cli.main import main
+
+    argv = ["train", str(TRAIN_CONFIGS / f"{config}.yaml"), "--run-id", "tiny", "--results", str(results)]
+    argv += ["--num-envs", "2", "--workers", "0", "--summary-freq", "64", "--max-steps", str(max_steps)]
+    assert main([*argv, "--no-progress"]) == 0
+    return results / "tiny"

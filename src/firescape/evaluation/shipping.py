@@ -161,7 +161,7 @@ def _machine(hosts: list[str]) -> dict[str, Any]:
         "cpu_cores": os.cpu_count(),
         "platform": platform.platform(),
         "python": platform.python_version(),
-        "torch": torch.__version__,
+        "torch": str(torch.__version__),
         "hosts": hosts,
     }
 
@@ -224,7 +224,7 @@ def card_markdown(card: dict[str, Any]) -> str:
         f"{card['policy']['step']:,}, from run `{tr['run_id']}` (`{card['policy']['source']}`)",
         f"- training: seed {tr['seed']}, {tr['env_steps']:,} env steps, "
         f"{tr['updates'] if tr['updates'] is not None else 'unknown'} robot updates, "
-        + (f"{wall / 3600:.2f} h wall time" if wall is not None else "wall time unknown")
+        + (f"at least {wall / 3600:.2f} h wall time" if wall is not None else "wall time unknown")
         + f" over {tr['sessions']} session(s)",
         f"- commit: `{card['commit']}`",
         f"- machine: {m['cpu_cores']} CPU cores, {m['platform']}, Python {m['python']}, torch {m['torch']}",

@@ -1,0 +1,126 @@
+"""Shipped policies by name (rlr, arlr, rlr-b, ...) and ``ship_policy``, on a policy trained here."""
+
+from __future__ import annotations
+
+import hashlib
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from policytools import train_tiny_run  # noqa: E402
+
+from firescape.building import default_building  # noqa: E402
+from firescape.evaluation import run_episodes  # noqa: E402
+from firescape.evaluation.experiments import strategy_label  # noqa: E402
+from firescape.evaluation.fingerprint import _digest, strategy_digest  # noqa: E402
+from firescape.evaluation.shipping import CARD_FORMAT, ShipError, ship_policy  # noqa: E402
+from firescape.policies import is_learned, make_strategy  # noqa: E402
+from firescape.policies.shipped import (  # noqa: E402
+    POLICY_DIR_ENV,
+    ShippedPolicyMissing,
+    canonical_name,
+    load_card,
+    shipped_now,
+    shipped_policy_dir,
+)
+from firescape.viz.record import record_episode  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def shipped(tmp_path_factory: pytest.TempPathFactory):
+    """A tiny trained run shipped as rlr-b into a policy folder of the test's own."""
+    root = tmp_path_factory.mktemp("shipped")
+    run = train_tiny_run(root / "results")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(POLICY_DIR_ENV, str(root / "policies"))
+        folder = ship_policy(run, "rlr-b", episodes=1, levels=["L1"], progress=False)
+        yield run, folder
+
+
+def test_the_aliases_name_the_optimized_reward_policies_and_keep_the_deterministic_suffix():
+    assert canonical_name("rlr") == "rlr-o" and canonical_name("arlr") == "arlr-o"
+    assert canonical_name("rlr-b:deterministic") == "rlr-b"
+    assert canonical_name("arlr:deterministic") == "arlr-o"
+    assert canonical_name("greedy") is None and canonical_name("rlr-x") is None
+
+
+def test_the_policy_folder_is_the_package_data_unless_the_environment_names_another(monkeypatch, tmp_path):
+    monkeypatch.delenv(POLICY_DIR_ENV, raising=False)
+    assert shipped_policy_dir().parts[-3:] == ("firescape", "data", "policies")
+    monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
+    assert shipped_policy_dir() == tmp_path and shipped_now() == []
+
+
+def test_a_name_that_ships_no_policy_is_refused_naming_it_and_how_to_train_one(monkeypatch, tmp_path):
+    monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
+    assert is_learned("arlr")
+    with pytest.raises(ShippedPolicyMissing) as err:
+        make_strategy("arlr:deterministic")
+    text = str(err.value)
+    assert "\n" not in text and "'arlr' (arlr-o)" in text and "no trained policy ships" in text
+    assert "firescape train configs/train/arlr_optimized.yaml" in text
+    assert "firescape ship-policy results/ID --name arlr-o" in text
+
+
+def test_shipping_copies_the_runs_final_policy_byte_for_byte_with_its_card(shipped):
+    run, folder = shipped
+    data = (folder / "policy.pt").read_bytes()
+    assert data == (run / "policy.pt").read_bytes()
+    assert shipped_now() == ["rlr-b"]
+    card = load_card("rlr-b")
+    assert card == yaml.safe_load((folder / "card.yaml").read_text())
+    assert card["format"] == CARD_FORMAT and card["name"] == "rlr-b"
+    assert card["policy"]["sha256"] == hashlib.sha256(data).hexdigest() and card["policy"]["step"] == 128
+    training = card["training"]
+    assert training["config"] == yaml.safe_load((run / "config.yaml").read_text())
+    assert (training["seed"], training["env_steps"], training["updates"]) == (0, 128, 1)
+    assert training["sessions"] == 1 and training["wall_time_s"] >= 0
+    assert card["commit"] == "unknown" or len(card["commit"]) == 40
+    assert card["machine"]["cpu_cores"] >= 1
+    rows = card["evaluation"]["rows"]
+    assert [(r["strategy"], r["level"], r["n"]) for r in rows] == [
+        ("none", "L1", 1),
+        ("greedy", "L1", 1),
+        ("rlr-b", "L1", 1),
+    ]
+    assert all(0 <= r["survival_pct"] <= 100 and r["survival_pct_sem"] is None for r in rows)
+    md = (folder / "card.md").read_text()
+    assert md.startswith("# rlr-b") and "| rlr-b | L1 | 1 |" in md
+
+
+def test_the_cards_evaluation_is_the_runners_rows_of_the_shipped_name(shipped):
+    rows = run_episodes(default_building(), ["greedy", "rlr-b"], "L1", [0], progress=False)
+    card = {r["strategy"]: r for r in load_card("rlr-b")["evaluation"]["rows"]}
+    for row in rows:
+        assert card[row["strategy"]]["survival_pct"] == pytest.approx(100 * row["survival_rate"], abs=1e-3)
+        assert card[row["strategy"]]["global_health"] == pytest.approx(row["global_health"], abs=1e-3)
+
+
+def test_a_shipped_name_plays_the_shipped_file_and_reports_name_it(shipped):
+    _, folder = shipped
+    strategy = make_strategy("rlr-b:deterministic")
+    assert strategy.deterministic and Path(strategy.policy.path) == folder / "policy.pt"
+    assert strategy_digest("rlr-b", strategy) == _digest((folder / "policy.pt").read_bytes())
+    assert strategy_label("rlr-b") == "rlr-b" and strategy_label("rlr-b:deterministic") == "rlr-b:deterministic"
+
+
+def test_recording_a_learned_episode_plays_the_runners_episode(shipped):
+    trace = record_episode(default_building(), "rlr-b", "L1", 3)
+    row = run_episodes(default_building(), "rlr-b", "L1", [3], progress=False)[0]
+    result = trace.to_dict()["result"]
+    assert trace.meta["strategy"] == "rlr-b" and trace.n_frames > 10
+    assert result["survival_rate"] == pytest.approx(row["survival_rate"])
+    assert result["global_health"] == pytest.approx(row["global_health"])
+    deaths = sum(e[1] in ("died_smoke", "died_fire") for e in trace.events)
+    assert deaths == row["smoke_deaths"] + row["fire_deaths"]
+
+
+def test_shipping_refuses_an_unknown_name_and_a_folder_that_is_no_run(shipped, tmp_path):
+    run, _ = shipped
+    with pytest.raises(ShipError, match="--name 'rlr'"):
+        ship_policy(run, "rlr", episodes=1, levels=["L1"], progress=False)
+    with pytest.raises(ShipError, match="no saved config"):
+        ship_policy(tmp_path, "rlr-o", episodes=1, levels=["L1"], progress=False)
