@@ -104,7 +104,8 @@ def test_a_shipped_name_plays_the_shipped_file_and_reports_name_it(shipped):
     strategy = make_strategy("rlr-b:deterministic")
     assert strategy.deterministic and Path(strategy.policy.path) == folder / "policy.pt"
     assert strategy_digest("rlr-b", strategy) == _digest((folder / "policy.pt").read_bytes())
-    assert strategy_label("rlr-b") == "rlr-b" and strategy_label("rlr-b:deterministic") == "rlr-b:deterministic"
+    assert strategy_label("rlr-b") == "rlr-b"
+    assert strategy_label("rlr-b:deterministic") == "rlr-b:deterministic"
 
 
 def test_recording_a_learned_episode_plays_the_runners_episode(shipped):
