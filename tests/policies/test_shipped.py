@@ -77,7 +77,8 @@ def test_shipping_copies_the_runs_final_policy_byte_for_byte_with_its_card(shipp
     training = card["training"]
     assert training["config"] == yaml.safe_load((run / "config.yaml").read_text())
     assert (training["seed"], training["env_steps"], training["updates"]) == (0, 128, 1)
-    assert training["sessions"] == 1 and training["wall_time_s"] >= 0
+    assert training["sessions"] == 1 and training["wall_time_s"] > 0
+    assert training["wall_time_from"] == "checkpoint"  # the trainer's own clock, saved in checkpoints
     assert card["commit"] == "unknown" or len(card["commit"]) == 40
     assert card["machine"]["cpu_cores"] >= 1
     rows = card["evaluation"]["rows"]

@@ -14,7 +14,8 @@ and, last, ``policy.pt``, each file atomically, so that a reader sees either the
 ``policy``            ``file`` (``policy.pt``), ``sha256`` of its bytes, ``step`` it was taken at,
                       ``source`` (the run folder's name and the file it came from, relative to it)
 ``training``          ``run_id``, ``seed``, ``env_steps``, ``updates`` (robot updates),
-                      ``fire_updates``, ``wall_time_s`` and ``sessions``, ``config`` (the run's saved
+                      ``fire_updates``, ``wall_time_s`` (``wall_time_from``: ``checkpoint`` or
+                      ``tensorboard``, below) and ``sessions``, ``config`` (the run's saved
                       ``config.yaml``, embedded)
 ``commit``            ``git rev-parse HEAD`` of the checkout the package runs from, else ``"unknown"``
 ``machine``           ``cpu_cores`` (``os.cpu_count()``), ``platform``, ``python``, ``torch`` of the
@@ -26,10 +27,12 @@ and, last, ``policy.pt``, each file atomically, so that a reader sees either the
                       ``global_health``, ``global_health_sem`` (means; SEM null for one episode)
 ``shipped_at``        UTC time of shipping, ISO 8601
 
-``wall_time_s`` is read from the run's TensorBoard event files: each training session (the first
-run and every ``--resume``) writes its own file, and a file's span is from its first event to its
-last; the sum over the files leaves out the pauses between sessions and the seconds of each session
-before its first logged update, so it is a lower bound of the training time.
+``wall_time_s`` is the trainer's own clock saved in the newest checkpoint (every session's time
+from its start to that checkpoint, pauses between ``--resume`` sessions left out), when the
+checkpoint is of the policy's step and records it. Otherwise it is read from the run's TensorBoard
+event files: each training session (the first run and every ``--resume``) writes its own file, and
+a file's span is from its first event to its last; the sum over the files leaves out the seconds of
+each session before its first logged update, so it is then a lower bound of the training time.
 """
 
 from __future__ import annotations
@@ -115,6 +118,8 @@ def _counters(run_dir: Path, step: int) -> dict[str, int | None]:
         return out
     if isinstance(data, dict) and int(data.get("step", -1)) == int(step):
         out.update(updates=int(data.get("updates", 0)), fire_updates=int(data.get("fire_updates", 0)))
+        if "wall_time_s" in data:
+            out["checkpoint_wall_time_s"] = float(data["wall_time_s"])
     return out
 
 
@@ -224,7 +229,11 @@ def card_markdown(card: dict[str, Any]) -> str:
         f"{card['policy']['step']:,}, from run `{tr['run_id']}` (`{card['policy']['source']}`)",
         f"- training: seed {tr['seed']}, {tr['env_steps']:,} env steps, "
         f"{tr['updates'] if tr['updates'] is not None else 'unknown'} robot updates, "
-        + (f"at least {wall / 3600:.2f} h wall time" if wall is not None else "wall time unknown")
+        + (
+            f"{'' if tr.get('wall_time_from') == 'checkpoint' else 'at least '}{wall / 3600:.2f} h wall time"
+            if wall is not None
+            else "wall time unknown"
+        )
         + f" over {tr['sessions']} session(s)",
         f"- commit: `{card['commit']}`",
         f"- machine: {m['cpu_cores']} CPU cores, {m['platform']}, Python {m['python']}, torch {m['torch']}",
@@ -295,6 +304,10 @@ def ship_policy(
             progress=progress,
         )
     wall_s, sessions, hosts = training_wall_time(run)
+    counters = _counters(run, step)
+    ckpt_wall_s = counters.pop("checkpoint_wall_time_s", None)
+    if ckpt_wall_s is not None:
+        wall_s = ckpt_wall_s  # the trainer's own clock, all sessions, when the checkpoint has it
     card = {
         "format": CARD_FORMAT,
         "name": name,
@@ -308,8 +321,9 @@ def ship_policy(
         "training": {
             "run_id": run.resolve().name,
             "seed": config.get("seed"),
-            **_counters(run, step),
+            **counters,
             "wall_time_s": wall_s,
+            "wall_time_from": "checkpoint" if ckpt_wall_s is not None else "tensorboard",
             "sessions": sessions,
             "config": config,
         },

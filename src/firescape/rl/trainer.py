@@ -138,6 +138,8 @@ class Trainer:
         self.step = 0
         self.updates = 0
         self.fire_updates = 0
+        self.wall_time_s = 0.0  # training wall time of earlier sessions (saved in checkpoints)
+        self._session_start = time.perf_counter()
         self.env_epoch = 0
         self.next_checkpoint = cfg.checkpoint_interval
         self.next_summary = cfg.summary_freq
@@ -339,6 +341,7 @@ class Trainer:
             dynamic_ncols=True,
         )
         self._summary_clock = (time.perf_counter(), self.step)
+        self._session_start = time.perf_counter()
         self._announce_plan()
         try:
             if self.bc is not None and self.updates == 0 and self.step == 0:
@@ -497,6 +500,7 @@ class Trainer:
             "env_epoch": self.env_epoch,
             "next_checkpoint": self.next_checkpoint,
             "next_summary": self.next_summary,
+            "wall_time_s": self.wall_time_s + (time.perf_counter() - self._session_start),
             "generator": self.generator.get_state(),
             "actor": self.actor.state_dict(),
             "critic": self.critic.state_dict(),
@@ -546,6 +550,8 @@ class Trainer:
             self.generator.set_state(data["generator"])
             for key in ("step", "updates", "fire_updates", "env_epoch", "next_checkpoint", "next_summary"):
                 setattr(self, key, int(data[key]))
+            # wall time up to the checkpoint; checkpoints written before it was recorded count 0
+            self.wall_time_s = float(data.get("wall_time_s", 0.0))
         except (KeyError, RuntimeError, ValueError) as exc:
             raise RunFolderError(f"{path}: checkpoint does not match this run's config ({exc})") from None
 
