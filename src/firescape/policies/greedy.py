@@ -29,7 +29,13 @@ import numpy as np
 from numba import njit
 
 from firescape.building.model import CellType
-from firescape.policies.routes import fire_costs, route_costs, stair_partner_flat
+from firescape.policies.routes import (
+    fire_costs,
+    fire_walk_m,
+    route_costs,
+    stair_partner_flat,
+    timed_arrival_s,
+)
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonMode, PersonStatus, TargetKind
 
@@ -63,6 +69,13 @@ class GreedySettings:
     switch_margin_m: float = 10.0  # a robot changes its way out for one this much cheaper
     bad_target_margin_m: float = 20.0  # a person's door is bad when its onward route costs this
     # much more than the best route from where the person stands (or is cut)
+    # timing against the fire: a way out counts as cut when the team, walking from the robot to it
+    # and on to an exit, would reach some cell of its route less than fire_safety_s before the fire
+    timed_routes: bool = True
+    plan_walk_mps: float = 1.0  # the team's pace (slower than a lone walker's 1.34 m/s); stairs take stair_m at it
+    fire_front_factor: float = 1.5  # the front's speed, in cells per second per unit of spread rate
+    # (a 1-cell-wide path burns at the spread rate; an open front, fed from several sides, faster)
+    fire_safety_s: float = 10.0
 
 
 @dataclass(frozen=True)
@@ -102,6 +115,10 @@ class GreedyStrategy:
         self._out_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._cost = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._robot_m = np.full((1, b.rows, b.cols), np.inf)
+        self._fire_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
+        level = sim.fire.level
+        rate = level.spread_rate_per_s if level is not None else sim.config.spread_rate_per_s
+        self._front_mps = rate * b.cell_size_m * self.settings.fire_front_factor
 
     def _prepare(self, sim: Simulation) -> None:
         b = sim.building
@@ -111,6 +128,8 @@ class GreedyStrategy:
         self._no_partner = np.full(rows * cols, -1, dtype=np.int64)
         exits = np.argwhere(b.cells[0] == CellType.EXIT)
         self._exit_flat = np.array([r * cols + c for r, c in exits], dtype=np.int64)
+        self._is_exit = np.zeros(b.cells.shape, dtype=np.bool_)
+        self._is_exit[0] = b.cells[0] == CellType.EXIT
         self._ways: list[list[_WayOut]] = []
         for f in range(b.n_floors):
             ways: list[_WayOut] = []
@@ -170,6 +189,30 @@ class GreedyStrategy:
             out=self._cost,
         )
         route_costs(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m)
+        if s.timed_routes:
+            fire_walk_m(sim.building, sim.burning, out=self._fire_m)
+
+    def _in_time(self, way: _WayOut, field: np.ndarray, cs: float) -> bool:
+        """Whether a team led from the robot through ``way`` reaches an exit ahead of the fire."""
+        s = self.settings
+        t0_s = field[way.goal // field.shape[1], way.goal % field.shape[1]] / s.plan_walk_mps
+        if not np.isfinite(t0_s):
+            return False
+        t_s = timed_arrival_s(
+            self._cost,
+            self._partner,
+            self._fire_m,
+            way.door,
+            t0_s,
+            cs,
+            s.plan_walk_mps,
+            s.stair_m / s.plan_walk_mps,
+            self._front_mps,
+            s.fire_clearance_m,
+            s.fire_safety_s,
+            self._is_exit,
+        )
+        return bool(np.isfinite(t_s))
 
     def _robot_field(self, sim: Simulation, robot: int) -> np.ndarray:
         """The team's walking cost (metres) from the robot to every main-area cell of its floor."""
@@ -187,23 +230,31 @@ class GreedyStrategy:
         route_costs(cost, self._no_partner, start, 0.0, self._robot_m)
         return self._robot_m[0]
 
-    def _way_out(self, robot: int, field: np.ndarray) -> _WayOut | None:
-        """The robot's way out: its current one while it stays open and nearly the cheapest."""
+    def _way_out(self, robot: int, field: np.ndarray, cs: float) -> _WayOut | None:
+        """The robot's way out: its current one while it stays open and nearly the cheapest.
+        With ``timed_routes``, ways the fire would cut ahead of the team count only when no other
+        way is left."""
         cols = field.shape[1]
         out = self._out_m.reshape(-1)
-        best: _WayOut | None = None
-        best_m = np.inf
-        current_m = np.inf
         current = self._chosen[robot]
-        for up in (False, True):
-            for way in self._ways[robot]:
-                if way.up != up:
-                    continue
-                m = field[way.goal // cols, way.goal % cols] + out[way.door]
-                if way == current:
-                    current_m = m
-                if m < best_m:
-                    best, best_m = way, m
+        timed = (True, False) if self.settings.timed_routes else (False,)
+        for check_time in timed:
+            best: _WayOut | None = None
+            best_m = np.inf
+            current_m = np.inf
+            for up in (False, True):
+                for way in self._ways[robot]:
+                    if way.up != up:
+                        continue
+                    m = field[way.goal // cols, way.goal % cols] + out[way.door]
+                    if check_time and np.isfinite(m) and not self._in_time(way, field, cs):
+                        m = np.inf
+                    if way == current:
+                        current_m = m
+                    if m < best_m:
+                        best, best_m = way, m
+                if best is not None:
+                    break
             if best is not None:
                 break
         open_m = np.isfinite(current_m)  # an up door is priced only when it competes (else inf)
@@ -228,7 +279,7 @@ class GreedyStrategy:
         cs = b.cell_size_m
         x, y = sim.robot_pos[robot]
         field = self._robot_field(sim, robot)
-        way = self._way_out(robot, field)
+        way = self._way_out(robot, field, cs)
         command = way.command if way is not None else (Command.EXIT if robot == 0 else Command.DOWNSTAIRS)
         team = int(self._teams[robot])
         phase = self._phase[robot]

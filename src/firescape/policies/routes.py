@@ -212,3 +212,90 @@ def route_costs(cost, partner, sources, stair_m, out):
             if nd < dist[v]:
                 dist[v] = nd
                 size = _heap_push(keys, nodes, size, nd, v)
+
+
+def fire_walk_m(b: Building, burning: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """Walking distance (metres, floors, rows, cols) from every cell to the nearest flame of its
+    floor, round walls as the fire itself must spread (inf where no flame can reach)."""
+    if out is None:
+        out = np.empty(b.cells.shape)
+    cost = np.where(b.cells != CellType.WALL, float(b.cell_size_m), np.inf)
+    sources = np.flatnonzero(burning).astype(np.int64)
+    route_costs(cost, np.full(cost.size, -1, dtype=np.int64), sources, 0.0, out)
+    return out
+
+
+@njit(cache=True)
+def timed_arrival_s(cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit):
+    """Earliest time (seconds from now) a team standing at ``start`` at ``t0_s`` reaches an exit
+    when every cell must be passed ``safety_s`` before the fire is expected there (inf if none).
+
+    The fire is expected at a cell once its front, moving ``front_mps`` from today's flames along
+    the walking distance ``fire_m``, is within ``clearance_m`` of it. Steps take ``cs / walk_mps``;
+    a stair door (``partner >= 0``) is taken at once and costs ``stair_s``.
+    """
+    n_floors, rows, cols = cost.shape
+    flat = cost.reshape(-1)
+    fire = fire_m.reshape(-1)
+    exits = is_exit.reshape(-1)
+    n = flat.shape[0]
+    per_floor = rows * cols
+    best = np.full(n, np.inf)
+    cap = 6 * n + 8
+    keys = np.empty(cap)
+    nodes = np.empty(cap, dtype=np.int64)
+    size = 0
+    step_s = cs / walk_mps
+    if partner[start] >= 0:
+        q = partner[start]
+        best[q] = t0_s + stair_s
+        size = _heap_push(keys, nodes, size, best[q], q)
+    else:
+        best[start] = t0_s
+        size = _heap_push(keys, nodes, size, t0_s, start)
+    nbr = np.empty(4, dtype=np.int64)
+    while size > 0:
+        tu, u, size = _heap_pop(keys, nodes, size)
+        if tu > best[u]:
+            continue
+        if exits[u]:
+            return tu
+        rc = u % per_floor
+        r = rc // cols
+        c = rc % cols
+        m = 0
+        if r > 0:
+            nbr[m] = u - cols
+            m += 1
+        if r < rows - 1:
+            nbr[m] = u + cols
+            m += 1
+        if c > 0:
+            nbr[m] = u - 1
+            m += 1
+        if c < cols - 1:
+            nbr[m] = u + 1
+            m += 1
+        u_door = partner[u] >= 0
+        for j in range(m):
+            v = nbr[j]
+            if flat[v] == np.inf:
+                continue
+            tv = tu + step_s
+            if (fire[v] - clearance_m) / front_mps <= tv + safety_s:
+                continue
+            if partner[v] >= 0:
+                if u_door:
+                    continue
+                q = partner[v]
+                tq = tv + stair_s
+                if flat[q] == np.inf or (fire[q] - clearance_m) / front_mps <= tq + safety_s:
+                    continue
+                if tq < best[q]:
+                    best[q] = tq
+                    size = _heap_push(keys, nodes, size, tq, q)
+                continue
+            if tv < best[v]:
+                best[v] = tv
+                size = _heap_push(keys, nodes, size, tv, v)
+    return np.inf
