@@ -8,7 +8,7 @@ import pytest
 
 from firescape.building import default_building
 from firescape.building.model import Building, Rect
-from firescape.policies.greedy import GreedyStrategy, Phase
+from firescape.policies.greedy import GreedySettings, GreedyStrategy, Phase
 from firescape.policies.routes import fire_costs, route_costs, stair_partner_flat
 from firescape.sim.fire import FireMode, FireScenario, FireSource, Level
 from firescape.sim.simulation import Simulation
@@ -123,6 +123,20 @@ def test_a_route_that_fire_closes_mid_episode_makes_the_robot_switch() -> None:
     step_for(sim, greedy, 4.0)
     assert sim.burning[0][CUT[0]]
     assert well_of_target(sim, 1) == "east"
+
+
+@pytest.mark.parametrize("timed", [False, True])
+def test_the_upper_robot_leaves_a_stairwell_whose_foot_a_spreading_fire_will_reach_first(timed: bool) -> None:
+    # a flame behind the west foot, not yet on its route to the exit: priced by metres the west
+    # stairwell is still the cheaper, but the front reaches the foot before a team from floor 2 does
+    source = FireSource(0.0, 0, 1.5, 4.5)
+    fire = FireScenario(FireMode.LEVEL, level=Level("spreading", "two wells", 0.05, 0, (source,)))
+    sim = Simulation(two_wells((0, 0)), fire=fire)
+    sim.reset(0)
+    greedy = GreedyStrategy(GreedySettings(timed_routes=timed))
+    greedy.reset(sim)
+    step_for(sim, greedy, 3.0)
+    assert well_of_target(sim, 1) == ("east" if timed else "west")
 
 
 @pytest.mark.parametrize("seed", [0, 1])

@@ -17,6 +17,13 @@ best from where they stand. With followers already in tow it only fetches people
 near enough, or gathering has taken ``max_gather_s``. It then leads to its chosen way out with the
 matching command ("exit", "downstairs", "upstairs") and holds at the landing or exit until its
 followers have left for the door (or ``max_hold_s``).
+
+With ``timed_routes`` a way out is also timed against the fire: the team walks from the robot to
+the door and on to an exit at ``plan_walk_mps`` while the fire front advances from today's flames
+along walking paths at ``fire_front_factor`` times the spread rate; a way whose route the front
+would reach less than ``fire_safety_s`` before the team counts as cut (unless every way is), so
+robots stop leading teams into a stairwell whose foot the fire is about to close, and re-plan as
+the fire grows.
 """
 
 from __future__ import annotations
@@ -72,7 +79,7 @@ class GreedySettings:
     # timing against the fire: a way out counts as cut when the team, walking from the robot to it
     # and on to an exit, would reach some cell of its route less than fire_safety_s before the fire
     timed_routes: bool = True
-    plan_walk_mps: float = 1.0  # the team's pace (slower than a lone walker's 1.34 m/s); stairs take stair_m at it
+    plan_walk_mps: float = 1.0  # the team's pace (a lone walker's is 1.34 m/s); a flight is stair_m at it
     fire_front_factor: float = 1.5  # the front's speed, in cells per second per unit of spread rate
     # (a 1-cell-wide path burns at the spread rate; an open front, fed from several sides, faster)
     fire_safety_s: float = 10.0

@@ -226,13 +226,16 @@ def fire_walk_m(b: Building, burning: np.ndarray, out: np.ndarray | None = None)
 
 
 @njit(cache=True)
-def timed_arrival_s(cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit):
+def timed_arrival_s(
+    cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit
+):
     """Earliest time (seconds from now) a team standing at ``start`` at ``t0_s`` reaches an exit
     when every cell must be passed ``safety_s`` before the fire is expected there (inf if none).
 
     The fire is expected at a cell once its front, moving ``front_mps`` from today's flames along
     the walking distance ``fire_m``, is within ``clearance_m`` of it. Steps take ``cs / walk_mps``;
-    a stair door (``partner >= 0``) is taken at once and costs ``stair_s``.
+    a stair door (``partner >= 0``) is taken at once and costs ``stair_s``. With ``front_mps`` 0
+    the fire does not spread and only the closures already in ``cost`` count.
     """
     n_floors, rows, cols = cost.shape
     flat = cost.reshape(-1)
@@ -246,6 +249,7 @@ def timed_arrival_s(cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, f
     nodes = np.empty(cap, dtype=np.int64)
     size = 0
     step_s = cs / walk_mps
+    slow = 1.0 / front_mps if front_mps > 0.0 else 0.0  # no spread: only today's flames count
     if partner[start] >= 0:
         q = partner[start]
         best[q] = t0_s + stair_s
@@ -282,14 +286,14 @@ def timed_arrival_s(cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, f
             if flat[v] == np.inf:
                 continue
             tv = tu + step_s
-            if (fire[v] - clearance_m) / front_mps <= tv + safety_s:
+            if slow > 0.0 and (fire[v] - clearance_m) * slow <= tv + safety_s:
                 continue
             if partner[v] >= 0:
                 if u_door:
                     continue
                 q = partner[v]
                 tq = tv + stair_s
-                if flat[q] == np.inf or (fire[q] - clearance_m) / front_mps <= tq + safety_s:
+                if flat[q] == np.inf or (slow > 0.0 and (fire[q] - clearance_m) * slow <= tq + safety_s):
                     continue
                 if tq < best[q]:
                     best[q] = tq
