@@ -171,6 +171,21 @@ def test_shipped_configs_hold_table_ii_values_and_the_measured_departures():
         assert (r.network.normalize, f.network.normalize) == (True, False)
 
 
+def test_the_shipped_policies_configs_are_their_base_configs_with_cloning_and_a_budget():
+    import yaml
+
+    for name in ("rlr_basic", "rlr_optimized", "arlr_basic", "arlr_optimized"):
+        base = yaml.safe_load((CONFIGS / f"{name}.yaml").read_text())
+        shipped = yaml.safe_load((CONFIGS / "shipped" / f"{name}.yaml").read_text())
+        bc = shipped["robots"].pop("behavioral_cloning")
+        assert bc["demo_path"] == "results/demos/greedy.npz" and bc["warm_start_epochs"] > 0
+        for key in ("workers", "max_steps"):
+            base.pop(key), shipped.pop(key)
+        assert shipped == base
+        cfg = load_train_config(CONFIGS / "shipped" / f"{name}.yaml")
+        assert cfg.robots.behavioral_cloning is not None
+
+
 def test_a_destroyed_robot_bootstraps_from_the_remaining_groups_value():
     seg = GroupSegment(3, 1, 2, (1, 1, 2, 2), 1, 0)
     seg.alive[:] = [[[True, True]], [[True, True]], [[True, False]]]
