@@ -29,6 +29,9 @@ from firescape.policies.shipped import (  # noqa: E402
 from firescape.viz.record import record_episode  # noqa: E402
 
 
+TRAINED_AT = "0123456789abcdef0123456789abcdef01234567"
+
+
 @pytest.fixture(scope="module")
 def shipped(tmp_path_factory: pytest.TempPathFactory):
     """A tiny trained run shipped as rlr-b into a policy folder of the test's own."""
@@ -36,7 +39,7 @@ def shipped(tmp_path_factory: pytest.TempPathFactory):
     run = train_tiny_run(root / "results")
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv(POLICY_DIR_ENV, str(root / "policies"))
-        folder = ship_policy(run, "rlr-b", episodes=1, levels=["L1"], progress=False)
+        folder = ship_policy(run, "rlr-b", episodes=1, levels=["L1"], progress=False, commit=TRAINED_AT)
         yield run, folder
 
 
@@ -79,7 +82,8 @@ def test_shipping_copies_the_runs_final_policy_byte_for_byte_with_its_card(shipp
     assert (training["seed"], training["env_steps"], training["updates"]) == (0, 128, 1)
     assert training["sessions"] == 1 and training["wall_time_s"] > 0
     assert training["wall_time_from"] == "checkpoint"  # the trainer's own clock, saved in checkpoints
-    assert card["commit"] == "unknown" or len(card["commit"]) == 40
+    assert card["commit"] == TRAINED_AT  # the run's commit, given with --commit
+    assert card["evaluated_at_commit"] == "unknown" or len(card["evaluated_at_commit"]) == 40
     assert card["machine"]["cpu_cores"] >= 1
     rows = card["evaluation"]["rows"]
     assert [(r["strategy"], r["level"], r["n"]) for r in rows] == [
@@ -126,3 +130,5 @@ def test_shipping_refuses_an_unknown_name_and_a_folder_that_is_no_run(shipped, t
         ship_policy(run, "rlr", episodes=1, levels=["L1"], progress=False)
     with pytest.raises(ShipError, match="no saved config"):
         ship_policy(tmp_path, "rlr-o", episodes=1, levels=["L1"], progress=False)
+    with pytest.raises(ShipError, match="--commit 'abc': expected a full git commit id"):
+        ship_policy(run, "rlr-o", episodes=1, levels=["L1"], progress=False, commit="abc")

@@ -266,6 +266,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)"
     )
     ship.add_argument("--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)")
+    ship.add_argument(
+        "--commit", metavar="SHA", help="the commit the run was trained at (default: this checkout's HEAD)"
+    )
     ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     ship.set_defaults(handler=_cmd_ship_policy)
 
@@ -785,6 +788,7 @@ def _cmd_ship_policy(args: argparse.Namespace) -> int:
             seed=args.seed,
             workers=args.workers,
             progress=not args.no_progress,
+            commit=args.commit,
         )
     except (ValueError, OSError) as exc:  # ShipError, LevelError, a bad policy, an unwritable folder
         raise UsageError(str(exc)) from None

@@ -17,7 +17,9 @@ and, last, ``policy.pt``, each file atomically, so that a reader sees either the
                       ``fire_updates``, ``wall_time_s`` (``wall_time_from``: ``checkpoint`` or
                       ``tensorboard``, below) and ``sessions``, ``config`` (the run's saved
                       ``config.yaml``, embedded)
-``commit``            ``git rev-parse HEAD`` of the checkout the package runs from, else ``"unknown"``
+``commit``            the commit the run was trained at (``--commit``), else ``git rev-parse HEAD`` of
+                      the checkout the package runs from, else ``"unknown"``
+``evaluated_at_commit`` ``git rev-parse HEAD`` of the checkout that ran the evaluation (or ``"unknown"``)
 ``machine``           ``cpu_cores`` (``os.cpu_count()``), ``platform``, ``python``, ``torch`` of the
                       machine ``ship-policy`` runs on (ship on the machine that trained), and
                       ``hosts``, the host names in the run's TensorBoard event file names
@@ -41,6 +43,7 @@ import datetime
 import hashlib
 import math
 import os
+import re
 import platform
 import subprocess
 import tempfile
@@ -235,7 +238,7 @@ def card_markdown(card: dict[str, Any]) -> str:
             else "wall time unknown"
         )
         + f" over {tr['sessions']} session(s)",
-        f"- commit: `{card['commit']}`",
+        f"- commit: trained at `{card['commit']}`, evaluated at `{card.get('evaluated_at_commit', 'unknown')}`",
         f"- machine: {m['cpu_cores']} CPU cores, {m['platform']}, Python {m['python']}, torch {m['torch']}",
         f"- shipped: {card['shipped_at']}",
         "",
@@ -271,8 +274,13 @@ def ship_policy(
     seed: int = 0,
     workers: int = 1,
     progress: bool = True,
+    commit: str | None = None,
 ) -> Path:
-    """Evaluate the run's final policy and ship it as ``name`` (module docstring); returns the folder."""
+    """Evaluate the run's final policy and ship it as ``name`` (module docstring); returns the folder.
+
+    ``commit`` is the commit the run was trained at when that is not this checkout's (40 hex digits)."""
+    if commit is not None and not re.fullmatch(r"[0-9a-f]{40}", commit):
+        raise ShipError(f"--commit {commit!r}: expected a full git commit id (40 lowercase hex digits)")
     if name not in SHIPPED_NAMES:
         raise ShipError(f"--name {name!r}: expected one of {', '.join(SHIPPED_NAMES)}")
     run = Path(run_dir)
@@ -327,7 +335,8 @@ def ship_policy(
             "sessions": sessions,
             "config": config,
         },
-        "commit": git_commit(),
+        "commit": commit or git_commit(),
+        "evaluated_at_commit": git_commit(),
         "machine": _machine(hosts),
         "evaluation": {
             "episodes": int(episodes),
