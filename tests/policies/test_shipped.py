@@ -28,7 +28,6 @@ from firescape.policies.shipped import (  # noqa: E402
 )
 from firescape.viz.record import record_episode  # noqa: E402
 
-
 TRAINED_AT = "0123456789abcdef0123456789abcdef01234567"
 
 

@@ -43,8 +43,8 @@ import datetime
 import hashlib
 import math
 import os
-import re
 import platform
+import re
 import subprocess
 import tempfile
 from collections.abc import Sequence

@@ -312,7 +312,6 @@ def test_the_compiled_step_matches_the_all_pairs_reference(seed: int) -> None:
     np.testing.assert_allclose(new, expected, atol=1e-9)
 
 
-
 def test_a_wall_corner_stops_a_step_into_it_but_does_not_throw_the_walker_back() -> None:
     """A person pressed against the wall corner beside a 1 m exit, aiming at the exit's middle (where
     two people once swung back and forth for 100 s in an IMO 9 hall): the wall's push may turn the
