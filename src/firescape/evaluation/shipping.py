@@ -238,7 +238,8 @@ def card_markdown(card: dict[str, Any]) -> str:
             else "wall time unknown"
         )
         + f" over {tr['sessions']} session(s)",
-        f"- commit: trained at `{card['commit']}`, evaluated at `{card.get('evaluated_at_commit', 'unknown')}`",
+        f"- commit: trained at `{card['commit']}`, "
+        f"evaluated at `{card.get('evaluated_at_commit', 'unknown')}`",
         f"- machine: {m['cpu_cores']} CPU cores, {m['platform']}, Python {m['python']}, torch {m['torch']}",
         f"- shipped: {card['shipped_at']}",
         "",
