@@ -83,6 +83,10 @@ class GreedySettings:
     fire_front_factor: float = 1.5  # the front's speed, in cells per second per unit of spread rate
     # (a 1-cell-wide path burns at the spread rate; an open front, fed from several sides, faster)
     fire_safety_s: float = 10.0
+    # with timed_routes, a person making for a stair door is also fetched when, walking there at
+    # plan_walk_mps, they would reach it after the last moment a team could take it and get out
+    timed_fetch: bool = True
+    plan_horizon_s: float = 600.0  # a door still open for a team leaving it this late never counts as late
 
 
 @dataclass(frozen=True)
@@ -123,6 +127,8 @@ class GreedyStrategy:
         self._cost = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._robot_m = np.full((1, b.rows, b.cols), np.inf)
         self._fire_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
+        self._door_last_s = np.full(len(self._door_flat), np.inf)
+        self._no_deadline = np.full(len(self._door_flat), np.inf)
         level = sim.fire.level
         rate = level.spread_rate_per_s if level is not None else sim.config.spread_rate_per_s
         self._front_mps = rate * b.cell_size_m * self.settings.fire_front_factor
@@ -137,6 +143,7 @@ class GreedyStrategy:
         self._exit_flat = np.array([r * cols + c for r, c in exits], dtype=np.int64)
         self._is_exit = np.zeros(b.cells.shape, dtype=np.bool_)
         self._is_exit[0] = b.cells[0] == CellType.EXIT
+        self._door_flat, self._door_walk_m, self._door_index = self._door_fields(b)
         self._ways: list[list[_WayOut]] = []
         for f in range(b.n_floors):
             ways: list[_WayOut] = []
@@ -158,6 +165,24 @@ class GreedyStrategy:
                 elif d.kind == CellType.STAIR_UP and self.settings.up_and_over:
                     ways.append(_WayOut(goal, door, Command.UPSTAIRS, True))
             self._ways.append(ways)
+
+    @staticmethod
+    def _door_fields(b) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The stair doors' flat cells, the walking metres (no fire) from every cell of a door's
+        floor to it, and for every cell the index of the door there (-1 elsewhere)."""
+        rows, cols = b.rows, b.cols
+        flat = np.array([(d.floor * rows + d.row) * cols + d.col for d in b.stair_doors], dtype=np.int64)
+        walk_m = np.full((len(flat), rows, cols), np.inf)
+        index = np.full(b.cells.shape, -1, dtype=np.int64)
+        no_partner = np.full(rows * cols, -1, dtype=np.int64)
+        out = np.empty((1, rows, cols))
+        for k, d in enumerate(b.stair_doors):
+            cost = np.where(b.cells[d.floor] != CellType.WALL, float(b.cell_size_m), np.inf)[None]
+            cost[0, d.row, d.col] = float(b.cell_size_m)
+            route_costs(cost, no_partner, np.array([d.row * cols + d.col], dtype=np.int64), 0.0, out)
+            walk_m[k] = out[0]
+            index[d.floor, d.row, d.col] = k
+        return flat, walk_m, index
 
     @staticmethod
     def _nearest_main_cells(b, f: int) -> np.ndarray:
@@ -198,6 +223,45 @@ class GreedyStrategy:
         route_costs(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m)
         if s.timed_routes:
             fire_walk_m(sim.building, sim.burning, out=self._fire_m)
+            if s.timed_fetch:
+                self._door_deadlines(sim.t_s, sim.building.cell_size_m)
+
+    def _door_deadlines(self, now_s: float, cs: float) -> None:
+        """For every stair door, the latest episode time (seconds, to about a second) a team
+        could take it and still reach an exit ahead of the fire: -inf when it is cut already,
+        inf when it is open past ``plan_horizon_s`` from now."""
+        s = self.settings
+        for k, door in enumerate(self._door_flat):
+            def out_s(t0_s: float, door: int = int(door)) -> float:
+                return timed_arrival_s(
+                    self._cost,
+                    self._partner,
+                    self._fire_m,
+                    door,
+                    t0_s,
+                    cs,
+                    s.plan_walk_mps,
+                    s.stair_m / s.plan_walk_mps,
+                    self._front_mps,
+                    s.fire_clearance_m,
+                    s.fire_safety_s,
+                    self._is_exit,
+                )
+
+            if not np.isfinite(out_s(0.0)):
+                self._door_last_s[k] = -np.inf
+                continue
+            if np.isfinite(out_s(s.plan_horizon_s)):
+                self._door_last_s[k] = np.inf
+                continue
+            lo, hi = 0.0, s.plan_horizon_s  # open at lo, cut at hi
+            while hi - lo > 1.0:
+                mid = 0.5 * (lo + hi)
+                if np.isfinite(out_s(mid)):
+                    lo = mid
+                else:
+                    hi = mid
+            self._door_last_s[k] = now_s + lo
 
     def _in_time(self, way: _WayOut, field: np.ndarray, cs: float) -> bool:
         """Whether a team led from the robot through ``way`` reaches an exit ahead of the fire."""
@@ -383,6 +447,10 @@ class GreedyStrategy:
             self._out_m,
             self.settings.bad_target_margin_m,
             radius_m,
+            self._door_index,
+            self._door_walk_m,
+            self._door_last_s if self.settings.timed_routes and self.settings.timed_fetch else self._no_deadline,
+            self.settings.plan_walk_mps,
         )
         return (int(person), int(cell)) if person >= 0 else (-1, None)
 
@@ -405,6 +473,10 @@ def _pick_person(
     out_m,
     bad_margin_m,
     radius_m,
+    door_index,
+    door_walk_m,
+    door_last_s,
+    walk_mps,
 ):
     rows, cols = field.shape
     best, best_cell, best_d = -1, -1, np.inf
@@ -423,8 +495,10 @@ def _pick_person(
             tc = min(cols - 1, max(0, int(target[i, 0] / cs)))
             onward = out_m[robot, tr, tc]
             here = out_m[robot, r, c]
-            if onward < np.inf and onward <= here + bad_margin_m:
-                continue  # already making for a good way out
+            k = door_index[robot, tr, tc]
+            late = k >= 0 and t_s + door_walk_m[k, r, c] / walk_mps > door_last_s[k]
+            if not late and onward < np.inf and onward <= here + bad_margin_m:
+                continue  # already making for a good way out, in time
         k = nearest_main[r, c]
         if k < 0:
             continue
