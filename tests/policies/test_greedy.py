@@ -161,6 +161,33 @@ def test_people_making_for_a_cut_off_stairwell_are_fetched(seed: int) -> None:
     assert heading_west & fetched
 
 
+@pytest.mark.parametrize("timed_fetch", [False, True])
+def test_people_making_for_a_stairwell_the_fire_will_cut_before_they_arrive_are_fetched(timed_fetch: bool) -> None:
+    # people next to the west stairwell on floor 2 make for it on their own; a flame behind its
+    # foot has not reached their route yet (by metres the west way is fine), but its front will
+    # have closed the foot before they could get down and out
+    b = two_wells((0, 2), spawn=[None, [Rect(3, 5, 4, 9)]])
+    source = FireSource(0.0, 0, 1.5, 4.5)
+    fire = FireScenario(FireMode.LEVEL, level=Level("spreading", "two wells", 0.05, 0, (source,)))
+    sim = Simulation(b, fire=fire)
+    sim.reset(0)
+    greedy = GreedyStrategy(GreedySettings(timed_fetch=timed_fetch))
+    greedy.reset(sim)
+    while sim.t_s < 3.5:
+        sim.step()  # the robots stand still: nobody joins a team
+    heading_west = [
+        i
+        for i in range(sim.n_people)
+        if sim.people_status[i] == PersonStatus.ACTIVE
+        and sim.people_target_kind[i] == TargetKind.STAIR_DOWN
+        and sim.people_target[i, 0] < 10.0
+    ]
+    assert heading_west, "the set-up needs someone making for the west stairwell"
+    greedy.act(sim)
+    person, _ = greedy._nearest_to_fetch(sim, 1, greedy._robot_field(sim, 1), np.inf)
+    assert (person in heading_west) == timed_fetch
+
+
 def test_a_robot_gathers_two_people_on_one_trip_when_both_are_near() -> None:
     # floor 1 only, people spawned in the hall's far east, the exit round the corner in the west
     b = Building.from_maps(
