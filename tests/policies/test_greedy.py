@@ -162,7 +162,9 @@ def test_people_making_for_a_cut_off_stairwell_are_fetched(seed: int) -> None:
 
 
 @pytest.mark.parametrize("timed_fetch", [False, True])
-def test_people_making_for_a_stairwell_the_fire_will_cut_before_they_arrive_are_fetched(timed_fetch: bool) -> None:
+def test_people_making_for_a_stairwell_the_fire_will_cut_before_they_arrive_are_fetched(
+    timed_fetch: bool,
+) -> None:
     # people next to the west stairwell on floor 2 make for it on their own; a flame behind its
     # foot has not reached their route yet (by metres the west way is fine), but its front will
     # have closed the foot before they could get down and out

@@ -23,7 +23,9 @@ the door and on to an exit at ``plan_walk_mps`` while the fire front advances fr
 along walking paths at ``fire_front_factor`` times the spread rate; a way whose route the front
 would reach less than ``fire_safety_s`` before the team counts as cut (unless every way is), so
 robots stop leading teams into a stairwell whose foot the fire is about to close, and re-plan as
-the fire grows.
+the fire grows. With ``timed_fetch`` too, each stair door gets the latest time a team could take
+it and still get out, and a person making for a door they would reach (at ``plan_walk_mps``) after
+that time is fetched as if their door were cut.
 """
 
 from __future__ import annotations
@@ -430,6 +432,8 @@ class GreedyStrategy:
     ) -> tuple[int, int | None]:
         """The person to fetch on the robot's floor nearest by the robot's route (within
         ``radius_m``), and the main-area cell to drive to for them (-1, None if there is none)."""
+        s = self.settings
+        door_last_s = self._door_last_s if s.timed_routes and s.timed_fetch else self._no_deadline
         person, cell = _pick_person(
             sim.people_status,
             sim.people_floor,
@@ -449,7 +453,7 @@ class GreedyStrategy:
             radius_m,
             self._door_index,
             self._door_walk_m,
-            self._door_last_s if self.settings.timed_routes and self.settings.timed_fetch else self._no_deadline,
+            door_last_s,
             self.settings.plan_walk_mps,
         )
         return (int(person), int(cell)) if person >= 0 else (-1, None)
