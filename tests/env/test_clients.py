@@ -262,9 +262,12 @@ def test_torchrl_rollout_runs_through_several_episodes(fire: str, parallel: bool
         from pettingzoo.utils.conversions import parallel_to_aec
 
         base = parallel_to_aec(flatten_env(_small(fire=fire), keep_departed=True))
+    import torch
+
+    torch.manual_seed(0)  # the rollout's random actions come from torch's global generator
     env = PettingZooWrapper(env=base, use_mask=True, done_on_any=False, return_state=True, seed=0)
     check_env_specs(env)
-    td = env.rollout(160 if parallel else 400, break_when_any_done=False)
+    td = env.rollout(160 if parallel else 600, break_when_any_done=False)
     ends = td["next", "done"].squeeze(-1)
     assert int(ends.sum()) >= 3  # at least three whole episodes, with auto-resets between them
     # the parallel env groups the robots as "robot"; the AEC path makes a group per agent

@@ -280,6 +280,30 @@ def test_ctrl_c_leaves_a_checkpoint_that_resume_continues(tmp_path):
     assert load_policy(tmp_path / "run").step >= cfg.max_steps
 
 
+def test_ctrl_c_stops_a_run_started_in_the_background_with_sigint_ignored(tmp_path):
+    """A shell starts background jobs (``firescape train ... &``) with SIGINT ignored; ``kill -INT``
+    must still stop the run with a checkpoint, and the ignored handler comes back afterwards."""
+    import os
+    import signal
+
+    from firescape.rl.trainer import latest_checkpoint
+
+    cfg = tiny(max_steps=640, checkpoint_interval=10**6)
+
+    def ctrl_c(t):
+        if t.updates == 1:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    original = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            train(cfg, tmp_path / "run", progress=False, on_update=ctrl_c)
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, original)
+    assert latest_checkpoint(tmp_path / "run") is not None and (tmp_path / "run" / "policy.pt").exists()
+
+
 def test_the_first_update_leaves_a_checkpoint(tmp_path):
     cfg = tiny(max_steps=640, checkpoint_interval=10**6)
 

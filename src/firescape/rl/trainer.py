@@ -27,10 +27,12 @@ from __future__ import annotations
 
 import contextlib
 import shutil
+import signal
 import sys
+import threading
 import time
 from collections import defaultdict
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -343,6 +345,11 @@ class Trainer:
         self._summary_clock = (time.perf_counter(), self.step)
         self._session_start = time.perf_counter()
         self._announce_plan()
+        with _ctrl_c_raises():
+            self._run(bar)
+
+    def _run(self, bar: Any) -> None:
+        cfg = self.cfg
         try:
             if self.bc is not None and self.updates == 0 and self.step == 0:
                 torch.set_num_threads(cfg.update_threads)
@@ -607,6 +614,24 @@ def _step_of(path: Path) -> int:
 def latest_checkpoint(run_dir: Path) -> Path | None:
     ckpts = sorted((Path(run_dir) / "checkpoints").glob("step-*.pt"), key=_step_of)
     return ckpts[-1] if ckpts else None
+
+
+@contextlib.contextmanager
+def _ctrl_c_raises() -> Iterator[None]:
+    """SIGINT raises KeyboardInterrupt while training, so Ctrl-C (or ``kill -INT``) leaves a
+    checkpoint even when the run was started in the background by a shell, which starts background
+    jobs with SIGINT ignored. Restores the previous handler afterwards; only in the main thread."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.getsignal(signal.SIGINT)
+    if previous is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        if previous is signal.SIG_IGN:
+            signal.signal(signal.SIGINT, previous)
 
 
 def train(
