@@ -262,7 +262,6 @@ def test_torchrl_rollout_runs_through_several_episodes(fire: str, parallel: bool
         from pettingzoo.utils.conversions import parallel_to_aec
 
         base = parallel_to_aec(flatten_env(_small(fire=fire), keep_departed=True))
-    import torch
 
     torch.manual_seed(0)  # the rollout's random actions come from torch's global generator
     env = PettingZooWrapper(env=base, use_mask=True, done_on_any=False, return_state=True, seed=0)

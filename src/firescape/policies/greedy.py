@@ -234,6 +234,7 @@ class GreedyStrategy:
         inf when it is open past ``plan_horizon_s`` from now."""
         s = self.settings
         for k, door in enumerate(self._door_flat):
+
             def out_s(t0_s: float, door: int = int(door)) -> float:
                 return timed_arrival_s(
                     self._cost,
