@@ -25,6 +25,7 @@ from firescape.policies.shipped import (  # noqa: E402
     load_card,
     shipped_now,
     shipped_policy_dir,
+    shipped_policy_path,
 )
 from firescape.viz.record import record_episode  # noqa: E402
 
@@ -131,3 +132,18 @@ def test_shipping_refuses_an_unknown_name_and_a_folder_that_is_no_run(shipped, t
         ship_policy(tmp_path, "rlr-o", episodes=1, levels=["L1"], progress=False)
     with pytest.raises(ShipError, match="--commit 'abc': expected a full git commit id"):
         ship_policy(run, "rlr-o", episodes=1, levels=["L1"], progress=False, commit="abc")
+
+
+def test_the_policies_shipped_in_the_package_match_their_cards_and_load(monkeypatch):
+    monkeypatch.delenv(POLICY_DIR_ENV, raising=False)
+    from firescape.policies.learned import load_torch_policy
+
+    names = shipped_now()
+    assert sorted(names) == ["arlr-b", "arlr-o", "rlr-b", "rlr-o"]  # this release ships all four
+    for name in names:
+        card = load_card(name)
+        data = shipped_policy_path(name).read_bytes()
+        assert card["name"] == name and card["policy"]["sha256"] == hashlib.sha256(data).hexdigest()
+        policy = load_torch_policy(shipped_policy_path(name))
+        assert policy.step == card["policy"]["step"] == card["training"]["env_steps"]
+        assert {r["strategy"] for r in card["evaluation"]["rows"]} == {"none", "greedy", name}

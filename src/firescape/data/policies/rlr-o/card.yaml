@@ -1,0 +1,287 @@
+format: firescape-policy-card v1
+name: rlr-o
+description: 'RLR-O: robots trained (MA-POCA) against random fire, optimized reward
+  (the paper''s RLR)'
+policy:
+  file: policy.pt
+  sha256: bf5feaf11bcc791557504c591bc01fc8d9913dfbd5a83d21d4c92c3fa9087ebe
+  step: 90080
+  source: rlr-o/policy.pt
+training:
+  run_id: rlr-o
+  seed: 0
+  env_steps: 90080
+  updates: 43
+  fire_updates: 0
+  wall_time_s: 5453.232501682998
+  wall_time_from: checkpoint
+  sessions: 1
+  config:
+    env:
+      building: null
+      fire: random
+      level: L3
+      reward: optimized
+      robot_command: learned
+      training: true
+      population: null
+      max_decision_interval_s: 10.0
+      grid_size: 40
+      max_cycles: null
+      navigation_credit: once_toward_exit
+      rewards:
+        evacuated_bonus: null
+        death_penalty: null
+        navigation_group: null
+        rate_per_frame: 0.01
+        encounter_fire: -100.0
+        destroyed: null
+        navigation_individual: null
+        fire_invalid: -200.0
+        fire_death: -200.0
+        fire_low_health_slope: 5.0
+        fire_high_health_slope: 1.25
+        fire_peak_health: 20.0
+      sim:
+        dt_s: 0.1
+        max_duration_s: 300.0
+        initial_health: 100.0
+        smoke_damage_per_s: 0.5
+        heat_damage_per_s: 20.0
+        heat_radius_m: 1.5
+        walk_speed_mean_mps: 1.34
+        walk_speed_std_mps: 0.26
+        walk_speed_min_mps: 0.6
+        walk_speed_max_mps: 2.0
+        body_radius_m: 0.25
+        time_gap_s: 1.0
+        neighbour_repulsion: 8.0
+        neighbour_repulsion_range_m: 0.1
+        wall_repulsion: 5.0
+        wall_repulsion_range_m: 0.02
+        spawn_tries: 200
+        fov_deg: 120.0
+        n_rays: 15
+        view_range_m: 20.0
+        sign_range_m: 40.0
+        sign_reach_cells: 2
+        memory_size: 20
+        look_round_looks: 3
+        side_glances: true
+        follow_radius_m: 6.0
+        follow_distance_m: 1.5
+        leader_grace_s: 3.0
+        think_interval_s: 0.3
+        door_preference: 0.05
+        room_door_preference: 0.9
+        stuck_time_s: 4.0
+        flame_avoid_radius_m: 1.5
+        spawn_fire_clearance_m: 2.0
+        stair_flight_length_m: 7.0
+        stair_down_speed_factor: 0.518
+        stair_up_speed_factor: 0.455
+        stair_flow_per_s: 1.2
+        trust_probability: 1.0
+        team_release_m: 6.0
+        door_path_max_ratio: 2.0
+        robot_speed_mps: 1.2
+        snap_radius_m: 5.0
+        robot_fire_radius_m: 1.0
+        robot_reach_m: 0.3
+        robot_fire_clearance_cells: 1
+        spread_rate_per_s: 0.05
+        fire_sources: 8
+        first_fire_s: 0.0
+        fire_interval_s: 10.0
+    robots:
+      batch_size: 512
+      buffer_size: 5120
+      learning_rate: 0.0003
+      learning_rate_schedule: linear
+      learning_rate_floor: 0.1
+      beta: 0.005
+      beta_schedule: linear
+      epsilon: 0.2
+      epsilon_schedule: linear
+      lambd: 0.95
+      num_epoch: 3
+      gamma: 0.9
+      strength: 0.01
+      time_horizon: 64
+      max_grad_norm: 0.5
+      value_clipping: false
+      reward_normalization: true
+      network:
+        hidden_units: 256
+        num_layers: 3
+        normalize: true
+        memory_size: 128
+        sequence_length: 16
+      behavioral_cloning:
+        demo_path: results/demos/greedy.npz
+        strength: 0.5
+        steps: 100000
+        samples_per_update: 0
+        batch_size: 512
+        warm_start_epochs: 20
+    fire:
+      batch_size: 1024
+      buffer_size: 10240
+      learning_rate: 0.0003
+      learning_rate_schedule: linear
+      learning_rate_floor: 0.1
+      beta: 0.005
+      beta_schedule: linear
+      epsilon: 0.2
+      epsilon_schedule: linear
+      lambd: 0.95
+      num_epoch: 3
+      gamma: 0.99
+      strength: 0.01
+      time_horizon: 64
+      max_grad_norm: 0.5
+      value_clipping: false
+      reward_normalization: true
+      network:
+        hidden_units: 256
+        num_layers: 3
+        normalize: false
+        memory_size: 0
+        sequence_length: 16
+    adversarial:
+      solver_updates_per_generator_update: 4
+    num_envs: 16
+    workers: 1
+    max_steps: 150000
+    checkpoint_interval: 50000
+    keep_checkpoints: 5
+    summary_freq: 5000
+    seed: 0
+    torch_threads: 1
+    update_threads: 1
+commit: 18fb34073b7dc6a2c74fcc6bd0e29e3cb57a7ef1
+evaluated_at_commit: f51c0888de4a1b71eba0ade064ffaaf8b7089cd6
+machine:
+  cpu_cores: 2
+  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  python: 3.11.7
+  torch: 2.13.0+cpu
+  hosts:
+  - vm
+evaluation:
+  episodes: 10
+  seed: 0
+  levels:
+  - L1
+  - L2
+  - L3
+  - L4
+  - L5
+  sampled: true
+  rows:
+  - strategy: none
+    level: L1
+    n: 10
+    survival_pct: 92.333
+    survival_pct_sem: 1.272
+    global_health: 52.739
+    global_health_sem: 1.023
+  - strategy: none
+    level: L2
+    n: 10
+    survival_pct: 90.5
+    survival_pct_sem: 0.862
+    global_health: 51.903
+    global_health_sem: 0.842
+  - strategy: none
+    level: L3
+    n: 10
+    survival_pct: 66.833
+    survival_pct_sem: 2.1
+    global_health: 38.192
+    global_health_sem: 0.903
+  - strategy: none
+    level: L4
+    n: 10
+    survival_pct: 54.833
+    survival_pct_sem: 1.371
+    global_health: 37.115
+    global_health_sem: 1.036
+  - strategy: none
+    level: L5
+    n: 10
+    survival_pct: 46.833
+    survival_pct_sem: 3.877
+    global_health: 31.31
+    global_health_sem: 2.277
+  - strategy: greedy
+    level: L1
+    n: 10
+    survival_pct: 96.0
+    survival_pct_sem: 1.089
+    global_health: 56.063
+    global_health_sem: 0.855
+  - strategy: greedy
+    level: L2
+    n: 10
+    survival_pct: 95.5
+    survival_pct_sem: 0.788
+    global_health: 55.338
+    global_health_sem: 0.829
+  - strategy: greedy
+    level: L3
+    n: 10
+    survival_pct: 74.0
+    survival_pct_sem: 2.32
+    global_health: 40.254
+    global_health_sem: 1.218
+  - strategy: greedy
+    level: L4
+    n: 10
+    survival_pct: 62.0
+    survival_pct_sem: 1.507
+    global_health: 41.413
+    global_health_sem: 0.958
+  - strategy: greedy
+    level: L5
+    n: 10
+    survival_pct: 54.833
+    survival_pct_sem: 3.971
+    global_health: 35.581
+    global_health_sem: 2.464
+  - strategy: rlr-o
+    level: L1
+    n: 10
+    survival_pct: 95.333
+    survival_pct_sem: 1.048
+    global_health: 54.034
+    global_health_sem: 0.809
+  - strategy: rlr-o
+    level: L2
+    n: 10
+    survival_pct: 91.167
+    survival_pct_sem: 1.316
+    global_health: 53.238
+    global_health_sem: 0.757
+  - strategy: rlr-o
+    level: L3
+    n: 10
+    survival_pct: 63.333
+    survival_pct_sem: 2.108
+    global_health: 37.451
+    global_health_sem: 1.179
+  - strategy: rlr-o
+    level: L4
+    n: 10
+    survival_pct: 60.667
+    survival_pct_sem: 1.707
+    global_health: 40.021
+    global_health_sem: 1.263
+  - strategy: rlr-o
+    level: L5
+    n: 10
+    survival_pct: 54.333
+    survival_pct_sem: 3.542
+    global_health: 35.186
+    global_health_sem: 2.117
+shipped_at: '2026-12-16T19:04:52+00:00'
