@@ -236,20 +236,7 @@ class GreedyStrategy:
         for k, door in enumerate(self._door_flat):
 
             def out_s(t0_s: float, door: int = int(door)) -> float:
-                return timed_arrival_s(
-                    self._cost,
-                    self._partner,
-                    self._fire_m,
-                    door,
-                    t0_s,
-                    cs,
-                    s.plan_walk_mps,
-                    s.stair_m / s.plan_walk_mps,
-                    self._front_mps,
-                    s.fire_clearance_m,
-                    s.fire_safety_s,
-                    self._is_exit,
-                )
+                return self._arrival_s(door, t0_s, cs)
 
             if not np.isfinite(out_s(0.0)):
                 self._door_last_s[k] = -np.inf
@@ -272,11 +259,17 @@ class GreedyStrategy:
         t0_s = field[way.goal // field.shape[1], way.goal % field.shape[1]] / s.plan_walk_mps
         if not np.isfinite(t0_s):
             return False
-        t_s = timed_arrival_s(
+        return bool(np.isfinite(self._arrival_s(way.door, t0_s, cs)))
+
+    def _arrival_s(self, door: int, t0_s: float, cs: float) -> float:
+        """When a team through stair door or exit ``door`` (flat cell), there at ``t0_s``, reaches an
+        exit ahead of the fire front (``timed_arrival_s``); inf when the fire cuts every route."""
+        s = self.settings
+        return timed_arrival_s(
             self._cost,
             self._partner,
             self._fire_m,
-            way.door,
+            door,
             t0_s,
             cs,
             s.plan_walk_mps,
@@ -286,7 +279,6 @@ class GreedyStrategy:
             s.fire_safety_s,
             self._is_exit,
         )
-        return bool(np.isfinite(t_s))
 
     def _robot_field(self, sim: Simulation, robot: int) -> np.ndarray:
         """The team's walking cost (metres) from the robot to every main-area cell of its floor."""

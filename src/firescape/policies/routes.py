@@ -147,6 +147,28 @@ def _heap_pop(keys, nodes, size):
 
 
 @njit(cache=True)
+def _grid_neighbours(u, per_floor, rows, cols, nbr):
+    """The 4-connected neighbours of flat cell ``u`` on its floor, written to ``nbr``; returns how many."""
+    rc = u % per_floor
+    r = rc // cols
+    c = rc % cols
+    m = 0
+    if r > 0:
+        nbr[m] = u - cols
+        m += 1
+    if r < rows - 1:
+        nbr[m] = u + cols
+        m += 1
+    if c > 0:
+        nbr[m] = u - 1
+        m += 1
+    if c < cols - 1:
+        nbr[m] = u + 1
+        m += 1
+    return m
+
+
+@njit(cache=True)
 def route_costs(cost, partner, sources, stair_m, out):
     """Cheapest walking cost (metres) from every cell to the nearest source, inf where none.
 
@@ -175,22 +197,7 @@ def route_costs(cost, partner, sources, stair_m, out):
         du, u, size = _heap_pop(keys, nodes, size)
         if du > dist[u]:
             continue
-        rc = u % per_floor
-        r = rc // cols
-        c = rc % cols
-        m = 0
-        if r > 0:
-            nbr[m] = u - cols
-            m += 1
-        if r < rows - 1:
-            nbr[m] = u + cols
-            m += 1
-        if c > 0:
-            nbr[m] = u - 1
-            m += 1
-        if c < cols - 1:
-            nbr[m] = u + 1
-            m += 1
+        m = _grid_neighbours(u, per_floor, rows, cols, nbr)
         u_door = partner[u] >= 0
         for j in range(m):
             v = nbr[j]
@@ -264,22 +271,7 @@ def timed_arrival_s(
             continue
         if exits[u]:
             return tu
-        rc = u % per_floor
-        r = rc // cols
-        c = rc % cols
-        m = 0
-        if r > 0:
-            nbr[m] = u - cols
-            m += 1
-        if r < rows - 1:
-            nbr[m] = u + cols
-            m += 1
-        if c > 0:
-            nbr[m] = u - 1
-            m += 1
-        if c < cols - 1:
-            nbr[m] = u + 1
-            m += 1
+        m = _grid_neighbours(u, per_floor, rows, cols, nbr)
         u_door = partner[u] >= 0
         for j in range(m):
             v = nbr[j]
