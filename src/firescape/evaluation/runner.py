@@ -191,9 +191,12 @@ def _play(sim: Any, episode: _Episode, building_name: str) -> dict[str, Any]:
         sim.reset(episode.seed)
         strategy.reset(sim)
         group_return = 0.0
+        next_act = getattr(strategy, "ticks_to_next_act", None)
         while not sim.done:  # Simulation.run, with the group reward summed as it goes
             strategy.act(sim)
-            sim.step()
+            # the ticks until the strategy acts again in one compiled call; it stops after any tick
+            # with events, so every event tick is still seen
+            sim.advance(max_ticks=next_act(sim) if next_act is not None else 1)
             if sim.had_events:
                 group_return += group_reward(sim.events, sim.people_health, weights)
         result = sim.result()

@@ -17,4 +17,8 @@ class Strategy(Protocol):
         """Called after ``sim.reset``; forget the last episode."""
 
     def act(self, sim: Simulation) -> None:
-        """Called before each tick; set robot targets and commands."""
+        """Called before each tick; set robot targets and commands.
+
+        A strategy may also define ``ticks_to_next_act(sim) -> int``: how many ticks the runner may
+        advance after ``act`` in one compiled call (``Simulation.advance``) before calling it again;
+        without it the runner calls ``act`` before every tick."""

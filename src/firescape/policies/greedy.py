@@ -41,9 +41,11 @@ from firescape.building.model import CellType
 from firescape.policies.routes import (
     fire_costs,
     fire_walk_m,
+    heap_scratch,
     route_costs,
+    route_costs_with,
     stair_partner_flat,
-    timed_arrival_s,
+    timed_arrival_s_with,
 )
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonMode, PersonStatus, TargetKind
@@ -118,7 +120,7 @@ class GreedyStrategy:
         n = sim.n_robots
         self._phase = [Phase.GATHER] * n
         self._since = [0.0] * n
-        self._tick = 0
+        self._next_act_tick = 0  # the robots act at the first call, then every act_every_ticks ticks
         self._skip_until = np.zeros(sim.n_people)
         self._reached_at: list[float | None] = [None] * n
         self._chasing = [-1] * n
@@ -129,7 +131,11 @@ class GreedyStrategy:
         self._cost = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._robot_m = np.full((1, b.rows, b.cols), np.inf)
         self._fire_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
+        self._best_s = np.empty(self._cost.size)
+        self._heap = heap_scratch(self._cost.size)
+        self._floor_heap = heap_scratch(b.rows * b.cols)
         self._door_last_s = np.full(len(self._door_flat), np.inf)
+        self._reach_bounds: dict[int, list[float]] = {}
         self._no_deadline = np.full(len(self._door_flat), np.inf)
         level = sim.fire.level
         rate = level.spread_rate_per_s if level is not None else sim.config.spread_rate_per_s
@@ -214,6 +220,7 @@ class GreedyStrategy:
         if burning == self._priced_burning or sim.t_s - self._priced_at < s.reprice_every_s:
             return
         self._priced_burning, self._priced_at = burning, sim.t_s
+        self._reach_bounds = {}
         fire_costs(
             sim.building,
             sim.burning,
@@ -222,7 +229,7 @@ class GreedyStrategy:
             s.fire_clearance_m,
             out=self._cost,
         )
-        route_costs(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m)
+        route_costs_with(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m, *self._heap)
         if s.timed_routes:
             fire_walk_m(sim.building, sim.burning, out=self._fire_m)
             if s.timed_fetch:
@@ -235,19 +242,19 @@ class GreedyStrategy:
         s = self.settings
         for k, door in enumerate(self._door_flat):
 
-            def out_s(t0_s: float, door: int = int(door)) -> float:
-                return self._arrival_s(door, t0_s, cs)
+            def in_time(t0_s: float, door: int = int(door)) -> bool:
+                return self._reaches_in_time(door, t0_s, cs)
 
-            if not np.isfinite(out_s(0.0)):
+            if not in_time(0.0):
                 self._door_last_s[k] = -np.inf
                 continue
-            if np.isfinite(out_s(s.plan_horizon_s)):
+            if in_time(s.plan_horizon_s):
                 self._door_last_s[k] = np.inf
                 continue
             lo, hi = 0.0, s.plan_horizon_s  # open at lo, cut at hi
             while hi - lo > 1.0:
                 mid = 0.5 * (lo + hi)
-                if np.isfinite(out_s(mid)):
+                if in_time(mid):
                     lo = mid
                 else:
                     hi = mid
@@ -259,13 +266,32 @@ class GreedyStrategy:
         t0_s = field[way.goal // field.shape[1], way.goal % field.shape[1]] / s.plan_walk_mps
         if not np.isfinite(t0_s):
             return False
-        return bool(np.isfinite(self._arrival_s(way.door, t0_s, cs)))
+        return self._reaches_in_time(way.door, t0_s, cs)
+
+    def _reaches_in_time(self, door: int, t0_s: float, cs: float) -> bool:
+        """Whether a team at ``door`` at ``t0_s`` reaches an exit ahead of the fire front.
+
+        The answer can only turn from yes to no as ``t0_s`` grows (a later start shifts every path's
+        times later against the same front), so between repricings each door keeps the latest start
+        known to make it and the earliest known not to, and searches only between them: the same
+        answers as ``_arrival_s`` at a fraction of the searches."""
+        bounds = self._reach_bounds.setdefault(int(door), [-np.inf, np.inf])
+        if t0_s <= bounds[0]:
+            return True
+        if t0_s >= bounds[1]:
+            return False
+        ok = bool(np.isfinite(self._arrival_s(door, t0_s, cs)))
+        if ok:
+            bounds[0] = t0_s
+        else:
+            bounds[1] = t0_s
+        return ok
 
     def _arrival_s(self, door: int, t0_s: float, cs: float) -> float:
         """When a team through stair door or exit ``door`` (flat cell), there at ``t0_s``, reaches an
         exit ahead of the fire front (``timed_arrival_s``); inf when the fire cuts every route."""
         s = self.settings
-        return timed_arrival_s(
+        return timed_arrival_s_with(
             self._cost,
             self._partner,
             self._fire_m,
@@ -278,6 +304,8 @@ class GreedyStrategy:
             s.fire_clearance_m,
             s.fire_safety_s,
             self._is_exit,
+            self._best_s,
+            *self._heap,
         )
 
     def _robot_field(self, sim: Simulation, robot: int) -> np.ndarray:
@@ -293,7 +321,7 @@ class GreedyStrategy:
         if not np.isfinite(cost[0, r0, c0]):
             cost[0, r0, c0] = cs
         start = np.array([r0 * b.cols + c0], dtype=np.int64)
-        route_costs(cost, self._no_partner, start, 0.0, self._robot_m)
+        route_costs_with(cost, self._no_partner, start, 0.0, self._robot_m, *self._floor_heap)
         return self._robot_m[0]
 
     def _way_out(self, robot: int, field: np.ndarray, cs: float) -> _WayOut | None:
@@ -331,14 +359,19 @@ class GreedyStrategy:
 
     # ------------------------------------------------------------------ acting
     def act(self, sim: Simulation) -> None:
-        self._tick += 1
-        if (self._tick - 1) % self.settings.act_every_ticks:
+        if sim.tick < self._next_act_tick:
             return
+        self._next_act_tick = sim.tick + self.settings.act_every_ticks
         self._price(sim)
         self._teams = sim.team_sizes()
         for robot in range(sim.n_robots):
             if sim.robot_alive[robot]:
                 self._act_robot(sim, robot)
+
+    def ticks_to_next_act(self, sim: Simulation) -> int:
+        """Ticks the simulation may run after ``act`` before the robots act again (``act_every_ticks``
+        after they last acted), so that a runner can advance them in one compiled call."""
+        return max(1, self._next_act_tick - sim.tick)
 
     def _act_robot(self, sim: Simulation, robot: int) -> None:
         b, s = sim.building, self.settings

@@ -16,3 +16,7 @@ class NoRobots:
 
     def act(self, sim: Simulation) -> None:
         pass
+
+    def ticks_to_next_act(self, sim: Simulation) -> int:
+        """No robots to act for: the simulation may run on until it has something to report."""
+        return 1 << 30

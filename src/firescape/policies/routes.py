@@ -168,6 +168,12 @@ def _grid_neighbours(u, per_floor, rows, cols, nbr):
     return m
 
 
+def heap_scratch(n_cells: int) -> tuple[np.ndarray, np.ndarray]:
+    """Scratch (keys, nodes) for the searches below over ``n_cells`` cells, to reuse between calls."""
+    cap = 6 * n_cells + 8
+    return np.empty(cap), np.empty(cap, dtype=np.int64)
+
+
 @njit(cache=True)
 def route_costs(cost, partner, sources, stair_m, out):
     """Cheapest walking cost (metres) from every cell to the nearest source, inf where none.
@@ -178,15 +184,18 @@ def route_costs(cost, partner, sources, stair_m, out):
     partner's side (a cell next to the partner door, plus ``stair_m``) and leads only onto its
     own floor.
     """
+    cap = 6 * cost.size + 8
+    route_costs_with(cost, partner, sources, stair_m, out, np.empty(cap), np.empty(cap, dtype=np.int64))
+
+
+@njit(cache=True)
+def route_costs_with(cost, partner, sources, stair_m, out, keys, nodes):
+    """``route_costs`` with the heap's scratch arrays given (``heap_scratch(cost.size)``)."""
     n_floors, rows, cols = cost.shape
     flat = cost.reshape(-1)
     dist = out.reshape(-1)
-    n = flat.shape[0]
     per_floor = rows * cols
     dist[:] = np.inf
-    cap = 6 * n + 8
-    keys = np.empty(cap)
-    nodes = np.empty(cap, dtype=np.int64)
     size = 0
     for s in sources:
         if flat[s] < np.inf and dist[s] > 0.0:
@@ -244,16 +253,26 @@ def timed_arrival_s(
     a stair door (``partner >= 0``) is taken at once and costs ``stair_s``. With ``front_mps`` 0
     the fire does not spread and only the closures already in ``cost`` count.
     """
+    cap = 6 * cost.size + 8
+    return timed_arrival_s_with(
+        cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit,
+        np.empty(cost.size), np.empty(cap), np.empty(cap, dtype=np.int64),
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def timed_arrival_s_with(
+    cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit,
+    best, keys, nodes,
+):  # fmt: skip
+    """``timed_arrival_s`` with its scratch arrays given: ``best`` of ``cost.size`` floats and the
+    heap's (``heap_scratch(cost.size)``)."""
     n_floors, rows, cols = cost.shape
     flat = cost.reshape(-1)
     fire = fire_m.reshape(-1)
     exits = is_exit.reshape(-1)
-    n = flat.shape[0]
     per_floor = rows * cols
-    best = np.full(n, np.inf)
-    cap = 6 * n + 8
-    keys = np.empty(cap)
-    nodes = np.empty(cap, dtype=np.int64)
+    best[:] = np.inf
     size = 0
     step_s = cs / walk_mps
     slow = 1.0 / front_mps if front_mps > 0.0 else 0.0  # no spread: only today's flames count
