@@ -42,10 +42,10 @@ from firescape.policies.routes import (
     fire_costs,
     fire_walk_m,
     heap_scratch,
+    latest_starts,
     route_costs,
     route_costs_with,
     stair_partner_flat,
-    timed_arrival_s_with,
 )
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonMode, PersonStatus, TargetKind
@@ -131,11 +131,10 @@ class GreedyStrategy:
         self._cost = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._robot_m = np.full((1, b.rows, b.cols), np.inf)
         self._fire_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
-        self._best_s = np.empty(self._cost.size)
         self._heap = heap_scratch(self._cost.size)
         self._floor_heap = heap_scratch(b.rows * b.cols)
         self._door_last_s = np.full(len(self._door_flat), np.inf)
-        self._reach_bounds: dict[int, list[float]] = {}
+        self._latest_start_s = np.full(self._cost.size, np.inf)
         self._no_deadline = np.full(len(self._door_flat), np.inf)
         level = sim.fire.level
         rate = level.spread_rate_per_s if level is not None else sim.config.spread_rate_per_s
@@ -220,7 +219,6 @@ class GreedyStrategy:
         if burning == self._priced_burning or sim.t_s - self._priced_at < s.reprice_every_s:
             return
         self._priced_burning, self._priced_at = burning, sim.t_s
-        self._reach_bounds = {}
         fire_costs(
             sim.building,
             sim.burning,
@@ -232,6 +230,20 @@ class GreedyStrategy:
         route_costs_with(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m, *self._heap)
         if s.timed_routes:
             fire_walk_m(sim.building, sim.burning, out=self._fire_m)
+            latest_starts(
+                self._cost,
+                self._partner,
+                self._fire_m,
+                sim.building.cell_size_m,
+                s.plan_walk_mps,
+                s.stair_m / s.plan_walk_mps,
+                self._front_mps,
+                s.fire_clearance_m,
+                s.fire_safety_s,
+                self._is_exit,
+                self._latest_start_s,
+                *self._heap,
+            )
             if s.timed_fetch:
                 self._door_deadlines(sim.t_s, sim.building.cell_size_m)
 
@@ -269,44 +281,15 @@ class GreedyStrategy:
         return self._reaches_in_time(way.door, t0_s, cs)
 
     def _reaches_in_time(self, door: int, t0_s: float, cs: float) -> bool:
-        """Whether a team at ``door`` at ``t0_s`` reaches an exit ahead of the fire front.
-
-        The answer can only turn from yes to no as ``t0_s`` grows (a later start shifts every path's
-        times later against the same front), so between repricings each door keeps the latest start
-        known to make it and the earliest known not to, and searches only between them: the same
-        answers as ``_arrival_s`` at a fraction of the searches."""
-        bounds = self._reach_bounds.setdefault(int(door), [-np.inf, np.inf])
-        if t0_s <= bounds[0]:
+        """Whether a team at stair door or exit ``door`` (flat cell) at ``t0_s`` (seconds, on the clock
+        of the fire front priced last) reaches an exit ahead of the front: the answer of
+        ``timed_arrival_s``, read off the latest starts ``latest_starts`` found for every cell."""
+        if self._is_exit.reshape(-1)[door]:
             return True
-        if t0_s >= bounds[1]:
-            return False
-        ok = bool(np.isfinite(self._arrival_s(door, t0_s, cs)))
-        if ok:
-            bounds[0] = t0_s
-        else:
-            bounds[1] = t0_s
-        return ok
-
-    def _arrival_s(self, door: int, t0_s: float, cs: float) -> float:
-        """When a team through stair door or exit ``door`` (flat cell), there at ``t0_s``, reaches an
-        exit ahead of the fire front (``timed_arrival_s``); inf when the fire cuts every route."""
-        s = self.settings
-        return timed_arrival_s_with(
-            self._cost,
-            self._partner,
-            self._fire_m,
-            door,
-            t0_s,
-            cs,
-            s.plan_walk_mps,
-            s.stair_m / s.plan_walk_mps,
-            self._front_mps,
-            s.fire_clearance_m,
-            s.fire_safety_s,
-            self._is_exit,
-            self._best_s,
-            *self._heap,
-        )
+        q = self._partner[door]
+        if q >= 0:
+            return bool(t0_s + self.settings.stair_m / self.settings.plan_walk_mps < self._latest_start_s[q])
+        return bool(t0_s < self._latest_start_s[door])
 
     def _robot_field(self, sim: Simulation, robot: int) -> np.ndarray:
         """The team's walking cost (metres) from the robot to every main-area cell of its floor."""

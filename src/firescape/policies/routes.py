@@ -314,3 +314,76 @@ def timed_arrival_s_with(
                 best[v] = tv
                 size = _heap_push(keys, nodes, size, tv, v)
     return np.inf
+
+
+@njit(cache=True)
+def latest_starts(
+    cost, partner, fire_m, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit, cont, keys, nodes
+):
+    """For every cell, the latest start (seconds from now) from which a team still reaches an exit
+    ahead of the fire front, under the rules of ``timed_arrival_s``: one backward search for all
+    starts, where ``timed_arrival_s`` searches forward from one.
+
+    Writes ``cont`` (a flat array of ``cost.size``): a team standing at cell ``u`` at ``t0`` gets
+    out in time exactly when ``t0 < cont[u]`` (the start cell itself is not checked against the
+    front, as in ``timed_arrival_s``); ``-inf`` where no route is left, ``inf`` where the front never
+    closes one. Starting at a stair door ``d``, the condition is ``t0 + stair_s < cont[partner[d]]``;
+    at an exit, always true. ``keys`` and ``nodes``: the heap's scratch (``heap_scratch``).
+    """
+    n_floors, rows, cols = cost.shape
+    flat = cost.reshape(-1)
+    fire = fire_m.reshape(-1)
+    exits = is_exit.reshape(-1)
+    n = flat.shape[0]
+    per_floor = rows * cols
+    step_s = cs / walk_mps
+    slow = 1.0 / front_mps if front_mps > 0.0 else 0.0
+    # deadline[v]: a team may enter v only while t + safety_s < (the front's arrival at v)
+    deadline = np.empty(n)
+    for v in range(n):
+        deadline[v] = (fire[v] - clearance_m) * slow - safety_s if slow > 0.0 else np.inf
+    latest = np.full(n, -np.inf)  # the latest time one may stand at v, having entered it
+    cont[:] = -np.inf
+    size = 0
+    for e in range(n):
+        if exits[e] and flat[e] < np.inf:
+            latest[e] = deadline[e]
+            size = _heap_push(keys, nodes, size, -latest[e], e)
+    nbr = np.empty(4, dtype=np.int64)
+    nbr2 = np.empty(4, dtype=np.int64)
+    while size > 0:
+        neg, u, size = _heap_pop(keys, nodes, size)
+        lu = -neg
+        if lu < latest[u]:
+            continue
+        if partner[u] >= 0:
+            # u was reached by the stairs from its partner door w: whoever steps onto w from a
+            # plain neighbour p at t is at w at t + step_s and at u at t + step_s + stair_s
+            w = partner[u]
+            if flat[w] == np.inf or flat[u] == np.inf:
+                continue
+            via = min(deadline[w], lu - stair_s) - step_s
+            m = _grid_neighbours(w, per_floor, rows, cols, nbr2)
+            for j in range(m):
+                p = nbr2[j]
+                if partner[p] >= 0:
+                    continue
+                if via > cont[p]:
+                    cont[p] = via
+                    if flat[p] < np.inf and not exits[p]:
+                        lp = min(deadline[p], via)
+                        if lp > latest[p]:
+                            latest[p] = lp
+                            size = _heap_push(keys, nodes, size, -lp, p)
+            continue
+        via = lu - step_s
+        m = _grid_neighbours(u, per_floor, rows, cols, nbr)
+        for j in range(m):
+            p = nbr[j]
+            if via > cont[p]:
+                cont[p] = via
+                if flat[p] < np.inf and not exits[p]:
+                    lp = min(deadline[p], via)
+                    if lp > latest[p]:
+                        latest[p] = lp
+                        size = _heap_push(keys, nodes, size, -lp, p)
