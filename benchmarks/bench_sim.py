@@ -4,7 +4,8 @@
 
 (a) simulated seconds per wall-clock second on the default building (60 people, greedy robots if the
     greedy strategy imports, else no robots; fire level L3 if it loads, else random fire);
-(b) cost per tick at 60, 600 and 6000 people on generated buildings sized to hold them (no fire);
+(b) cost per tick at 60, 600 and 6000 people on generated buildings sized to hold them (no fire), the
+    ticks run in compiled calls of many ticks (``Simulation.advance``) as the runner runs them;
 (c) first-run compile time (fresh NUMBA_CACHE_DIR) and warm-cache start-up time, in subprocesses.
 """
 
@@ -46,7 +47,9 @@ def _scenario():
 
 
 def _episode(sim: Simulation, strategy, seed: int) -> tuple[float, float, int]:
-    """(simulated s, wall s, ticks) of one whole episode."""
+    """(simulated s, wall s, ticks) of one whole episode, played as ``firescape run`` plays it: the
+    strategy acts, then the ticks until it acts again run in one compiled call (``Simulation.advance``,
+    which also stops after every tick with events)."""
     t0 = time.perf_counter()
     sim.reset(seed)
     if strategy is not None:
@@ -55,8 +58,9 @@ def _episode(sim: Simulation, strategy, seed: int) -> tuple[float, float, int]:
     while not sim.done:
         if strategy is not None:
             strategy.act(sim)
-        sim.step()
-        ticks += 1
+            ticks += sim.advance(max_ticks=strategy.ticks_to_next_act(sim))
+        else:
+            ticks += sim.advance()
     return sim.t_s, time.perf_counter() - t0, ticks
 
 
@@ -104,13 +108,16 @@ def bench_scaling(ticks: int, warmup: int = 20) -> list[tuple[str, str]]:
         sim.reset(0)
         for _ in range(warmup):
             sim.step()
-        active = 0
+        walked = float(sim.active_ticks_per_floor.sum())
         t0 = time.perf_counter()
-        for _ in range(ticks):
-            sim.step()
-            active += int(np.count_nonzero(sim.people_status == PersonStatus.ACTIVE))
-        per_tick = (time.perf_counter() - t0) / ticks * 1e6
-        mean_active = active / ticks
+        done = 0
+        while done < ticks and not sim.done:
+            done += sim.advance(max_ticks=ticks - done)
+        elapsed = time.perf_counter() - t0
+        ticks_run = max(done, 1)
+        active = float(sim.active_ticks_per_floor.sum()) - walked
+        per_tick = elapsed / ticks_run * 1e6
+        mean_active = active / ticks_run
         rows.append(
             (
                 f"{n:>5} people, {b.rows}x{b.cols}x{b.n_floors}",
