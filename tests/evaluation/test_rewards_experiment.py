@@ -307,3 +307,26 @@ def test_a_curve_logged_at_one_step_is_drawn_as_a_point(tmp_path) -> None:
     )
     # the legend sample alone is about 50 such pixels; the marker and its error bar add over 100
     assert legend_and_point > 120 + np.sum(np.all(np.abs(png_empty - blue) < 30, axis=-1))
+
+
+def test_a_runs_curves_show_its_critics_explained_variance_beside_its_rewards(tmp_path, monkeypatch) -> None:
+    from torch.utils.tensorboard import SummaryWriter
+
+    run = tmp_path / "rlr-o"
+    writer = SummaryWriter(str(run / "tensorboard"))
+    for step in (1000, 2000, 3000):
+        writer.add_scalar(GROUP_REWARD, float(step), step)
+        writer.add_scalar("Policy/Value Explained Variance", step / 4000.0, step)
+        writer.add_scalar("Policy/Baseline Explained Variance", step / 5000.0, step)
+        writer.add_scalar("Losses/Value Loss", 1.0, step)  # not a curve panel
+    writer.close()
+    seen = {}
+
+    def capture(curves, methods, stem, *, title):
+        seen.update(curves)
+        return []
+
+    monkeypatch.setattr(rewards, "plot_curves", capture)
+    rewards.plot_runs([run], tmp_path / "curves")
+    assert list(seen) == [GROUP_REWARD, *rewards.CRITIC_SCALARS]
+    np.testing.assert_allclose(seen["Policy/Value Explained Variance"]["rlr-o"]["mean"], [0.25, 0.5, 0.75])

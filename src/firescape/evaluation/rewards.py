@@ -49,6 +49,8 @@ SCALARS = (
     "Evacuation/Survival Rate",
     "Evacuation/Global Health",
 )
+# how well the critics follow their targets (ML-Agents' names), plotted with a run's curves
+CRITIC_SCALARS = ("Policy/Value Explained Variance", "Policy/Baseline Explained Variance")
 DEFAULT_METHODS = {
     "RLR-B": "configs/train/rlr_basic.yaml",
     "RLR-O": "configs/train/rlr_optimized.yaml",
@@ -455,7 +457,7 @@ def plot_runs(run_dirs: Sequence[str | os.PathLike[str]], stem: str | os.PathLik
     for run_dir in run_dirs:
         name = Path(run_dir).name
         names.append(name)
-        for tag, (steps, values) in read_scalars(run_dir).items():
+        for tag, (steps, values) in read_scalars(run_dir, SCALARS + CRITIC_SCALARS).items():
             curves.setdefault(tag, {})[name] = {
                 "grid": steps,
                 "mean": values,
@@ -466,7 +468,7 @@ def plot_runs(run_dirs: Sequence[str | os.PathLike[str]], stem: str | os.PathLik
         raise ValueError(
             f"no training scalars in {', '.join(str(r) for r in run_dirs)} (tensorboard/ folder)"
         )
-    tags = [t for t in SCALARS if t in curves]
+    tags = [t for t in SCALARS + CRITIC_SCALARS if t in curves]
     ordered = {t: curves[t] for t in tags}
     return plot_curves(ordered, names, Path(stem), title="training curves")
 
