@@ -4,16 +4,16 @@ description: 'ARLR-O: robots trained (MA-POCA) against the adversarial fire agen
   (PPO), optimized reward (the paper''s ARLR)'
 policy:
   file: policy.pt
-  sha256: dcc882279ccd4e6cd139210b50cd68e9993ac128219433d1d1b365fd7850f325
-  step: 57344
-  source: arlr-o/checkpoints/step-57344.pt
+  sha256: 7f3be756629dcc15e61c028f9dee84eb04f7f090bd2ec93bcc338a4827b5b41c
+  step: 150528
+  source: arlr-o/policy.pt
 training:
   run_id: arlr-o
   seed: 0
-  env_steps: 57344
-  updates: 28
-  fire_updates: 7
-  wall_time_s: 4041.5124511550002
+  env_steps: 150528
+  updates: 74
+  fire_updates: 19
+  wall_time_s: 3035.6855815279996
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -159,8 +159,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 18fb34073b7dc6a2c74fcc6bd0e29e3cb57a7ef1
-evaluated_at_commit: f51c0888de4a1b71eba0ade064ffaaf8b7089cd6
+commit: 84dd14ce9a9926a5a7b3231d7fcdc5a7ae8da426
+evaluated_at_commit: cec65e96a63be0edf5520e64c67ea5fd335c7821
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -169,7 +169,7 @@ machine:
   hosts:
   - vm
 evaluation:
-  episodes: 10
+  episodes: 20
   seed: 0
   levels:
   - L1
@@ -181,107 +181,107 @@ evaluation:
   rows:
   - strategy: none
     level: L1
-    n: 10
-    survival_pct: 92.333
-    survival_pct_sem: 1.272
-    global_health: 52.739
-    global_health_sem: 1.023
+    n: 20
+    survival_pct: 92.083
+    survival_pct_sem: 0.887
+    global_health: 52.623
+    global_health_sem: 0.81
   - strategy: none
     level: L2
-    n: 10
-    survival_pct: 90.5
-    survival_pct_sem: 0.862
-    global_health: 51.903
-    global_health_sem: 0.842
+    n: 20
+    survival_pct: 90.083
+    survival_pct_sem: 0.779
+    global_health: 51.269
+    global_health_sem: 0.601
   - strategy: none
     level: L3
-    n: 10
-    survival_pct: 66.833
-    survival_pct_sem: 2.1
-    global_health: 38.192
-    global_health_sem: 0.903
+    n: 20
+    survival_pct: 67.167
+    survival_pct_sem: 1.128
+    global_health: 37.86
+    global_health_sem: 0.516
   - strategy: none
     level: L4
-    n: 10
-    survival_pct: 54.833
-    survival_pct_sem: 1.371
-    global_health: 37.115
-    global_health_sem: 1.036
+    n: 20
+    survival_pct: 55.25
+    survival_pct_sem: 1.083
+    global_health: 36.855
+    global_health_sem: 0.703
   - strategy: none
     level: L5
-    n: 10
-    survival_pct: 46.833
-    survival_pct_sem: 3.877
+    n: 20
+    survival_pct: 47.0
+    survival_pct_sem: 2.384
     global_health: 31.31
-    global_health_sem: 2.277
+    global_health_sem: 1.464
   - strategy: greedy
     level: L1
-    n: 10
-    survival_pct: 96.0
-    survival_pct_sem: 1.089
-    global_health: 56.063
-    global_health_sem: 0.855
-  - strategy: greedy
-    level: L2
-    n: 10
+    n: 20
     survival_pct: 95.5
-    survival_pct_sem: 0.788
-    global_health: 55.338
-    global_health_sem: 0.829
+    survival_pct_sem: 0.756
+    global_health: 55.879
+    global_health_sem: 0.678
+  - strategy: greedy
+    level: L2
+    n: 20
+    survival_pct: 94.083
+    survival_pct_sem: 0.932
+    global_health: 54.29
+    global_health_sem: 0.589
   - strategy: greedy
     level: L3
-    n: 10
-    survival_pct: 74.0
-    survival_pct_sem: 2.32
-    global_health: 40.254
-    global_health_sem: 1.218
+    n: 20
+    survival_pct: 72.917
+    survival_pct_sem: 1.485
+    global_health: 39.357
+    global_health_sem: 0.752
   - strategy: greedy
     level: L4
-    n: 10
-    survival_pct: 62.0
-    survival_pct_sem: 1.507
-    global_health: 41.413
-    global_health_sem: 0.958
+    n: 20
+    survival_pct: 62.167
+    survival_pct_sem: 1.135
+    global_health: 41.103
+    global_health_sem: 0.696
   - strategy: greedy
     level: L5
-    n: 10
-    survival_pct: 54.833
-    survival_pct_sem: 3.971
-    global_health: 35.581
-    global_health_sem: 2.464
+    n: 20
+    survival_pct: 53.5
+    survival_pct_sem: 2.163
+    global_health: 34.558
+    global_health_sem: 1.377
   - strategy: arlr-o
     level: L1
-    n: 10
-    survival_pct: 93.333
-    survival_pct_sem: 1.552
-    global_health: 53.423
-    global_health_sem: 1.054
+    n: 20
+    survival_pct: 94.333
+    survival_pct_sem: 0.769
+    global_health: 53.788
+    global_health_sem: 0.78
   - strategy: arlr-o
     level: L2
-    n: 10
-    survival_pct: 92.0
-    survival_pct_sem: 1.186
-    global_health: 52.637
-    global_health_sem: 0.819
+    n: 20
+    survival_pct: 93.083
+    survival_pct_sem: 0.687
+    global_health: 52.215
+    global_health_sem: 0.702
   - strategy: arlr-o
     level: L3
-    n: 10
-    survival_pct: 63.5
-    survival_pct_sem: 2.158
-    global_health: 36.813
-    global_health_sem: 1.114
+    n: 20
+    survival_pct: 62.917
+    survival_pct_sem: 1.324
+    global_health: 36.5
+    global_health_sem: 0.634
   - strategy: arlr-o
     level: L4
-    n: 10
-    survival_pct: 59.667
-    survival_pct_sem: 2.261
-    global_health: 39.322
-    global_health_sem: 1.298
+    n: 20
+    survival_pct: 61.333
+    survival_pct_sem: 1.852
+    global_health: 39.172
+    global_health_sem: 0.99
   - strategy: arlr-o
     level: L5
-    n: 10
-    survival_pct: 48.833
-    survival_pct_sem: 3.249
-    global_health: 31.821
-    global_health_sem: 1.862
-shipped_at: '2026-12-16T19:08:52+00:00'
+    n: 20
+    survival_pct: 51.5
+    survival_pct_sem: 2.466
+    global_health: 33.326
+    global_health_sem: 1.387
+shipped_at: '2026-12-16T21:28:35+00:00'

@@ -4,16 +4,16 @@ description: 'RLR-O: robots trained (MA-POCA) against random fire, optimized rew
   (the paper''s RLR)'
 policy:
   file: policy.pt
-  sha256: bf5feaf11bcc791557504c591bc01fc8d9913dfbd5a83d21d4c92c3fa9087ebe
-  step: 90080
+  sha256: 8e6d922e31e392a356c2b6e0037e554c0c93daac09ac71f8a12f6dc81ddbf8c3
+  step: 150528
   source: rlr-o/policy.pt
 training:
   run_id: rlr-o
   seed: 0
-  env_steps: 90080
-  updates: 43
+  env_steps: 150528
+  updates: 74
   fire_updates: 0
-  wall_time_s: 5453.232501682998
+  wall_time_s: 2879.3835921309983
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -159,8 +159,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 18fb34073b7dc6a2c74fcc6bd0e29e3cb57a7ef1
-evaluated_at_commit: f51c0888de4a1b71eba0ade064ffaaf8b7089cd6
+commit: 84dd14ce9a9926a5a7b3231d7fcdc5a7ae8da426
+evaluated_at_commit: cec65e96a63be0edf5520e64c67ea5fd335c7821
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -169,7 +169,7 @@ machine:
   hosts:
   - vm
 evaluation:
-  episodes: 10
+  episodes: 20
   seed: 0
   levels:
   - L1
@@ -181,107 +181,107 @@ evaluation:
   rows:
   - strategy: none
     level: L1
-    n: 10
-    survival_pct: 92.333
-    survival_pct_sem: 1.272
-    global_health: 52.739
-    global_health_sem: 1.023
+    n: 20
+    survival_pct: 92.083
+    survival_pct_sem: 0.887
+    global_health: 52.623
+    global_health_sem: 0.81
   - strategy: none
     level: L2
-    n: 10
-    survival_pct: 90.5
-    survival_pct_sem: 0.862
-    global_health: 51.903
-    global_health_sem: 0.842
+    n: 20
+    survival_pct: 90.083
+    survival_pct_sem: 0.779
+    global_health: 51.269
+    global_health_sem: 0.601
   - strategy: none
     level: L3
-    n: 10
-    survival_pct: 66.833
-    survival_pct_sem: 2.1
-    global_health: 38.192
-    global_health_sem: 0.903
+    n: 20
+    survival_pct: 67.167
+    survival_pct_sem: 1.128
+    global_health: 37.86
+    global_health_sem: 0.516
   - strategy: none
     level: L4
-    n: 10
-    survival_pct: 54.833
-    survival_pct_sem: 1.371
-    global_health: 37.115
-    global_health_sem: 1.036
+    n: 20
+    survival_pct: 55.25
+    survival_pct_sem: 1.083
+    global_health: 36.855
+    global_health_sem: 0.703
   - strategy: none
     level: L5
-    n: 10
-    survival_pct: 46.833
-    survival_pct_sem: 3.877
+    n: 20
+    survival_pct: 47.0
+    survival_pct_sem: 2.384
     global_health: 31.31
-    global_health_sem: 2.277
+    global_health_sem: 1.464
   - strategy: greedy
     level: L1
-    n: 10
-    survival_pct: 96.0
-    survival_pct_sem: 1.089
-    global_health: 56.063
-    global_health_sem: 0.855
-  - strategy: greedy
-    level: L2
-    n: 10
+    n: 20
     survival_pct: 95.5
-    survival_pct_sem: 0.788
-    global_health: 55.338
-    global_health_sem: 0.829
+    survival_pct_sem: 0.756
+    global_health: 55.879
+    global_health_sem: 0.678
+  - strategy: greedy
+    level: L2
+    n: 20
+    survival_pct: 94.083
+    survival_pct_sem: 0.932
+    global_health: 54.29
+    global_health_sem: 0.589
   - strategy: greedy
     level: L3
-    n: 10
-    survival_pct: 74.0
-    survival_pct_sem: 2.32
-    global_health: 40.254
-    global_health_sem: 1.218
+    n: 20
+    survival_pct: 72.917
+    survival_pct_sem: 1.485
+    global_health: 39.357
+    global_health_sem: 0.752
   - strategy: greedy
     level: L4
-    n: 10
-    survival_pct: 62.0
-    survival_pct_sem: 1.507
-    global_health: 41.413
-    global_health_sem: 0.958
+    n: 20
+    survival_pct: 62.167
+    survival_pct_sem: 1.135
+    global_health: 41.103
+    global_health_sem: 0.696
   - strategy: greedy
     level: L5
-    n: 10
-    survival_pct: 54.833
-    survival_pct_sem: 3.971
-    global_health: 35.581
-    global_health_sem: 2.464
+    n: 20
+    survival_pct: 53.5
+    survival_pct_sem: 2.163
+    global_health: 34.558
+    global_health_sem: 1.377
   - strategy: rlr-o
     level: L1
-    n: 10
-    survival_pct: 95.333
-    survival_pct_sem: 1.048
-    global_health: 54.034
-    global_health_sem: 0.809
+    n: 20
+    survival_pct: 94.333
+    survival_pct_sem: 0.769
+    global_health: 54.156
+    global_health_sem: 0.695
   - strategy: rlr-o
     level: L2
-    n: 10
-    survival_pct: 91.167
-    survival_pct_sem: 1.316
-    global_health: 53.238
-    global_health_sem: 0.757
+    n: 20
+    survival_pct: 90.833
+    survival_pct_sem: 1.015
+    global_health: 51.15
+    global_health_sem: 0.787
   - strategy: rlr-o
     level: L3
-    n: 10
-    survival_pct: 63.333
-    survival_pct_sem: 2.108
-    global_health: 37.451
-    global_health_sem: 1.179
+    n: 20
+    survival_pct: 63.833
+    survival_pct_sem: 1.347
+    global_health: 36.516
+    global_health_sem: 0.655
   - strategy: rlr-o
     level: L4
-    n: 10
-    survival_pct: 60.667
-    survival_pct_sem: 1.707
-    global_health: 40.021
-    global_health_sem: 1.263
+    n: 20
+    survival_pct: 57.75
+    survival_pct_sem: 1.898
+    global_health: 37.354
+    global_health_sem: 0.92
   - strategy: rlr-o
     level: L5
-    n: 10
-    survival_pct: 54.333
-    survival_pct_sem: 3.542
-    global_health: 35.186
-    global_health_sem: 2.117
-shipped_at: '2026-12-16T19:04:52+00:00'
+    n: 20
+    survival_pct: 52.417
+    survival_pct_sem: 2.389
+    global_health: 33.75
+    global_health_sem: 1.574
+shipped_at: '2026-12-16T21:28:35+00:00'
