@@ -350,7 +350,6 @@ def latest_starts(
             latest[e] = deadline[e]
             size = _heap_push(keys, nodes, size, -latest[e], e)
     nbr = np.empty(4, dtype=np.int64)
-    nbr2 = np.empty(4, dtype=np.int64)
     while size > 0:
         neg, u, size = _heap_pop(keys, nodes, size)
         lu = -neg
@@ -362,24 +361,14 @@ def latest_starts(
             w = partner[u]
             if flat[w] == np.inf or flat[u] == np.inf:
                 continue
-            via = min(deadline[w], lu - stair_s) - step_s
-            m = _grid_neighbours(w, per_floor, rows, cols, nbr2)
-            for j in range(m):
-                p = nbr2[j]
-                if partner[p] >= 0:
-                    continue
-                if via > cont[p]:
-                    cont[p] = via
-                    if flat[p] < np.inf and not exits[p]:
-                        lp = min(deadline[p], via)
-                        if lp > latest[p]:
-                            latest[p] = lp
-                            size = _heap_push(keys, nodes, size, -lp, p)
-            continue
-        via = lu - step_s
-        m = _grid_neighbours(u, per_floor, rows, cols, nbr)
+            around, via, plain_only = w, min(deadline[w], lu - stair_s) - step_s, True
+        else:
+            around, via, plain_only = u, lu - step_s, False
+        m = _grid_neighbours(around, per_floor, rows, cols, nbr)
         for j in range(m):
             p = nbr[j]
+            if plain_only and partner[p] >= 0:
+                continue
             if via > cont[p]:
                 cont[p] = via
                 if flat[p] < np.inf and not exits[p]:
