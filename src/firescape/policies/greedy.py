@@ -135,6 +135,7 @@ class GreedyStrategy:
         self._floor_heap = heap_scratch(b.rows * b.cols)
         self._door_last_s = np.full(len(self._door_flat), np.inf)
         self._latest_start_s = np.full(self._cost.size, np.inf)
+        self._stair_s = self.settings.stair_m / self.settings.plan_walk_mps  # a flight at the team's pace
         self._no_deadline = np.full(len(self._door_flat), np.inf)
         level = sim.fire.level
         rate = level.spread_rate_per_s if level is not None else sim.config.spread_rate_per_s
@@ -236,7 +237,7 @@ class GreedyStrategy:
                 self._fire_m,
                 sim.building.cell_size_m,
                 s.plan_walk_mps,
-                s.stair_m / s.plan_walk_mps,
+                self._stair_s,
                 self._front_mps,
                 s.fire_clearance_m,
                 s.fire_safety_s,
@@ -245,9 +246,9 @@ class GreedyStrategy:
                 *self._heap,
             )
             if s.timed_fetch:
-                self._door_deadlines(sim.t_s, sim.building.cell_size_m)
+                self._door_deadlines(sim.t_s)
 
-    def _door_deadlines(self, now_s: float, cs: float) -> None:
+    def _door_deadlines(self, now_s: float) -> None:
         """For every stair door, the latest episode time (seconds, to about a second) a team
         could take it and still reach an exit ahead of the fire: -inf when it is cut already,
         inf when it is open past ``plan_horizon_s`` from now."""
@@ -255,7 +256,7 @@ class GreedyStrategy:
         for k, door in enumerate(self._door_flat):
 
             def in_time(t0_s: float, door: int = int(door)) -> bool:
-                return self._reaches_in_time(door, t0_s, cs)
+                return self._reaches_in_time(door, t0_s)
 
             if not in_time(0.0):
                 self._door_last_s[k] = -np.inf
@@ -272,15 +273,15 @@ class GreedyStrategy:
                     hi = mid
             self._door_last_s[k] = now_s + lo
 
-    def _in_time(self, way: _WayOut, field: np.ndarray, cs: float) -> bool:
+    def _in_time(self, way: _WayOut, field: np.ndarray) -> bool:
         """Whether a team led from the robot through ``way`` reaches an exit ahead of the fire."""
         s = self.settings
         t0_s = field[way.goal // field.shape[1], way.goal % field.shape[1]] / s.plan_walk_mps
         if not np.isfinite(t0_s):
             return False
-        return self._reaches_in_time(way.door, t0_s, cs)
+        return self._reaches_in_time(way.door, t0_s)
 
-    def _reaches_in_time(self, door: int, t0_s: float, cs: float) -> bool:
+    def _reaches_in_time(self, door: int, t0_s: float) -> bool:
         """Whether a team at stair door or exit ``door`` (flat cell) at ``t0_s`` (seconds, on the clock
         of the fire front priced last) reaches an exit ahead of the front: the answer of
         ``timed_arrival_s``, read off the latest starts ``latest_starts`` found for every cell."""
@@ -288,7 +289,7 @@ class GreedyStrategy:
             return True
         q = self._partner[door]
         if q >= 0:
-            return bool(t0_s + self.settings.stair_m / self.settings.plan_walk_mps < self._latest_start_s[q])
+            return bool(t0_s + self._stair_s < self._latest_start_s[q])
         return bool(t0_s < self._latest_start_s[door])
 
     def _robot_field(self, sim: Simulation, robot: int) -> np.ndarray:
@@ -307,7 +308,7 @@ class GreedyStrategy:
         route_costs_with(cost, self._no_partner, start, 0.0, self._robot_m, *self._floor_heap)
         return self._robot_m[0]
 
-    def _way_out(self, robot: int, field: np.ndarray, cs: float) -> _WayOut | None:
+    def _way_out(self, robot: int, field: np.ndarray) -> _WayOut | None:
         """The robot's way out: its current one while it stays open and nearly the cheapest.
         With ``timed_routes``, ways the fire would cut ahead of the team count only when no other
         way is left."""
@@ -324,7 +325,7 @@ class GreedyStrategy:
                     if way.up != up:
                         continue
                     m = field[way.goal // cols, way.goal % cols] + out[way.door]
-                    if check_time and np.isfinite(m) and not self._in_time(way, field, cs):
+                    if check_time and np.isfinite(m) and not self._in_time(way, field):
                         m = np.inf
                     if way == current:
                         current_m = m
@@ -361,7 +362,7 @@ class GreedyStrategy:
         cs = b.cell_size_m
         x, y = sim.robot_pos[robot]
         field = self._robot_field(sim, robot)
-        way = self._way_out(robot, field, cs)
+        way = self._way_out(robot, field)
         command = way.command if way is not None else (Command.EXIT if robot == 0 else Command.DOWNSTAIRS)
         team = int(self._teams[robot])
         phase = self._phase[robot]

@@ -252,27 +252,17 @@ def timed_arrival_s(
     the walking distance ``fire_m``, is within ``clearance_m`` of it. Steps take ``cs / walk_mps``;
     a stair door (``partner >= 0``) is taken at once and costs ``stair_s``. With ``front_mps`` 0
     the fire does not spread and only the closures already in ``cost`` count.
+
+    The plain forward search from one start: the reference that ``latest_starts`` (what the greedy
+    robots use, for every start at once) is tested against.
     """
-    cap = 6 * cost.size + 8
-    return timed_arrival_s_with(
-        cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit,
-        np.empty(cost.size), np.empty(cap), np.empty(cap, dtype=np.int64),
-    )  # fmt: skip
-
-
-@njit(cache=True)
-def timed_arrival_s_with(
-    cost, partner, fire_m, start, t0_s, cs, walk_mps, stair_s, front_mps, clearance_m, safety_s, is_exit,
-    best, keys, nodes,
-):  # fmt: skip
-    """``timed_arrival_s`` with its scratch arrays given: ``best`` of ``cost.size`` floats and the
-    heap's (``heap_scratch(cost.size)``)."""
     n_floors, rows, cols = cost.shape
     flat = cost.reshape(-1)
     fire = fire_m.reshape(-1)
     exits = is_exit.reshape(-1)
     per_floor = rows * cols
-    best[:] = np.inf
+    best = np.full(flat.shape[0], np.inf)
+    keys, nodes = np.empty(6 * flat.shape[0] + 8), np.empty(6 * flat.shape[0] + 8, dtype=np.int64)
     size = 0
     step_s = cs / walk_mps
     slow = 1.0 / front_mps if front_mps > 0.0 else 0.0  # no spread: only today's flames count
