@@ -40,7 +40,6 @@ from numba import njit
 from firescape.building.model import CellType
 from firescape.policies.routes import (
     fire_costs,
-    fire_walk_m,
     heap_scratch,
     latest_starts,
     route_costs,
@@ -130,6 +129,8 @@ class GreedyStrategy:
         self._out_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._cost = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._robot_m = np.full((1, b.rows, b.cols), np.inf)
+        self._robot_cost = np.empty((1, b.rows, b.cols))
+        self._near_cache: list[tuple[int, np.ndarray] | None] = [None] * n
         self._fire_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._heap = heap_scratch(self._cost.size)
         self._floor_heap = heap_scratch(b.rows * b.cols)
@@ -147,6 +148,8 @@ class GreedyStrategy:
         self._nearest_main = [self._nearest_main_cells(b, f) for f in range(b.n_floors)]
         self._partner = stair_partner_flat(b)
         self._no_partner = np.full(rows * cols, -1, dtype=np.int64)
+        self._no_partner_all = np.full(b.cells.size, -1, dtype=np.int64)
+        self._walk_cost = np.where(b.cells != CellType.WALL, float(b.cell_size_m), np.inf)
         exits = np.argwhere(b.cells[0] == CellType.EXIT)
         self._exit_flat = np.array([r * cols + c for r, c in exits], dtype=np.int64)
         self._is_exit = np.zeros(b.cells.shape, dtype=np.bool_)
@@ -230,7 +233,9 @@ class GreedyStrategy:
         )
         route_costs_with(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m, *self._heap)
         if s.timed_routes:
-            fire_walk_m(sim.building, sim.burning, out=self._fire_m)
+            # routes.fire_walk_m with this strategy's scratch arrays: walking metres to the nearest flame
+            flames = np.flatnonzero(sim.burning).astype(np.int64)
+            route_costs_with(self._walk_cost, self._no_partner_all, flames, 0.0, self._fire_m, *self._heap)
             latest_starts(
                 self._cost,
                 self._partner,
@@ -298,8 +303,8 @@ class GreedyStrategy:
         cs = b.cell_size_m
         s = self.settings
         near = cs * (1.0 + s.fire_penalty_per_m)  # the robot may pass flames' clearance, at a price
-        open_cells = b.main_area[robot] & ~sim.burning[robot]
-        cost = np.where(open_cells, np.minimum(self._cost[robot], near), np.inf)[None]
+        cost = self._robot_cost
+        _fill_robot_cost(b.main_area[robot], sim.burning[robot], self._cost[robot], near, cost[0])
         x, y = sim.robot_pos[robot]
         r0, c0 = min(b.rows - 1, int(y / cs)), min(b.cols - 1, int(x / cs))
         if not np.isfinite(cost[0, r0, c0]):
@@ -424,8 +429,18 @@ class GreedyStrategy:
         sim.set_robot_command(robot, command)
 
     def _near_fire(self, sim: Simulation, robot: int) -> np.ndarray:
-        """Cells within ``fire_margin_cells`` of a flame on the robot's floor: no fetching there."""
-        near = sim.burning[robot].copy()
+        """Cells within ``fire_margin_cells`` of a flame on the robot's floor: no fetching there
+        (kept while the floor's flames are the same: flames never go out, so the same count is the same set)."""
+        count = int(np.count_nonzero(sim.burning[robot]))
+        cached = self._near_cache[robot]
+        if cached is not None and cached[0] == count:
+            return cached[1]
+        near = self._grown(sim.burning[robot])
+        self._near_cache[robot] = (count, near)
+        return near
+
+    def _grown(self, burning_f: np.ndarray) -> np.ndarray:
+        near = burning_f.copy()
         if not near.any():
             return near
         for _ in range(self.settings.fire_margin_cells):
@@ -467,6 +482,16 @@ class GreedyStrategy:
             self.settings.plan_walk_mps,
         )
         return (int(person), int(cell)) if person >= 0 else (-1, None)
+
+
+@njit(cache=True)
+def _fill_robot_cost(main_f, burning_f, cost_f, near_m, out):
+    """The robot's step costs on its floor: the people's costs capped at ``near_m`` (it may pass
+    flames' clearance, at a price) on main-area cells that are not burning, inf elsewhere."""
+    rows, cols = main_f.shape
+    for r in range(rows):
+        for c in range(cols):
+            out[r, c] = min(cost_f[r, c], near_m) if main_f[r, c] and not burning_f[r, c] else np.inf
 
 
 @njit(cache=True)
