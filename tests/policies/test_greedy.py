@@ -251,3 +251,23 @@ def test_greedy_episodes_are_repeatable_on_the_default_building() -> None:
     assert rows[0][0] == rows[1][0]
     np.testing.assert_array_equal(rows[0][1], rows[1][1])
     np.testing.assert_array_equal(rows[0][2], rows[1][2])
+
+
+def test_the_no_fetch_zone_near_flames_grows_with_the_fire_through_an_episode() -> None:
+    sim = Simulation(default_building(), fire=FireScenario.from_name("L3"))
+    sim.reset(3)
+    greedy = GreedyStrategy()
+    greedy.reset(sim)
+    checked = grown = 0
+    before = [0] * sim.n_robots
+    while not sim.done and sim.t_s < 120.0:
+        greedy.act(sim)
+        sim.advance(max_ticks=greedy.ticks_to_next_act(sim))
+        for robot in range(sim.n_robots):
+            zone = greedy._near_fire(sim, robot)  # kept from an earlier act while the flames are the same
+            np.testing.assert_array_equal(zone, greedy._grown(sim.burning[robot]))
+            assert not (sim.burning[robot] & ~zone).any()
+            grown += int(zone.sum()) > before[robot]
+            before[robot] = int(zone.sum())
+            checked += 1
+    assert checked > 100 and grown >= 3  # the fire spread on several floors while it was checked
