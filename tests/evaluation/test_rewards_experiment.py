@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import re
 from pathlib import Path
 
 import numpy as np
@@ -253,6 +254,10 @@ def test_the_cli_subcommand_with_a_fake_trainer_writes_the_csv_plot_and_report(
     assert set(rows[0]) == {"method", "seed", "scalar", "step", "value"}
     assert {r["seed"] for r in rows} == {"3", "4"} and {r["method"] for r in rows} == {"ARLR-O"}
     assert "| ARLR-O |" in (out / "report.md").read_text()
+    # rates are shown to three decimals (0.535 ± 0.005, not 0.5 ± 0.0)
+    assert re.search(
+        r"\| Evacuation/Survival Rate \| ARLR-O \| 2 \| 0\.\d{3} ± 0\.\d{3} ", (out / "report.md").read_text()
+    )
     assert "max_steps: 400" in (out / "config.yaml").read_text()
     # rerunning keeps the finished runs
     assert main(argv) == 0 and len(trainer.calls) == 2

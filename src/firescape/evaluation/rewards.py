@@ -474,7 +474,9 @@ def plot_runs(run_dirs: Sequence[str | os.PathLike[str]], stem: str | os.PathLik
 
 
 def _pm(mean: float, sem: float) -> str:
-    return f"{mean:.1f}" + (f" ± {sem:.1f}" if math.isfinite(sem) else "")
+    """Mean ± SEM with one decimal, or three for values below 1 in size (survival rates)."""
+    digits = 3 if abs(mean) < 1.0 else 1
+    return f"{mean:.{digits}f}" + (f" ± {sem:.{digits}f}" if math.isfinite(sem) else "")
 
 
 def report(
