@@ -1,0 +1,11 @@
+experiment: rewards
+methods:
+  RLR-B: configs/train/rlr_basic.yaml
+  RLR-O: configs/train/rlr_optimized.yaml
+  ARLR-B: configs/train/arlr_basic.yaml
+  ARLR-O: configs/train/arlr_optimized.yaml
+runs: 3
+seed: 0
+max_steps: 30000
+num_envs: null
+summary_freq: 2000
