@@ -5,9 +5,9 @@ not a test.
     python scripts/deaths_by_stairwell.py --strategy greedy --level L4 --episodes 10
     python scripts/deaths_by_stairwell.py --strategy rlr-b --level L3 --episodes 10
 
-Scripted strategies drive a bare ``Simulation`` as ``firescape run`` does; learned ones play through
-their env (sampled actions, seeded from the episode seed), with the simulator's per-tick ``step``
-hook watching every tick. A stairwell is named by the building's own stairwell names.
+Scripted strategies drive a bare ``Simulation`` (``Simulation.run``: the same acts as ``firescape
+run``); learned ones play through their env (sampled actions, seeded from the episode seed). The
+simulator's per-tick ``step`` hook watches every tick. Stairwells go by the building's names.
 """
 
 from __future__ import annotations
@@ -103,14 +103,11 @@ def main() -> None:
             watches[0].tally(counts)
     else:
         sim = Simulation(b, fire=FireScenario.from_name(args.level), robots=strategy.robots_present)
-        next_act = getattr(strategy, "ticks_to_next_act", None)
         for seed in range(args.episodes):
             sim.reset(seed)
             strategy.reset(sim)
             watch = _watched(sim)
-            while not sim.done:
-                strategy.act(sim)
-                sim.advance(max_ticks=next_act(sim) if next_act is not None else 1)
+            sim.run(strategy)  # tick by tick through the watching step
             sim.__dict__.pop("step", None)
             watch.tally(counts)
     n = args.episodes

@@ -20,7 +20,9 @@ from firescape.sim.simulation import Simulation
 
 
 @pytest.mark.parametrize(("level", "fire_s"), [("L3", 40.0), ("L5", 25.0), ("L4", 0.0)])
-def test_latest_starts_give_the_forward_searchs_answer_for_every_start_and_time(level: str, fire_s: float) -> None:
+def test_latest_starts_give_the_forward_searchs_answer_for_every_start_and_time(
+    level: str, fire_s: float
+) -> None:
     b = default_building()
     sim = Simulation(b, fire=FireScenario.from_name(level))
     sim.reset(3)
@@ -34,7 +36,20 @@ def test_latest_starts_give_the_forward_searchs_answer_for_every_start_and_time(
     is_exit[0] = b.cells[0] == CellType.EXIT
     cs, walk, stair_s, front, clear, safety = b.cell_size_m, 1.0, 7.0, 0.05 * b.cell_size_m * 1.5, 1.0, 10.0
     cont = np.empty(cost.size)
-    latest_starts(cost, partner, fire_m, cs, walk, stair_s, front, clear, safety, is_exit, cont, *heap_scratch(cost.size))
+    latest_starts(
+        cost,
+        partner,
+        fire_m,
+        cs,
+        walk,
+        stair_s,
+        front,
+        clear,
+        safety,
+        is_exit,
+        cont,
+        *heap_scratch(cost.size),
+    )
     rng = np.random.default_rng(0)
     walkable = np.flatnonzero(b.cells.reshape(-1) != CellType.WALL)
     starts = list(rng.choice(walkable, 60, replace=False)) + list(np.flatnonzero(partner >= 0))
@@ -48,7 +63,9 @@ def test_latest_starts_give_the_forward_searchs_answer_for_every_start_and_time(
             times += [bound - 1e-6, bound + 1e-6, max(0.0, bound - 3.0)]
         for t0 in times:
             forward = np.isfinite(
-                timed_arrival_s(cost, partner, fire_m, start, t0, cs, walk, stair_s, front, clear, safety, is_exit)
+                timed_arrival_s(
+                    cost, partner, fire_m, start, t0, cs, walk, stair_s, front, clear, safety, is_exit
+                )
             )
             at_exit = bool(is_exit.reshape(-1)[start])  # an exit start is out already
             backward = at_exit or bool(t0 + (stair_s if q >= 0 else 0.0) < cont[q if q >= 0 else start])

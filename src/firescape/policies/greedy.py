@@ -40,6 +40,7 @@ from numba import njit
 from firescape.building.model import CellType
 from firescape.policies.routes import (
     fire_costs,
+    fire_walk_m,
     heap_scratch,
     latest_starts,
     route_costs,
@@ -148,8 +149,6 @@ class GreedyStrategy:
         self._nearest_main = [self._nearest_main_cells(b, f) for f in range(b.n_floors)]
         self._partner = stair_partner_flat(b)
         self._no_partner = np.full(rows * cols, -1, dtype=np.int64)
-        self._no_partner_all = np.full(b.cells.size, -1, dtype=np.int64)
-        self._walk_cost = np.where(b.cells != CellType.WALL, float(b.cell_size_m), np.inf)
         exits = np.argwhere(b.cells[0] == CellType.EXIT)
         self._exit_flat = np.array([r * cols + c for r, c in exits], dtype=np.int64)
         self._is_exit = np.zeros(b.cells.shape, dtype=np.bool_)
@@ -233,9 +232,7 @@ class GreedyStrategy:
         )
         route_costs_with(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m, *self._heap)
         if s.timed_routes:
-            # routes.fire_walk_m with this strategy's scratch arrays: walking metres to the nearest flame
-            flames = np.flatnonzero(sim.burning).astype(np.int64)
-            route_costs_with(self._walk_cost, self._no_partner_all, flames, 0.0, self._fire_m, *self._heap)
+            fire_walk_m(sim.building, sim.burning, out=self._fire_m, heap=self._heap)
             latest_starts(
                 self._cost,
                 self._partner,
@@ -429,8 +426,8 @@ class GreedyStrategy:
         sim.set_robot_command(robot, command)
 
     def _near_fire(self, sim: Simulation, robot: int) -> np.ndarray:
-        """Cells within ``fire_margin_cells`` of a flame on the robot's floor: no fetching there
-        (kept while the floor's flames are the same: flames never go out, so the same count is the same set)."""
+        """Cells within ``fire_margin_cells`` of a flame on the robot's floor: no fetching there (kept
+        while the floor's flames are the same: flames never go out, so the same count is the same set)."""
         count = int(np.count_nonzero(sim.burning[robot]))
         cached = self._near_cache[robot]
         if cached is not None and cached[0] == count:
@@ -440,6 +437,7 @@ class GreedyStrategy:
         return near
 
     def _grown(self, burning_f: np.ndarray) -> np.ndarray:
+        """``burning_f`` grown by ``fire_margin_cells`` cells (4-neighbour steps)."""
         near = burning_f.copy()
         if not near.any():
             return near

@@ -230,14 +230,22 @@ def route_costs_with(cost, partner, sources, stair_m, out, keys, nodes):
                 size = _heap_push(keys, nodes, size, nd, v)
 
 
-def fire_walk_m(b: Building, burning: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+def fire_walk_m(
+    b: Building,
+    burning: np.ndarray,
+    out: np.ndarray | None = None,
+    heap: tuple[np.ndarray, np.ndarray] | None = None,
+) -> np.ndarray:
     """Walking distance (metres, floors, rows, cols) from every cell to the nearest flame of its
-    floor, round walls as the fire itself must spread (inf where no flame can reach)."""
+    floor, round walls as the fire itself must spread (inf where no flame can reach). ``heap``:
+    scratch from ``heap_scratch(b.cells.size)`` for callers that search often."""
     if out is None:
         out = np.empty(b.cells.shape)
+    if heap is None:
+        heap = heap_scratch(b.cells.size)
     cost = np.where(b.cells != CellType.WALL, float(b.cell_size_m), np.inf)
     sources = np.flatnonzero(burning).astype(np.int64)
-    route_costs(cost, np.full(cost.size, -1, dtype=np.int64), sources, 0.0, out)
+    route_costs_with(cost, np.full(cost.size, -1, dtype=np.int64), sources, 0.0, out, *heap)
     return out
 
 
