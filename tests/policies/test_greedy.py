@@ -10,6 +10,7 @@ from firescape.building import default_building
 from firescape.building.model import Building, Rect
 from firescape.policies.greedy import GreedySettings, GreedyStrategy, Phase
 from firescape.policies.routes import fire_costs, route_costs, stair_partner_flat
+from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireMode, FireScenario, FireSource, Level
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonStatus, TargetKind
@@ -171,7 +172,9 @@ def test_people_making_for_a_stairwell_the_fire_will_cut_before_they_arrive_are_
     b = two_wells((0, 2), spawn=[None, [Rect(3, 5, 4, 9)]])
     source = FireSource(0.0, 0, 1.5, 4.5)
     fire = FireScenario(FireMode.LEVEL, level=Level("spreading", "two wells", 0.05, 0, (source,)))
-    sim = Simulation(b, fire=fire)
+    # they start 5-6 m from the robot and walk west, away from it: with a 6 m call nobody joins its
+    # team before it acts (a longer call would take them into the team the test wants them out of)
+    sim = Simulation(b, fire=fire, config=SimConfig(follow_radius_m=6.0))
     sim.reset(0)
     greedy = GreedyStrategy(GreedySettings(timed_fetch=timed_fetch))
     greedy.reset(sim)

@@ -44,7 +44,9 @@ class SimConfig:
     memory_size: int = 20
     look_round_looks: int = 3  # looks an explorer takes at a decision point, evenly round (1: ahead only)
     side_glances: bool = True  # walking on, a glance to either side for exit and stair signs
-    follow_radius_m: float = 6.0
+    # a robot's call, or a team member in view, is noticed this far: the people's own sight of about
+    # 10 m (the paper: people follow leaders "within their visual range", §III-B)
+    follow_radius_m: float = 10.0
     follow_distance_m: float = 1.5
     leader_grace_s: float = 3.0
     think_interval_s: float = 0.3  # how often a person re-perceives and decides
