@@ -160,7 +160,7 @@ training:
     torch_threads: 1
     update_threads: 1
 commit: 18fb34073b7dc6a2c74fcc6bd0e29e3cb57a7ef1
-evaluated_at_commit: f51c0888de4a1b71eba0ade064ffaaf8b7089cd6
+evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -217,71 +217,71 @@ evaluation:
   - strategy: greedy
     level: L1
     n: 10
-    survival_pct: 96.0
-    survival_pct_sem: 1.089
-    global_health: 56.063
-    global_health_sem: 0.855
+    survival_pct: 97.333
+    survival_pct_sem: 0.667
+    global_health: 58.158
+    global_health_sem: 0.67
   - strategy: greedy
     level: L2
     n: 10
-    survival_pct: 95.5
-    survival_pct_sem: 0.788
-    global_health: 55.338
-    global_health_sem: 0.829
+    survival_pct: 96.167
+    survival_pct_sem: 0.931
+    global_health: 56.49
+    global_health_sem: 0.961
   - strategy: greedy
     level: L3
     n: 10
-    survival_pct: 74.0
-    survival_pct_sem: 2.32
-    global_health: 40.254
-    global_health_sem: 1.218
+    survival_pct: 73.167
+    survival_pct_sem: 1.747
+    global_health: 40.055
+    global_health_sem: 0.865
   - strategy: greedy
     level: L4
     n: 10
-    survival_pct: 62.0
-    survival_pct_sem: 1.507
-    global_health: 41.413
-    global_health_sem: 0.958
+    survival_pct: 62.5
+    survival_pct_sem: 1.389
+    global_health: 42.209
+    global_health_sem: 0.849
   - strategy: greedy
     level: L5
     n: 10
-    survival_pct: 54.833
-    survival_pct_sem: 3.971
-    global_health: 35.581
-    global_health_sem: 2.464
+    survival_pct: 55.333
+    survival_pct_sem: 2.776
+    global_health: 35.918
+    global_health_sem: 1.842
   - strategy: arlr-b
     level: L1
     n: 10
-    survival_pct: 93.0
-    survival_pct_sem: 1.262
-    global_health: 53.198
-    global_health_sem: 1.202
+    survival_pct: 96.333
+    survival_pct_sem: 0.737
+    global_health: 55.496
+    global_health_sem: 0.955
   - strategy: arlr-b
     level: L2
     n: 10
-    survival_pct: 92.667
-    survival_pct_sem: 1.117
-    global_health: 53.277
-    global_health_sem: 1.081
+    survival_pct: 93.667
+    survival_pct_sem: 1.356
+    global_health: 53.96
+    global_health_sem: 1.402
   - strategy: arlr-b
     level: L3
     n: 10
-    survival_pct: 63.333
-    survival_pct_sem: 2.194
-    global_health: 36.976
-    global_health_sem: 1.249
+    survival_pct: 60.0
+    survival_pct_sem: 1.972
+    global_health: 36.233
+    global_health_sem: 1.173
   - strategy: arlr-b
     level: L4
     n: 10
-    survival_pct: 59.833
-    survival_pct_sem: 2.49
-    global_health: 39.571
-    global_health_sem: 1.363
+    survival_pct: 63.0
+    survival_pct_sem: 1.7
+    global_health: 41.212
+    global_health_sem: 1.028
   - strategy: arlr-b
     level: L5
     n: 10
-    survival_pct: 50.5
-    survival_pct_sem: 4.045
-    global_health: 32.512
-    global_health_sem: 2.465
-shipped_at: '2026-12-16T19:07:36+00:00'
+    survival_pct: 57.833
+    survival_pct_sem: 2.919
+    global_health: 36.92
+    global_health_sem: 1.708
+shipped_at: '2026-12-17T03:27:30+00:00'

@@ -4,7 +4,7 @@ description: 'ARLR-O: robots trained (MA-POCA) against the adversarial fire agen
   (PPO), optimized reward (the paper''s ARLR)'
 policy:
   file: policy.pt
-  sha256: 7f3be756629dcc15e61c028f9dee84eb04f7f090bd2ec93bcc338a4827b5b41c
+  sha256: eeb61948600883e5fd9b731c9bf161b0cc9aaf2fcae4092a20ad23e2b1c289aa
   step: 150528
   source: arlr-o/policy.pt
 training:
@@ -13,7 +13,7 @@ training:
   env_steps: 150528
   updates: 74
   fire_updates: 19
-  wall_time_s: 3035.6855815279996
+  wall_time_s: 2985.962629390997
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -68,7 +68,7 @@ training:
         memory_size: 20
         look_round_looks: 3
         side_glances: true
-        follow_radius_m: 6.0
+        follow_radius_m: 10.0
         follow_distance_m: 1.5
         leader_grace_s: 3.0
         think_interval_s: 0.3
@@ -159,8 +159,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 84dd14ce9a9926a5a7b3231d7fcdc5a7ae8da426
-evaluated_at_commit: cec65e96a63be0edf5520e64c67ea5fd335c7821
+commit: deff68e8bee7f01f5fcc06154929498c80908e89
+evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -217,71 +217,71 @@ evaluation:
   - strategy: greedy
     level: L1
     n: 20
-    survival_pct: 95.5
-    survival_pct_sem: 0.756
-    global_health: 55.879
-    global_health_sem: 0.678
+    survival_pct: 96.667
+    survival_pct_sem: 0.605
+    global_health: 57.614
+    global_health_sem: 0.604
   - strategy: greedy
     level: L2
     n: 20
-    survival_pct: 94.083
-    survival_pct_sem: 0.932
-    global_health: 54.29
-    global_health_sem: 0.589
+    survival_pct: 95.25
+    survival_pct_sem: 0.891
+    global_health: 55.783
+    global_health_sem: 0.755
   - strategy: greedy
     level: L3
     n: 20
-    survival_pct: 72.917
-    survival_pct_sem: 1.485
-    global_health: 39.357
-    global_health_sem: 0.752
+    survival_pct: 71.833
+    survival_pct_sem: 1.367
+    global_health: 39.205
+    global_health_sem: 0.619
   - strategy: greedy
     level: L4
     n: 20
-    survival_pct: 62.167
-    survival_pct_sem: 1.135
-    global_health: 41.103
-    global_health_sem: 0.696
+    survival_pct: 64.167
+    survival_pct_sem: 1.365
+    global_health: 42.687
+    global_health_sem: 0.829
   - strategy: greedy
     level: L5
     n: 20
-    survival_pct: 53.5
-    survival_pct_sem: 2.163
-    global_health: 34.558
-    global_health_sem: 1.377
+    survival_pct: 55.75
+    survival_pct_sem: 1.985
+    global_health: 36.453
+    global_health_sem: 1.278
   - strategy: arlr-o
     level: L1
     n: 20
-    survival_pct: 94.333
-    survival_pct_sem: 0.769
-    global_health: 53.788
-    global_health_sem: 0.78
+    survival_pct: 94.417
+    survival_pct_sem: 1.13
+    global_health: 53.862
+    global_health_sem: 0.867
   - strategy: arlr-o
     level: L2
     n: 20
-    survival_pct: 93.083
-    survival_pct_sem: 0.687
-    global_health: 52.215
-    global_health_sem: 0.702
+    survival_pct: 92.583
+    survival_pct_sem: 1.163
+    global_health: 51.984
+    global_health_sem: 0.867
   - strategy: arlr-o
     level: L3
     n: 20
-    survival_pct: 62.917
-    survival_pct_sem: 1.324
-    global_health: 36.5
-    global_health_sem: 0.634
+    survival_pct: 60.75
+    survival_pct_sem: 1.224
+    global_health: 35.729
+    global_health_sem: 0.581
   - strategy: arlr-o
     level: L4
     n: 20
-    survival_pct: 61.333
-    survival_pct_sem: 1.852
-    global_health: 39.172
-    global_health_sem: 0.99
+    survival_pct: 59.833
+    survival_pct_sem: 1.888
+    global_health: 38.153
+    global_health_sem: 1.318
   - strategy: arlr-o
     level: L5
     n: 20
-    survival_pct: 51.5
-    survival_pct_sem: 2.466
-    global_health: 33.326
-    global_health_sem: 1.387
-shipped_at: '2026-12-16T21:28:35+00:00'
+    survival_pct: 52.583
+    survival_pct_sem: 2.716
+    global_health: 32.545
+    global_health_sem: 1.713
+shipped_at: '2026-12-17T03:25:23+00:00'

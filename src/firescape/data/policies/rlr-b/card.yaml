@@ -159,7 +159,7 @@ training:
     torch_threads: 1
     update_threads: 1
 commit: 18fb34073b7dc6a2c74fcc6bd0e29e3cb57a7ef1
-evaluated_at_commit: e5b76d9bc25550c0d95a507be7e4e328900bc728
+evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -216,71 +216,71 @@ evaluation:
   - strategy: greedy
     level: L1
     n: 10
-    survival_pct: 96.0
-    survival_pct_sem: 1.089
-    global_health: 56.063
-    global_health_sem: 0.855
+    survival_pct: 97.333
+    survival_pct_sem: 0.667
+    global_health: 58.158
+    global_health_sem: 0.67
   - strategy: greedy
     level: L2
     n: 10
-    survival_pct: 95.5
-    survival_pct_sem: 0.788
-    global_health: 55.338
-    global_health_sem: 0.829
+    survival_pct: 96.167
+    survival_pct_sem: 0.931
+    global_health: 56.49
+    global_health_sem: 0.961
   - strategy: greedy
     level: L3
     n: 10
-    survival_pct: 74.0
-    survival_pct_sem: 2.32
-    global_health: 40.254
-    global_health_sem: 1.218
+    survival_pct: 73.167
+    survival_pct_sem: 1.747
+    global_health: 40.055
+    global_health_sem: 0.865
   - strategy: greedy
     level: L4
     n: 10
-    survival_pct: 62.0
-    survival_pct_sem: 1.507
-    global_health: 41.413
-    global_health_sem: 0.958
+    survival_pct: 62.5
+    survival_pct_sem: 1.389
+    global_health: 42.209
+    global_health_sem: 0.849
   - strategy: greedy
     level: L5
     n: 10
-    survival_pct: 54.833
-    survival_pct_sem: 3.971
-    global_health: 35.581
-    global_health_sem: 2.464
+    survival_pct: 55.333
+    survival_pct_sem: 2.776
+    global_health: 35.918
+    global_health_sem: 1.842
   - strategy: rlr-b
     level: L1
     n: 10
-    survival_pct: 93.167
-    survival_pct_sem: 1.124
-    global_health: 53.197
-    global_health_sem: 0.991
+    survival_pct: 97.0
+    survival_pct_sem: 0.484
+    global_health: 56.234
+    global_health_sem: 1.008
   - strategy: rlr-b
     level: L2
     n: 10
-    survival_pct: 92.5
-    survival_pct_sem: 1.273
-    global_health: 52.984
-    global_health_sem: 0.902
+    survival_pct: 94.5
+    survival_pct_sem: 1.167
+    global_health: 54.451
+    global_health_sem: 1.44
   - strategy: rlr-b
     level: L3
     n: 10
-    survival_pct: 63.667
-    survival_pct_sem: 2.177
-    global_health: 37.348
-    global_health_sem: 1.028
+    survival_pct: 60.333
+    survival_pct_sem: 1.262
+    global_health: 36.28
+    global_health_sem: 1.088
   - strategy: rlr-b
     level: L4
     n: 10
-    survival_pct: 59.833
-    survival_pct_sem: 2.563
-    global_health: 39.847
-    global_health_sem: 1.397
+    survival_pct: 61.0
+    survival_pct_sem: 1.912
+    global_health: 39.4
+    global_health_sem: 1.203
   - strategy: rlr-b
     level: L5
     n: 10
-    survival_pct: 53.0
-    survival_pct_sem: 3.624
-    global_health: 34.512
-    global_health_sem: 2.103
-shipped_at: '2026-12-16T19:02:57+00:00'
+    survival_pct: 55.333
+    survival_pct_sem: 2.895
+    global_health: 35.728
+    global_health_sem: 1.582
+shipped_at: '2026-12-17T03:26:39+00:00'

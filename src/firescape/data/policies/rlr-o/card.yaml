@@ -4,7 +4,7 @@ description: 'RLR-O: robots trained (MA-POCA) against random fire, optimized rew
   (the paper''s RLR)'
 policy:
   file: policy.pt
-  sha256: 8e6d922e31e392a356c2b6e0037e554c0c93daac09ac71f8a12f6dc81ddbf8c3
+  sha256: 5900cf18a571121bf7bc54a4abf523ca61bd84ec1f607a3cd0e2deed8e0a7a54
   step: 150528
   source: rlr-o/policy.pt
 training:
@@ -13,7 +13,7 @@ training:
   env_steps: 150528
   updates: 74
   fire_updates: 0
-  wall_time_s: 2879.3835921309983
+  wall_time_s: 2838.861461980996
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -68,7 +68,7 @@ training:
         memory_size: 20
         look_round_looks: 3
         side_glances: true
-        follow_radius_m: 6.0
+        follow_radius_m: 10.0
         follow_distance_m: 1.5
         leader_grace_s: 3.0
         think_interval_s: 0.3
@@ -159,8 +159,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 84dd14ce9a9926a5a7b3231d7fcdc5a7ae8da426
-evaluated_at_commit: cec65e96a63be0edf5520e64c67ea5fd335c7821
+commit: deff68e8bee7f01f5fcc06154929498c80908e89
+evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -217,71 +217,71 @@ evaluation:
   - strategy: greedy
     level: L1
     n: 20
-    survival_pct: 95.5
-    survival_pct_sem: 0.756
-    global_health: 55.879
-    global_health_sem: 0.678
+    survival_pct: 96.667
+    survival_pct_sem: 0.605
+    global_health: 57.614
+    global_health_sem: 0.604
   - strategy: greedy
     level: L2
     n: 20
-    survival_pct: 94.083
-    survival_pct_sem: 0.932
-    global_health: 54.29
-    global_health_sem: 0.589
+    survival_pct: 95.25
+    survival_pct_sem: 0.891
+    global_health: 55.783
+    global_health_sem: 0.755
   - strategy: greedy
     level: L3
     n: 20
-    survival_pct: 72.917
-    survival_pct_sem: 1.485
-    global_health: 39.357
-    global_health_sem: 0.752
+    survival_pct: 71.833
+    survival_pct_sem: 1.367
+    global_health: 39.205
+    global_health_sem: 0.619
   - strategy: greedy
     level: L4
     n: 20
-    survival_pct: 62.167
-    survival_pct_sem: 1.135
-    global_health: 41.103
-    global_health_sem: 0.696
+    survival_pct: 64.167
+    survival_pct_sem: 1.365
+    global_health: 42.687
+    global_health_sem: 0.829
   - strategy: greedy
     level: L5
     n: 20
-    survival_pct: 53.5
-    survival_pct_sem: 2.163
-    global_health: 34.558
-    global_health_sem: 1.377
+    survival_pct: 55.75
+    survival_pct_sem: 1.985
+    global_health: 36.453
+    global_health_sem: 1.278
   - strategy: rlr-o
     level: L1
     n: 20
-    survival_pct: 94.333
-    survival_pct_sem: 0.769
-    global_health: 54.156
-    global_health_sem: 0.695
+    survival_pct: 93.75
+    survival_pct_sem: 0.951
+    global_health: 54.491
+    global_health_sem: 0.78
   - strategy: rlr-o
     level: L2
     n: 20
-    survival_pct: 90.833
-    survival_pct_sem: 1.015
-    global_health: 51.15
-    global_health_sem: 0.787
+    survival_pct: 92.25
+    survival_pct_sem: 1.028
+    global_health: 52.534
+    global_health_sem: 0.774
   - strategy: rlr-o
     level: L3
     n: 20
-    survival_pct: 63.833
-    survival_pct_sem: 1.347
-    global_health: 36.516
-    global_health_sem: 0.655
+    survival_pct: 60.667
+    survival_pct_sem: 1.235
+    global_health: 35.536
+    global_health_sem: 0.543
   - strategy: rlr-o
     level: L4
     n: 20
-    survival_pct: 57.75
-    survival_pct_sem: 1.898
-    global_health: 37.354
-    global_health_sem: 0.92
+    survival_pct: 63.25
+    survival_pct_sem: 1.832
+    global_health: 40.382
+    global_health_sem: 1.035
   - strategy: rlr-o
     level: L5
     n: 20
-    survival_pct: 52.417
-    survival_pct_sem: 2.389
-    global_health: 33.75
-    global_health_sem: 1.574
-shipped_at: '2026-12-16T21:28:35+00:00'
+    survival_pct: 55.25
+    survival_pct_sem: 2.707
+    global_health: 35.423
+    global_health_sem: 1.688
+shipped_at: '2026-12-17T03:23:48+00:00'
