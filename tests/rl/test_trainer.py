@@ -304,14 +304,18 @@ def test_ctrl_c_stops_a_run_started_in_the_background_with_sigint_ignored(tmp_pa
     assert latest_checkpoint(tmp_path / "run") is not None and (tmp_path / "run" / "policy.pt").exists()
 
 
-def test_the_first_update_leaves_a_checkpoint(tmp_path):
-    cfg = tiny(max_steps=640, checkpoint_interval=10**6)
+@pytest.mark.parametrize("fire", ["random", "adversary"])
+def test_the_first_update_leaves_a_checkpoint(tmp_path, fire):
+    # against the adversary checkpoints fall on generator updates (every 2nd robot update here), so
+    # the first of those leaves one
+    cfg = tiny(fire, max_steps=2000, checkpoint_interval=10**6)
+    first = 1 if fire == "random" else cfg.adversarial.solver_updates_per_generator_update
 
     class Stop(Exception):
         pass
 
     def stop(t):
-        if t.updates == 2:
+        if t.updates == first + 1:
             raise Stop
 
     with pytest.raises(Stop):

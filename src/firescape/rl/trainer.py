@@ -13,8 +13,9 @@ run folder holds:
 ``tensorboard/``                robot scalars with ML-Agents' names; ``tensorboard/fire/`` the adversary's
 ``policy.pt`` / ``policy.onnx`` the final robot policy (:mod:`firescape.rl.policy_io`)
 
-Checkpoints are taken at update boundaries: after the first update (so that even a short run can be
-continued), then every ``checkpoint_interval`` steps; right after one, every env is reset with a seed
+Checkpoints are taken at update boundaries (every robot update; against the adversary, every generator
+update): at the first boundary (so that even a short run can be continued), then every
+``checkpoint_interval`` steps; right after one, every env is reset with a seed
 derived from (seed, checkpoint count), in an uninterrupted run just as in a resumed one, so
 ``--resume`` continues exactly where the checkpoint left off: the next update is the same, bit for
 bit. Ctrl-C (KeyboardInterrupt) saves a checkpoint of the state as it is (the experiences of the
@@ -429,7 +430,9 @@ class Trainer:
                 self.fire_log.clear_closed()
         if self.on_update is not None:
             self.on_update(self)
-        if boundary and not final and (self.step >= self.next_checkpoint or self.updates == 1):
+        # the first boundary of a run checkpoints too (env_epoch 0: none taken yet), so even a short
+        # run can be continued; against the adversary boundaries are its generator updates
+        if boundary and not final and (self.step >= self.next_checkpoint or self.env_epoch == 0):
             while self.next_checkpoint <= self.step:
                 self.next_checkpoint += cfg.checkpoint_interval
             self.env_epoch += 1
