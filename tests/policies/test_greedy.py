@@ -9,9 +9,9 @@ import pytest
 from firescape.building import default_building
 from firescape.building.model import Building, Rect
 from firescape.policies.greedy import GreedySettings, GreedyStrategy, Phase
-from firescape.policies.routes import fire_costs, route_costs, stair_partner_flat
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireMode, FireScenario, FireSource, Level
+from firescape.sim.routes import fire_costs, route_costs, stair_partner_flat
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonStatus, TargetKind
 

@@ -213,3 +213,13 @@ def test_an_exp2_config_may_list_a_policy_among_its_strategies(policy, tmp_path)
     assert [e["strategy"] for e in result["aggregates"]] == ["none", str(policy)]
     report = (tmp_path / "exp2" / "report.md").read_text()
     assert policy.parent.name in report and str(policy) not in report  # named by its run, not its path
+
+
+def test_a_policy_trained_with_route_features_plays_with_them(tmp_path):
+    actor = tiny_actor(route_features="door_deadlines")
+    path = save_policy(tmp_path / "routes.pt", actor, route_features="door_deadlines")
+    bound = make_strategy(str(path)).bind(default_building(), "L3")
+    obs, _ = bound.env.reset(seed=0)
+    assert obs["robot_0"]["vector"].shape == (actor.spec.vector_dim,) and bound._pad == 0
+    row = run_episodes(default_building(), str(path), "L3", [0], progress=False)[0]
+    assert row["population"] == 60

@@ -171,14 +171,16 @@ def test_shipped_configs_hold_table_ii_values_and_the_measured_departures():
         assert (r.network.normalize, f.network.normalize) == (True, False)
 
 
-def test_the_shipped_policies_configs_are_their_base_configs_with_cloning_and_a_budget():
+def test_the_shipped_policies_configs_are_their_base_configs_with_cloning_route_features_and_a_budget():
     import yaml
 
     for name in ("rlr_basic", "rlr_optimized", "arlr_basic", "arlr_optimized"):
         base = yaml.safe_load((CONFIGS / f"{name}.yaml").read_text())
         shipped = yaml.safe_load((CONFIGS / "shipped" / f"{name}.yaml").read_text())
         bc = shipped["robots"].pop("behavioral_cloning")
-        assert bc["demo_path"] == "results/demos/greedy.npz" and bc["warm_start_epochs"] > 0
+        assert bc["demo_path"] == "results/demos/greedy_routes.npz" and bc["warm_start_epochs"] > 0
+        assert shipped["env"].pop("route_features") == "door_deadlines"
+        assert "route_features" not in base["env"]  # the base configs keep the paper's observations
         for key in ("workers", "max_steps"):
             base.pop(key), shipped.pop(key)
         assert shipped == base

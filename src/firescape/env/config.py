@@ -41,6 +41,13 @@ class NavigationCredit(Enum):
     PAPER = "paper"  # every hand-off the paper counts: any stair entry (up too) or exit, repeatable
 
 
+class RouteFeatures(Enum):
+    """What the robots' vectors add after their floor's one-hot (ours; ``firescape.env.route_features``)."""
+
+    NONE = "none"  # the paper's observations
+    DOOR_DEADLINES = "door_deadlines"  # per stair door, how long it stays worth taking
+
+
 @dataclass(frozen=True)
 class RewardWeights:
     """Every weight of eq. 3-6 and 10. ``None`` fields take the variant's value."""
@@ -86,6 +93,7 @@ class EnvConfig:
     grid_size: int = 40
     max_cycles: int | None = None  # truncate every agent after this many steps (None: only at 300 s)
     navigation_credit: NavigationCredit = NavigationCredit.ONCE_TOWARD_EXIT
+    route_features: RouteFeatures = RouteFeatures.NONE
     rewards: RewardWeights = field(default_factory=RewardWeights)
     sim: SimConfig = field(default_factory=SimConfig)
 
@@ -104,6 +112,7 @@ class EnvConfig:
             ("reward", RewardVariant),
             ("robot_command", RobotCommandMode),
             ("navigation_credit", NavigationCredit),
+            ("route_features", RouteFeatures),
         ):
             if key in data and not isinstance(data[key], enum):
                 try:
@@ -156,6 +165,7 @@ class EnvConfig:
 
     def to_dict(self) -> dict[str, Any]:
         out = dataclasses.asdict(self)
-        for key in ("fire", "reward", "robot_command", "navigation_credit"):
-            out[key] = getattr(self, key).value
+        for key, value in out.items():
+            if isinstance(value, Enum):
+                out[key] = value.value
         return out

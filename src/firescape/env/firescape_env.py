@@ -38,8 +38,11 @@ Observations
     (/ population), elapsed time (/ 300 s), for every fire source slot (x, y, floor, placed; there
     are max(the level's sources, ``sim.fire_sources``) slots, so the shape is the same on every
     level), the burning fraction of each floor; robots add a one-hot of their own floor (all robots see the
-    same world). Positions map the floor's extent to [-1, 1], floors 1..F to [-1, 1]; absent things
-    are zeros. ``state()`` is the fire agent's vector plus every floor's flame grid, flattened.
+    same world) and, with ``route_features="door_deadlines"`` (ours), two values per stair door: how
+    long a team there may still take it and get out ahead of the fire, and its onward route under
+    today's flames (``firescape.env.route_features``). Positions map the floor's extent to [-1, 1],
+    floors 1..F to [-1, 1]; absent things are zeros. ``state()`` is the fire agent's vector plus
+    every floor's flame grid, flattened.
 
 Rewards (all weights in ``RewardWeights``; per-frame terms are scaled by dt / 0.02)
     Group, every robot: basic (eq. 3) evacuated +health+300, died -200; optimized (eq. 5)
@@ -88,8 +91,9 @@ Arguments (``EnvConfig``)
     reward="optimized"|"basic", robot_command="learned"|"auto", training=True (an invalid fire
     placement is penalised and makes no fire; False relocates it), population=None,
     render_mode=None|"rgb_array"|"human", max_decision_interval_s=10.0, grid_size=40, max_cycles=None
-    (truncate every agent after that many steps, PettingZoo's convention), rewards=RewardWeights
-    (or a dict), sim=SimConfig (or a dict).
+    (truncate every agent after that many steps, PettingZoo's convention),
+    navigation_credit="once_toward_exit"|"paper", route_features="none"|"door_deadlines",
+    rewards=RewardWeights (or a dict), sim=SimConfig (or a dict).
 
 Version history
     v0: first release.
@@ -107,8 +111,9 @@ from pettingzoo import ParallelEnv
 
 from firescape.building import default_building, load_building
 from firescape.building.model import CellType
-from firescape.env.config import EnvConfig, FireControl, NavigationCredit, RobotCommandMode
+from firescape.env.config import EnvConfig, FireControl, NavigationCredit, RobotCommandMode, RouteFeatures
 from firescape.env.observation import fill_flame_grid, fill_world_vector
+from firescape.env.route_features import DoorDeadlines
 from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
 from firescape.sim.simulation import EventTally, Simulation
@@ -180,6 +185,9 @@ class FirescapeEnv(ParallelEnv):
         self._source_slots = max(self.sim.fire_slots, self.sim.config.fire_sources)
         n, r, s = self.sim.n_people, self.sim.n_robots, self._source_slots
         self._world_dim = 4 * n + 4 * r + r + 1 + 4 * s + self.n_floors
+        routed = cfg.route_features == RouteFeatures.DOOR_DEADLINES
+        self._door_deadlines = DoorDeadlines(b) if routed else None
+        robot_extra = self.n_floors + (self._door_deadlines.size if self._door_deadlines is not None else 0)
         grid_shape = (self.n_floors, 3, cfg.grid_size, cfg.grid_size)
         grid_box = gymnasium.spaces.Box(0.0, 1.0, grid_shape, np.float32)
         self._obs_spaces = {
@@ -187,7 +195,7 @@ class FirescapeEnv(ParallelEnv):
                 {
                     "grid": grid_box,
                     "vector": gymnasium.spaces.Box(
-                        -1.0, 1.0, (self._world_dim + (self.n_floors if a != "fire" else 0),), np.float32
+                        -1.0, 1.0, (self._world_dim + (robot_extra if a != "fire" else 0),), np.float32
                     ),
                 }
             )
@@ -266,6 +274,11 @@ class FirescapeEnv(ParallelEnv):
         self._sources_seen = -1
         self._cycles = 0
         self._set_live()
+        if self._door_deadlines is not None:
+            level = self.sim.fire.level
+            self._door_deadlines.reset(
+                level.spread_rate_per_s if level is not None else self.sim.config.spread_rate_per_s
+            )
         if self.config.robot_command == RobotCommandMode.AUTO:
             for r in range(self.sim.n_robots):
                 self.sim.set_robot_command(r, Command.EXIT if r == 0 else Command.DOWNSTAIRS)
@@ -427,6 +440,10 @@ class FirescapeEnv(ParallelEnv):
         grid = self._static_grid.copy()
         fill_flame_grid(grid[:, 1], self.sim.burning, self._grid_index)
         world = self._world_vector()
+        routes = None
+        if self._door_deadlines is not None:
+            routes = np.empty(self._door_deadlines.size, dtype=np.float32)
+            self._door_deadlines.fill(routes, self.sim.burning, self.sim.t_s)
         obs = {}
         for agent in self.agents:
             if agent == "fire":
@@ -434,7 +451,7 @@ class FirescapeEnv(ParallelEnv):
             else:
                 onehot = np.zeros(self.n_floors, dtype=np.float32)
                 onehot[int(agent.split("_")[1])] = 1.0
-                vector = np.concatenate([world, onehot])
+                vector = np.concatenate([world, onehot] if routes is None else [world, onehot, routes])
             obs[agent] = {"grid": grid, "vector": vector}
         return obs
 

@@ -2,7 +2,7 @@
 the fire.
 
 Every few seconds (and whenever the fire has grown) the strategy prices every way out of each
-robot's floor by the *people's* route to the building's exit (:mod:`firescape.policies.routes`):
+robot's floor by the *people's* route to the building's exit (:mod:`firescape.sim.routes`):
 walking metres through the building, floors joined by their stairs, closed near flames and charged
 extra for every metre that passes close to one. A robot's candidates are the exits (floor 1) and the
 stair-down doors of its floor, scored by the team's route from the robot to the door plus the
@@ -38,7 +38,7 @@ import numpy as np
 from numba import njit
 
 from firescape.building.model import CellType
-from firescape.policies.routes import (
+from firescape.sim.routes import (
     fire_costs,
     fire_walk_m,
     heap_scratch,
@@ -71,7 +71,7 @@ class GreedySettings:
     skip_s: float = 20.0  # ... for this long
     up_and_over: bool = True  # with no exit or stair-down route left, lead up a stairwell instead
     fire_margin_cells: int = 2  # people this close to flames are not fetched (the team would follow)
-    # route pricing (see firescape.policies.routes)
+    # route pricing (see firescape.sim.routes)
     fire_margin_m: float = 4.0  # a route within this distance of a flame is charged extra ...
     fire_penalty_per_m: float = 3.0  # ... this many metres for each metre walked there
     fire_clearance_m: float = 1.0  # cells this close to a flame are closed to routes

@@ -356,7 +356,7 @@ class LearnedEpisodes:
             fire = {"fire": "level", "level": level}
         settings = {
             k: policy.env[k]
-            for k in ("robot_command", "grid_size", "max_decision_interval_s")
+            for k in ("robot_command", "grid_size", "max_decision_interval_s", "route_features")
             if policy.env.get(k) is not None
         }
         try:

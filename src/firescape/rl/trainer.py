@@ -78,6 +78,7 @@ def _policy_env(cfg: TrainConfig) -> dict[str, Any]:
         "grid_size": e.grid_size,
         "max_decision_interval_s": e.max_decision_interval_s,
         "population": e.population,
+        "route_features": e.route_features.value,
     }
 
 

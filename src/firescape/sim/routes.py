@@ -1,5 +1,7 @@
-"""People's routes to the way out, for the scripted robots: fire-aware walking costs through the
-whole building (floors joined by their stair doors) and the Dijkstra search over them.
+"""People's routes to the way out: fire-aware walking costs through the whole building (floors
+joined by their stair doors) and the Dijkstra searches over them. The scripted robots plan with
+them (``firescape.policies.greedy``), and the env's route features (``firescape.env.route_features``)
+show learned robots the same timing.
 
 A cell's cost is the metres a person pays to step onto it: the cell size, times
 ``1 + fire_penalty_per_m`` within ``fire_margin_m`` of a flame; cells within ``fire_clearance_m``

@@ -7,7 +7,8 @@ import pytest
 
 from firescape.building import default_building
 from firescape.building.model import CellType
-from firescape.policies.routes import (
+from firescape.sim.fire import FireScenario
+from firescape.sim.routes import (
     fire_costs,
     fire_walk_m,
     heap_scratch,
@@ -15,7 +16,6 @@ from firescape.policies.routes import (
     stair_partner_flat,
     timed_arrival_s,
 )
-from firescape.sim.fire import FireScenario
 from firescape.sim.simulation import Simulation
 
 
