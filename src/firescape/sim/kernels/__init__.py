@@ -20,7 +20,12 @@ arrays (or to fields no other person reads in the same phase), which are applied
 ``advance`` runs ``tick`` in a loop until the caller has something to look at (an event, the end,
 a decision due), so that a run of quiet ticks costs one call from Python. The kernels compile with
 ``error_model="numpy"`` (no zero-division checks; nothing here divides by zero) and never with
-fastmath, so every result is the same, bit for bit, as the plain per-tick path.
+fastmath, so every result is the same, bit for bit, as the plain per-tick path. The kernels that
+take the whole ``TickState`` and are called only from other kernels (``think``, ``move_people``,
+``move_robots``, ``use_stairs``, ``landing_taken``, ``hold_flight``) compile without Python and C
+entry points (``no_cpython_wrapper``, ``no_cfunc_wrapper``): each such wrapper unboxes every field of
+the state, seconds of compile time apiece that nothing used; they cannot be called from Python
+(their ``py_func`` can).
 
 Everything public is re-exported here: ``from firescape.sim import kernels as K; K.tick``.
 """

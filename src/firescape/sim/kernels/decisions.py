@@ -204,7 +204,7 @@ def angle_diff(a, b):
     return d
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old_leader_kind, old_leader_id):
     """Perception (ray casting, seeing leaders) and mode/target decisions for people due this tick.
 

@@ -157,7 +157,7 @@ def _plan_over(main_f, passable, burning_f, rr, rc, goal_r, goal_c, clearance, f
     return goal_r * cols + goal_c, False
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def move_robots(state):
     """Move each live robot one tick along its distance field and raise its events.
 

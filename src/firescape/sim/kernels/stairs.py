@@ -88,7 +88,7 @@ def book_arrival(door_next_arrival, door, t_arrive_s, stair_flow_per_s):
     return t
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def landing_taken(state, f, x, y):
     """Whether a body of the people walking on floor ``f`` (found through the tick's cell index) or
     of those who came off the stairs earlier in this tick stands closer than two radii to (x, y)."""
@@ -116,7 +116,7 @@ def landing_taken(state, f, x, y):
     return False
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def hold_flight(state, d, t_booked_s):
     """The landing at door ``d`` is taken for the person booked at ``t_booked_s``: they and everyone
     booked after them at that door wait one more tick, so people still leave the flight in the order
@@ -129,7 +129,7 @@ def hold_flight(state, d, t_booked_s):
     state.door_next_arrival[d] += dt
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def use_stairs(tick_index, t_s, state):
     """Stair arrivals and entries at ``t_s`` (``state``: the ``TickState``).
 

@@ -99,7 +99,7 @@ def build_cell_index(
         cell_count[k] += 1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def move_people(t_s, state):
     """Walk every active person one tick (``walk_people`` with the ``TickState``'s arrays and
     settings). Reads ``pos``; writes ``new_pos``."""
