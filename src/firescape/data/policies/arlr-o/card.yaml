@@ -4,16 +4,16 @@ description: 'ARLR-O: robots trained (MA-POCA) against the adversarial fire agen
   (PPO), optimized reward (the paper''s ARLR)'
 policy:
   file: policy.pt
-  sha256: eeb61948600883e5fd9b731c9bf161b0cc9aaf2fcae4092a20ad23e2b1c289aa
+  sha256: eca48e87af5042708b7fee3d7c5e32c595d7a1a3f2254823748b44ed7ad2f1bc
   step: 150528
-  source: arlr-o/policy.pt
+  source: arlr-o-routes/policy.pt
 training:
-  run_id: arlr-o
+  run_id: arlr-o-routes
   seed: 0
   env_steps: 150528
   updates: 74
   fire_updates: 19
-  wall_time_s: 2985.962629390997
+  wall_time_s: 4049.761206103998
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -29,6 +29,7 @@ training:
       grid_size: 40
       max_cycles: null
       navigation_credit: once_toward_exit
+      route_features: door_deadlines
       rewards:
         evacuated_bonus: null
         death_penalty: null
@@ -118,7 +119,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy.npz
+        demo_path: results/demos/greedy_routes.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -159,8 +160,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: deff68e8bee7f01f5fcc06154929498c80908e89
-evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
+commit: 8090d479cfc8c595e60872a518d4df7d3096a04f
+evaluated_at_commit: b26b282847ce034f03329f7bb4d3300914826acd
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -252,36 +253,36 @@ evaluation:
   - strategy: arlr-o
     level: L1
     n: 20
-    survival_pct: 94.417
-    survival_pct_sem: 1.13
-    global_health: 53.862
-    global_health_sem: 0.867
+    survival_pct: 94.667
+    survival_pct_sem: 0.562
+    global_health: 54.835
+    global_health_sem: 0.816
   - strategy: arlr-o
     level: L2
     n: 20
-    survival_pct: 92.583
-    survival_pct_sem: 1.163
-    global_health: 51.984
-    global_health_sem: 0.867
+    survival_pct: 94.5
+    survival_pct_sem: 0.726
+    global_health: 53.86
+    global_health_sem: 0.928
   - strategy: arlr-o
     level: L3
     n: 20
-    survival_pct: 60.75
-    survival_pct_sem: 1.224
-    global_health: 35.729
-    global_health_sem: 0.581
+    survival_pct: 61.333
+    survival_pct_sem: 1.86
+    global_health: 34.324
+    global_health_sem: 0.978
   - strategy: arlr-o
     level: L4
     n: 20
-    survival_pct: 59.833
-    survival_pct_sem: 1.888
-    global_health: 38.153
-    global_health_sem: 1.318
+    survival_pct: 62.667
+    survival_pct_sem: 1.655
+    global_health: 40.31
+    global_health_sem: 1.113
   - strategy: arlr-o
     level: L5
     n: 20
-    survival_pct: 52.583
-    survival_pct_sem: 2.716
-    global_health: 32.545
-    global_health_sem: 1.713
-shipped_at: '2026-12-17T03:25:23+00:00'
+    survival_pct: 52.833
+    survival_pct_sem: 2.699
+    global_health: 32.987
+    global_health_sem: 1.65
+shipped_at: '2026-12-17T06:24:49+00:00'

@@ -4,16 +4,16 @@ description: 'RLR-O: robots trained (MA-POCA) against random fire, optimized rew
   (the paper''s RLR)'
 policy:
   file: policy.pt
-  sha256: 5900cf18a571121bf7bc54a4abf523ca61bd84ec1f607a3cd0e2deed8e0a7a54
+  sha256: bb16dee0ba71cff2c4117f1c1234b60d433ae966d32cf24c2fc1f85936ba5a15
   step: 150528
-  source: rlr-o/policy.pt
+  source: rlr-o-routes/policy.pt
 training:
-  run_id: rlr-o
+  run_id: rlr-o-routes
   seed: 0
   env_steps: 150528
   updates: 74
   fire_updates: 0
-  wall_time_s: 2838.861461980996
+  wall_time_s: 3958.9732592340006
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -29,6 +29,7 @@ training:
       grid_size: 40
       max_cycles: null
       navigation_credit: once_toward_exit
+      route_features: door_deadlines
       rewards:
         evacuated_bonus: null
         death_penalty: null
@@ -118,7 +119,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy.npz
+        demo_path: results/demos/greedy_routes.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -159,8 +160,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: deff68e8bee7f01f5fcc06154929498c80908e89
-evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
+commit: 8090d479cfc8c595e60872a518d4df7d3096a04f
+evaluated_at_commit: b26b282847ce034f03329f7bb4d3300914826acd
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -252,36 +253,36 @@ evaluation:
   - strategy: rlr-o
     level: L1
     n: 20
-    survival_pct: 93.75
-    survival_pct_sem: 0.951
-    global_health: 54.491
-    global_health_sem: 0.78
+    survival_pct: 95.167
+    survival_pct_sem: 0.497
+    global_health: 54.989
+    global_health_sem: 0.671
   - strategy: rlr-o
     level: L2
     n: 20
-    survival_pct: 92.25
-    survival_pct_sem: 1.028
-    global_health: 52.534
-    global_health_sem: 0.774
+    survival_pct: 94.0
+    survival_pct_sem: 0.858
+    global_health: 54.004
+    global_health_sem: 0.823
   - strategy: rlr-o
     level: L3
     n: 20
-    survival_pct: 60.667
-    survival_pct_sem: 1.235
-    global_health: 35.536
-    global_health_sem: 0.543
+    survival_pct: 60.083
+    survival_pct_sem: 1.175
+    global_health: 34.326
+    global_health_sem: 0.836
   - strategy: rlr-o
     level: L4
     n: 20
-    survival_pct: 63.25
-    survival_pct_sem: 1.832
-    global_health: 40.382
-    global_health_sem: 1.035
+    survival_pct: 62.75
+    survival_pct_sem: 1.531
+    global_health: 39.693
+    global_health_sem: 0.968
   - strategy: rlr-o
     level: L5
     n: 20
-    survival_pct: 55.25
-    survival_pct_sem: 2.707
-    global_health: 35.423
-    global_health_sem: 1.688
-shipped_at: '2026-12-17T03:23:48+00:00'
+    survival_pct: 53.0
+    survival_pct_sem: 2.78
+    global_health: 33.226
+    global_health_sem: 1.718
+shipped_at: '2026-12-17T06:23:20+00:00'
