@@ -1,6 +1,6 @@
 # The shipped rlr-o policy's training (firescape/data/policies/rlr-o/): configs/train/rlr_optimized.yaml with
 # behavioural cloning from the greedy robots and a run length that fits this 2-core machine. First:
-#   firescape record-demos --episodes 120 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_routes.npz
+#   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_routes_600.npz
 # then: firescape train configs/train/shipped/rlr_optimized.yaml --run-id rlr-o   (Ctrl-C and --resume are fine)
 # RLR-O (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "optimized".
 # Values from the paper's Table II unless marked (ours).
@@ -14,7 +14,7 @@ env:
   route_features: door_deadlines  # (ours) per stair door, how long it stays worth taking (firescape.env.route_features)
 robots:                     # MA-POCA
   behavioral_cloning:       # (ours) ML-Agents' BC from demonstrations of the greedy robots
-    demo_path: results/demos/greedy_routes.npz
+    demo_path: results/demos/greedy_routes_600.npz
     strength: 0.5
     steps: 100000            # the BC loss fades linearly to 0 over these env steps
     samples_per_update: 0    # the whole file at every update
