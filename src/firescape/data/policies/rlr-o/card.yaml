@@ -4,18 +4,18 @@ description: 'RLR-O: robots trained (MA-POCA) against random fire, optimized rew
   (the paper''s RLR)'
 policy:
   file: policy.pt
-  sha256: bb16dee0ba71cff2c4117f1c1234b60d433ae966d32cf24c2fc1f85936ba5a15
+  sha256: 601a9495c4c497b94dd608cad2c02e3a64148cf49c56ad154c3b951c6618a94b
   step: 150528
-  source: rlr-o-routes/policy.pt
+  source: rlr-o-demos600/policy.pt
 training:
-  run_id: rlr-o-routes
+  run_id: rlr-o-demos600
   seed: 0
   env_steps: 150528
-  updates: 74
+  updates: 73
   fire_updates: 0
-  wall_time_s: 3958.9732592340006
+  wall_time_s: 5528.470612212004
   wall_time_from: checkpoint
-  sessions: 1
+  sessions: 2
   config:
     env:
       building: null
@@ -119,7 +119,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy_routes.npz
+        demo_path: results/demos/greedy_routes_600.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -160,8 +160,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 8090d479cfc8c595e60872a518d4df7d3096a04f
-evaluated_at_commit: b26b282847ce034f03329f7bb4d3300914826acd
+commit: bb1261d47f790ac6b3b7d56e11daf58159c631fa
+evaluated_at_commit: 03a1a6ab2341ef5d69ac101043fc6d2488b55e29
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -254,35 +254,35 @@ evaluation:
     level: L1
     n: 20
     survival_pct: 95.167
-    survival_pct_sem: 0.497
-    global_health: 54.989
-    global_health_sem: 0.671
+    survival_pct_sem: 0.399
+    global_health: 56.43
+    global_health_sem: 0.614
   - strategy: rlr-o
     level: L2
     n: 20
-    survival_pct: 94.0
-    survival_pct_sem: 0.858
-    global_health: 54.004
-    global_health_sem: 0.823
+    survival_pct: 94.417
+    survival_pct_sem: 0.786
+    global_health: 55.233
+    global_health_sem: 0.728
   - strategy: rlr-o
     level: L3
     n: 20
-    survival_pct: 60.083
-    survival_pct_sem: 1.175
-    global_health: 34.326
-    global_health_sem: 0.836
+    survival_pct: 61.583
+    survival_pct_sem: 1.242
+    global_health: 36.206
+    global_health_sem: 0.627
   - strategy: rlr-o
     level: L4
     n: 20
-    survival_pct: 62.75
-    survival_pct_sem: 1.531
-    global_health: 39.693
-    global_health_sem: 0.968
+    survival_pct: 63.833
+    survival_pct_sem: 1.658
+    global_health: 42.225
+    global_health_sem: 0.898
   - strategy: rlr-o
     level: L5
     n: 20
-    survival_pct: 53.0
-    survival_pct_sem: 2.78
-    global_health: 33.226
-    global_health_sem: 1.718
-shipped_at: '2026-12-17T06:23:20+00:00'
+    survival_pct: 56.25
+    survival_pct_sem: 2.173
+    global_health: 36.543
+    global_health_sem: 1.224
+shipped_at: '2026-12-17T08:51:16+00:00'
