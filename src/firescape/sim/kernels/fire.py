@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 from numba import njit
+from numba.cpython.unsafe.numbers import trailing_zeros
 
 from firescape.sim.kernels.constants import (
     ACTIVE,
@@ -92,7 +93,8 @@ def spread_fire_cells(
     (int32, ``burning.size``; ``cand`` is scratch of the same size); ``burning`` is not changed.
 
     ``burn_words``: ``burning``'s bytes as uint64 words (zero-padded at the end), to skip eight
-    cells that do not burn at a time; an empty array scans cell by cell instead. ``dead`` (bool, flat,
+    cells that do not burn at a time and to find the live ones among the eight by their set bits
+    (``trailing_zeros``); an empty array scans cell by cell instead. ``dead`` (bool, flat,
     at least ``burning.size``; ``dead_words`` its bytes as words, like ``burn_words``) marks burning
     cells found with no neighbour left to ignite: fire never goes out and cell kinds never change, so
     they are skipped from then on. Keep it for the episode (all False at its start).
@@ -107,11 +109,20 @@ def spread_fire_cells(
     use_words = burn_words.size * 8 >= n_cells
     n_blocks = burn_words.size if use_words else (n_cells + 7) // 8
     for w in range(n_blocks):
-        if use_words and (burn_words[w] & ~dead_words[w]) == 0:
-            continue
-        for k in range(w * 8, min(n_cells, w * 8 + 8)):
-            if not burn[k] or dead[k]:
+        # the block's live cells (burning, not dead) as the low bit of each of its eight bytes
+        if use_words:
+            live = burn_words[w] & ~dead_words[w]
+            if live == 0:
                 continue
+        else:
+            live = np.uint64(0)
+            for b in range(8):
+                k = w * 8 + b
+                if k < n_cells and burn[k] and not dead[k]:
+                    live |= np.uint64(1) << np.uint64(8 * b)
+        while live != 0:  # in increasing cell order
+            k = w * 8 + (int(trailing_zeros(live)) >> 3)
+            live &= live - np.uint64(1)
             f = k // plane
             if not floor_on_fire[f]:
                 continue
