@@ -123,24 +123,38 @@ def steer_to_door(cells_f, burning_f, x, y, door, cs, max_ratio, dist, queue):
     head = 0
     tail = 1
     found = door == start
+    kinds = cells_f.reshape(-1)
+    burn = burning_f.reshape(-1)
+    plane = rows * cols
     while head < tail and not found:
         k = queue[head]
         head += 1
         dk = dist[k]
         if dk >= budget:
             break
-        kr = k // cols
         kc = k % cols
+        # the four neighbours in the order row + 1, row - 1, column + 1, column - 1 (flat indices)
         for m in range(4):
-            nr = kr + (1 if m == 0 else (-1 if m == 1 else 0))
-            nc = kc + (1 if m == 2 else (-1 if m == 3 else 0))
-            if nr < 0 or nc < 0 or nr >= rows or nc >= cols:
-                continue
-            q = nr * cols + nc
+            if m == 0:
+                q = k + cols
+                if q >= plane:
+                    continue
+            elif m == 1:
+                q = k - cols
+                if q < 0:
+                    continue
+            elif m == 2:
+                if kc + 1 >= cols:
+                    continue
+                q = k + 1
+            else:
+                if kc == 0:
+                    continue
+                q = k - 1
             if dist[q] >= 0:
                 continue
-            ct = cells_f[nr, nc]
-            if q != start and (ct == WALL or (ct != FLOOR and ct != DOOR) or burning_f[nr, nc]):
+            ct = kinds[q]
+            if q != start and (ct == WALL or (ct != FLOOR and ct != DOOR) or burn[q]):
                 continue
             dist[q] = dk + 1
             if q == start:
@@ -272,6 +286,23 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     mem_y = np.empty(memory.shape[1])
     path_dist = np.empty(rows * cols, dtype=np.int32)
     path_queue = np.empty(rows * cols, dtype=np.int32)
+    # the cells that hold a possible human leader (a walking member of a robot-led team at the tick's
+    # start), per floor as a box of rows and columns: the leader search scans only its part of that
+    lead_r0 = np.full(n_floors, rows, dtype=np.int64)
+    lead_r1 = np.full(n_floors, -1, dtype=np.int64)
+    lead_c0 = np.full(n_floors, cols, dtype=np.int64)
+    lead_c1 = np.full(n_floors, -1, dtype=np.int64)
+    for j in range(n):
+        k = state.cell_key[j]
+        if k < 0 or old_mode[j] != FOLLOWER or old_team[j] < 0:
+            continue
+        fj = k // plane
+        rj = (k - fj * plane) // cols
+        cj = k % cols
+        lead_r0[fj] = min(lead_r0[fj], rj)
+        lead_r1[fj] = max(lead_r1[fj], rj)
+        lead_c0[fj] = min(lead_c0[fj], cj)
+        lead_c1[fj] = max(lead_c1[fj], cj)
     for i in range(n):
         if status[i] != ACTIVE or (tick_index + i) % think_every != 0:
             continue
@@ -518,8 +549,8 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             reach = int(math.ceil(follow_radius_m / cs))
             pc = int(x / cs)
             pr = int(y / cs)
-            for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
-                for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
+            for rr in range(max(lead_r0[f], pr - reach), min(lead_r1[f] + 1, pr + reach + 1)):
+                for cc in range(max(lead_c0[f], pc - reach), min(lead_c1[f] + 1, pc + reach + 1)):
                     k = (f * rows + rr) * cols + cc
                     jn = cell_head[k]
                     while jn >= 0:

@@ -154,6 +154,44 @@ def push_out_of_walls(cells, near_solid, f, x, y, radius, cs):
 
 
 @njit(cache=True, error_model="numpy")
+def touching(i, x, y, f, pr, pc, pos, cells, near_solid, cell_head, cell_next, l2, hz2, reach, radius, cs):
+    """Whether a body (closer than ``l2``, among the neighbours within ``sqrt(hz2)`` in the cells
+    within ``reach`` of (pr, pc)) or a wall or the grid's edge (closer than ``radius``) overlaps that
+    of person i at (x, y) on floor f: ``walk_people``'s overlap test, with its arithmetic, without the
+    repulsions."""
+    _, rows, cols = cells.shape
+    for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
+        for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
+            jn = cell_head[(f * rows + rr) * cols + cc]
+            while jn >= 0:
+                j = jn
+                jn = cell_next[j]
+                if j == i:
+                    continue
+                ddx = x - pos[j, 0]
+                ddy = y - pos[j, 1]
+                d2 = ddx * ddx + ddy * ddy
+                if d2 >= hz2:
+                    continue
+                if math.sqrt(d2) < l2:
+                    return True
+    if near_solid[f, pr, pc]:
+        for rr in range(pr - 1, pr + 2):
+            for cc in range(pc - 1, pc + 2):
+                solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
+                if not solid:
+                    solid = cells[f, rr, cc] == WALL
+                if not solid:
+                    continue
+                qx = min(max(x, cc * cs), (cc + 1) * cs)
+                qy = min(max(y, rr * cs), (rr + 1) * cs)
+                d = math.hypot(x - qx, y - qy)
+                if d >= 1e-9 and d < radius:
+                    return True
+    return False
+
+
+@njit(cache=True, error_model="numpy")
 def walk_people(
     dt,
     t_s,
@@ -289,6 +327,10 @@ def walk_people(
         horizon = l2 + v0 * time_gap_s
         hz2 = horizon * horizon
         reach = int(math.ceil(horizon / cs))
+        if not want and not touching(
+            i, x, y, f, pr, pc, pos, cells, near_solid, cell_head, cell_next, l2, hz2, reach, radius, cs
+        ):
+            continue  # standing, and nothing overlaps: no step (the overlap test below, made first)
         rx = 0.0
         ry = 0.0
         overlap = False
