@@ -275,23 +275,35 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     n_robots = robot_pos.shape[0]
     looks = max(1, state.look_round_looks)
     side_glances = state.side_glances
-    ray_free = np.empty(looks * n_rays)
-    ray_angle = np.empty(looks * n_rays)
-    ray_new = np.empty(looks * n_rays, dtype=np.bool_)
-    mem_x = np.empty(memory.shape[1])
+    # scratch space, in few allocations: the rays' free distances and angles and the remembered
+    # cells' centres share one
+    n_look = looks * n_rays
+    mem_size = memory.shape[1]
+    fbuf = np.empty(2 * n_look + 2 * mem_size)
+    ray_free = fbuf[:n_look]
+    ray_angle = fbuf[n_look : 2 * n_look]
+    mem_x = fbuf[2 * n_look : 2 * n_look + mem_size]
+    mem_y = fbuf[2 * n_look + mem_size :]
+    ray_new = np.empty(n_look, dtype=np.bool_)
     kinds_all = cells.reshape(-1)
     burn_all = burning.reshape(-1)
     signs_all = signs.reshape(-1)
     plane = rows * cols
-    mem_y = np.empty(memory.shape[1])
-    path_dist = np.empty(rows * cols, dtype=np.int32)
-    path_queue = np.empty(rows * cols, dtype=np.int32)
+    # steer_to_door's distances and queue: the robots' planning scratch and the fire's candidate list
+    # (spread_fire_cells), which hold nothing from one of their uses to the next
+    path_dist = state.scratch.reshape(-1)
+    path_queue = state.fire_cand[:plane]
     # the cells that hold a possible human leader (a walking member of a robot-led team at the tick's
     # start), per floor as a box of rows and columns: the leader search scans only its part of that
-    lead_r0 = np.full(n_floors, rows, dtype=np.int64)
-    lead_r1 = np.full(n_floors, -1, dtype=np.int64)
-    lead_c0 = np.full(n_floors, cols, dtype=np.int64)
-    lead_c1 = np.full(n_floors, -1, dtype=np.int64)
+    lead_box = np.empty((4, n_floors), dtype=np.int64)
+    lead_r0 = lead_box[0]
+    lead_r1 = lead_box[1]
+    lead_c0 = lead_box[2]
+    lead_c1 = lead_box[3]
+    lead_r0[:] = rows
+    lead_r1[:] = -1
+    lead_c0[:] = cols
+    lead_c1[:] = -1
     for j in range(n):
         k = state.cell_key[j]
         if k < 0 or old_mode[j] != FOLLOWER or old_team[j] < 0:
