@@ -80,7 +80,7 @@ def cast_ray_flat(kinds, burn, sign, base, rows, cols, x0, y0, angle, max_dist, 
     return free
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def march_ray(kinds, burn, sign, base, rows, cols, gx, gy, cx, cy, dx, dy, limit, max_dist, cs):
     """The DDA march of ``cast_ray_flat`` from grid point (gx, gy) in cell (cx, cy) along the unit
     direction (dx, dy), up to ``limit`` cells (``max_dist`` metres), with the per-person parts
@@ -88,6 +88,9 @@ def march_ray(kinds, burn, sign, base, rows, cols, gx, gy, cx, cy, dx, dy, limit
 
     Returns (free distance, first flame, its cell, exit, its cell, stair-down, its cell, stair-up,
     its cell, door, its cell): distances in metres, -1 (and cell -1) for what the ray did not pass.
+
+    Inlined into its callers (``inline="always"``, in Numba's IR: the same operations), which spares
+    each ray a call that counts references to the three grids.
     """
     flame_d = -1.0
     flame_c = -1
