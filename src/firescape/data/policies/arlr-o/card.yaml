@@ -4,16 +4,16 @@ description: 'ARLR-O: robots trained (MA-POCA) against the adversarial fire agen
   (PPO), optimized reward (the paper''s ARLR)'
 policy:
   file: policy.pt
-  sha256: eca48e87af5042708b7fee3d7c5e32c595d7a1a3f2254823748b44ed7ad2f1bc
-  step: 150528
-  source: arlr-o-routes/policy.pt
+  sha256: b51ff407c566359001ae6f6a6ecce9c9561da669a7209acf764964ed364f435d
+  step: 100352
+  source: arlr-o-demos600/policy.pt
 training:
-  run_id: arlr-o-routes
+  run_id: arlr-o-demos600
   seed: 0
-  env_steps: 150528
-  updates: 74
-  fire_updates: 19
-  wall_time_s: 4049.761206103998
+  env_steps: 100352
+  updates: 48
+  fire_updates: 12
+  wall_time_s: 5886.623247105992
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -119,7 +119,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy_routes.npz
+        demo_path: results/demos/greedy_routes_600.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -160,8 +160,8 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 8090d479cfc8c595e60872a518d4df7d3096a04f
-evaluated_at_commit: b26b282847ce034f03329f7bb4d3300914826acd
+commit: 03a1a6ab2341ef5d69ac101043fc6d2488b55e29
+evaluated_at_commit: f5f9f3fb6e321b1346b0a87879af67801346f777
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -253,36 +253,36 @@ evaluation:
   - strategy: arlr-o
     level: L1
     n: 20
-    survival_pct: 94.667
-    survival_pct_sem: 0.562
-    global_health: 54.835
-    global_health_sem: 0.816
+    survival_pct: 96.75
+    survival_pct_sem: 0.547
+    global_health: 56.87
+    global_health_sem: 0.731
   - strategy: arlr-o
     level: L2
     n: 20
-    survival_pct: 94.5
-    survival_pct_sem: 0.726
-    global_health: 53.86
-    global_health_sem: 0.928
+    survival_pct: 94.0
+    survival_pct_sem: 0.739
+    global_health: 55.245
+    global_health_sem: 0.754
   - strategy: arlr-o
     level: L3
     n: 20
-    survival_pct: 61.333
-    survival_pct_sem: 1.86
-    global_health: 34.324
-    global_health_sem: 0.978
+    survival_pct: 63.5
+    survival_pct_sem: 1.346
+    global_health: 36.661
+    global_health_sem: 0.642
   - strategy: arlr-o
     level: L4
     n: 20
-    survival_pct: 62.667
-    survival_pct_sem: 1.655
-    global_health: 40.31
-    global_health_sem: 1.113
+    survival_pct: 64.417
+    survival_pct_sem: 1.391
+    global_health: 42.498
+    global_health_sem: 0.766
   - strategy: arlr-o
     level: L5
     n: 20
-    survival_pct: 52.833
-    survival_pct_sem: 2.699
-    global_health: 32.987
-    global_health_sem: 1.65
-shipped_at: '2026-12-17T06:24:49+00:00'
+    survival_pct: 58.583
+    survival_pct_sem: 2.339
+    global_health: 37.977
+    global_health_sem: 1.466
+shipped_at: '2026-12-17T09:38:48+00:00'
