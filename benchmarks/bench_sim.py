@@ -27,7 +27,6 @@ import numpy as np  # noqa: E402
 from firescape.building import default_building, generate_building  # noqa: E402
 from firescape.sim.fire import FireMode, FireScenario  # noqa: E402
 from firescape.sim.simulation import Simulation  # noqa: E402
-from firescape.sim.state import PersonStatus  # noqa: E402
 
 
 def _strategy():
