@@ -4,18 +4,18 @@ description: 'ARLR-O: robots trained (MA-POCA) against the adversarial fire agen
   (PPO), optimized reward (the paper''s ARLR)'
 policy:
   file: policy.pt
-  sha256: b51ff407c566359001ae6f6a6ecce9c9561da669a7209acf764964ed364f435d
-  step: 100352
+  sha256: a6d34dce78a70e066a1782db18706677632b5e8485b54c23a8475f4d2eb0c5fe
+  step: 150528
   source: arlr-o-demos600/policy.pt
 training:
   run_id: arlr-o-demos600
   seed: 0
-  env_steps: 100352
-  updates: 48
-  fire_updates: 12
-  wall_time_s: 5886.623247105992
+  env_steps: 150528
+  updates: 73
+  fire_updates: 19
+  wall_time_s: 6711.331769995988
   wall_time_from: checkpoint
-  sessions: 1
+  sessions: 2
   config:
     env:
       building: null
@@ -161,7 +161,7 @@ training:
     torch_threads: 1
     update_threads: 1
 commit: 03a1a6ab2341ef5d69ac101043fc6d2488b55e29
-evaluated_at_commit: f5f9f3fb6e321b1346b0a87879af67801346f777
+evaluated_at_commit: 3fb9e7d4dde9b02b5124ea06a4d73dbe52a0b081
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -253,36 +253,36 @@ evaluation:
   - strategy: arlr-o
     level: L1
     n: 20
-    survival_pct: 96.75
-    survival_pct_sem: 0.547
-    global_health: 56.87
-    global_health_sem: 0.731
+    survival_pct: 97.25
+    survival_pct_sem: 0.531
+    global_health: 57.192
+    global_health_sem: 0.572
   - strategy: arlr-o
     level: L2
     n: 20
-    survival_pct: 94.0
-    survival_pct_sem: 0.739
-    global_health: 55.245
-    global_health_sem: 0.754
+    survival_pct: 94.5
+    survival_pct_sem: 0.803
+    global_health: 55.197
+    global_health_sem: 0.748
   - strategy: arlr-o
     level: L3
     n: 20
-    survival_pct: 63.5
-    survival_pct_sem: 1.346
-    global_health: 36.661
-    global_health_sem: 0.642
+    survival_pct: 62.667
+    survival_pct_sem: 1.531
+    global_health: 36.276
+    global_health_sem: 0.713
   - strategy: arlr-o
     level: L4
     n: 20
-    survival_pct: 64.417
-    survival_pct_sem: 1.391
-    global_health: 42.498
-    global_health_sem: 0.766
+    survival_pct: 64.5
+    survival_pct_sem: 1.461
+    global_health: 42.637
+    global_health_sem: 0.786
   - strategy: arlr-o
     level: L5
     n: 20
-    survival_pct: 58.583
-    survival_pct_sem: 2.339
-    global_health: 37.977
-    global_health_sem: 1.466
-shipped_at: '2026-12-17T09:38:48+00:00'
+    survival_pct: 58.667
+    survival_pct_sem: 2.198
+    global_health: 37.688
+    global_health_sem: 1.421
+shipped_at: '2026-12-17T10:30:27+00:00'
