@@ -71,3 +71,13 @@ def test_record_demos_writes_a_demonstrations_file_and_refuses_another_suffix(tm
     assert main(["record-demos", "--episodes", "1", "--out", str(tmp_path / "demos.csv")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("firescape: error:") and "\n" not in err and "--out" in err
+
+
+def test_record_demos_with_a_driver_that_is_not_a_policy_is_an_error_naming_it(tmp_path, capsys):
+    bad = tmp_path / "notes.txt"
+    bad.write_text("not a policy")
+    args = ["record-demos", "--episodes", "1", "--fire", "random", "--driver", str(bad)]
+    assert main([*args, "--out", str(tmp_path / "d.npz")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("firescape: error:") and "\n" not in err and "notes.txt" in err
+    assert not (tmp_path / "d.npz").exists()

@@ -77,3 +77,26 @@ def test_a_run_with_behavioral_cloning_logs_its_loss_and_fades_it_out(demo_file,
 def test_a_missing_demonstrations_file_is_an_error_naming_it(tmp_path):
     with pytest.raises(DemoError, match="nowhere.npz"):
         Trainer(_bc_config(tmp_path / "nowhere.npz"), tmp_path / "run", progress=False)
+
+
+def test_demos_driven_by_a_learned_policy_are_labelled_by_greedy_and_merge_onto_greedys(demo_file, tmp_path):
+    run = train(tiny(max_steps=192), tmp_path / "run", progress=False)
+    out = tmp_path / "dagger.npz"
+    record_demos(2, out, env=ENV, seed=7, driver=run / "policy.pt", merge=demo_file)
+    again = tmp_path / "again.npz"
+    record_demos(2, again, env=ENV, seed=7, driver=run / "policy.pt")
+    first, merged, alone = load_demos(demo_file), load_demos(out), load_demos(again)
+    n = first.steps
+    assert merged.steps == n + alone.steps and merged.starts.sum() == 4
+    assert np.array_equal(merged.target[:n], first.target) and np.array_equal(merged.vector[n:], alone.vector)
+    assert [p["driver"] for p in merged.meta["parts"]] == ["greedy", str(run / "policy.pt")]
+    assert merged.meta["episodes"] == 4 and merged.meta["greedy_survival"] == first.meta["greedy_survival"]
+    greedy_alone, _ = record_demos(2, tmp_path / "g.npz", env=ENV, seed=7)
+    # the learner moved the robots, so the episodes differ from greedy's own on the same seeds
+    assert alone.steps != greedy_alone.steps or not np.array_equal(alone.vector, greedy_alone.vector)
+    assert np.abs(alone.target).max() <= 1.0 and set(np.unique(alone.command)) <= {0, 1, 2}
+
+
+def test_merging_demos_of_another_env_is_an_error_naming_the_file_and_keys(demo_file, tmp_path):
+    with pytest.raises(DemoError, match=r"greedy.npz.*population"):
+        record_demos(1, tmp_path / "x.npz", env={**ENV, "population": 9}, seed=0, merge=demo_file)

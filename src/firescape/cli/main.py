@@ -239,6 +239,17 @@ def build_parser() -> argparse.ArgumentParser:
     demos.add_argument(
         "--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)"
     )
+    demos.add_argument(
+        "--driver",
+        metavar="POLICY",
+        help=(
+            "a learned policy (policy.pt, checkpoint or run folder) that moves the robots while greedy "
+            "labels every step (DAgger; default: greedy moves them)"
+        ),
+    )
+    demos.add_argument(
+        "--merge", metavar="FILE.npz", help="start from the steps of this demonstrations file (same env)"
+    )
     demos.set_defaults(handler=_cmd_record_demos)
 
     ship = sub.add_parser(
@@ -763,15 +774,20 @@ def _cmd_record_demos(args: argparse.Namespace) -> int:
         for key in ("fire", "level", "building"):
             if getattr(args, key) is not None:
                 env[key] = getattr(args, key)
-        demos, wall_s = record_demos(args.episodes, args.out, env=env, seed=args.seed)
+        demos, wall_s = record_demos(
+            args.episodes, args.out, env=env, seed=args.seed, driver=args.driver, merge=args.merge
+        )
     except (ConfigError, ValueError, OSError) as exc:
         raise UsageError(str(exc)) from None
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted; nothing written to {args.out}", file=sys.stderr)
         return EXIT_INTERRUPTED
+    part = demos.meta["parts"][-1]
+    who = "greedy" if args.driver is None else f"{args.driver} (labelled by greedy)"
+    merged = f", {demos.meta['episodes']} episodes in all with {args.merge}" if args.merge else ""
     print(
-        f"demonstrations: {args.out} ({args.episodes} episodes, {demos.steps:,} decision steps, greedy "
-        f"survival {100 * demos.meta['greedy_survival']:.1f}%, {wall_s:.0f} s)"
+        f"demonstrations: {args.out} ({args.episodes} episodes driven by {who}, survival "
+        f"{100 * part['survival']:.1f}%{merged}, {demos.steps:,} decision steps, {wall_s:.0f} s)"
     )
     return 0
 

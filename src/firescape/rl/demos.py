@@ -121,10 +121,18 @@ def record_demos(
     env: dict[str, Any] | None = None,
     seed: int = 0,
     progress: Callable[[int], None] | None = None,
+    driver: str | Path | None = None,
+    merge: str | Path | None = None,
 ) -> tuple[Demos, float]:
     """Record ``episodes`` greedy episodes (seeds ``seed``, ``seed + 1``, ...) through the env built
     from ``env`` (``firescape.parallel_env`` keywords; ``training`` defaults to True, as in training)
-    and write them to ``out``; returns the demonstrations and the wall time in seconds."""
+    and write them to ``out``; returns the demonstrations and the wall time in seconds.
+
+    With ``driver`` (a learned policy: policy.pt, checkpoint or run folder) that policy moves the
+    robots, its actions sampled and seeded by the episode's seed, while every step is labelled with
+    what greedy would do there (DAgger's aggregation step, ours): the clone then learns to recover
+    from the states its own mistakes lead to. ``merge`` prepends the steps of an earlier
+    demonstrations file recorded on the same env."""
     from firescape.env.config import EnvConfig
     from firescape.env.firescape_env import FirescapeEnv
     from firescape.policies.greedy import GreedySettings, GreedyStrategy
@@ -134,8 +142,10 @@ def record_demos(
     if config.fire.value == "adversary":
         raise ConfigError("record-demos: fire 'adversary' needs a trained fire agent; use random or a level")
     t0 = time.perf_counter()
+    earlier = load_demos(merge) if merge is not None else None
     e = FirescapeEnv(config)
     robots = list(e.robot_agents)
+    drive = _Driver(driver, e) if driver is not None else None
     w, d = e.sim.building.width_m, e.sim.building.depth_m
     rows: dict[str, list[np.ndarray]] = {k: [] for k in _ARRAYS}
     survival = []
@@ -145,6 +155,8 @@ def record_demos(
         greedy.reset(e.sim)
         first = True
         episode = None
+        if drive is not None:
+            drive.reset(seed + k)
         while e.agents:
             greedy.act(e.sim)
             sim = e.sim
@@ -161,11 +173,14 @@ def record_demos(
             rows["command"].append(command)
             rows["starts"].append(np.array(first))
             first = False
-            actions = {
-                r: {"target": target[i], "command": int(command[i])}
-                for i, r in enumerate(robots)
-                if r in e.agents
-            }
+            if drive is not None:
+                actions = drive.act(obs)
+            else:
+                actions = {
+                    r: {"target": target[i], "command": int(command[i])}
+                    for i, r in enumerate(robots)
+                    if r in e.agents
+                }
             obs, _, _, _, infos = e.step(actions)
             ended = (episode_metrics(i) for i in infos.values())
             episode = next((m for m in ended if m is not None), episode)
@@ -173,17 +188,101 @@ def record_demos(
         if progress is not None:
             progress(k + 1)
     arrays = {k: np.stack(v) for k, v in rows.items()}
-    meta = {
-        "format": DEMO_FORMAT,
-        "env": {k: (v.value if hasattr(v, "value") else v) for k, v in kwargs.items()},
+    env_meta = {k: (v.value if hasattr(v, "value") else v) for k, v in kwargs.items()}
+    part = {
         "episodes": int(episodes),
         "seeds": [int(seed), int(seed + episodes - 1)],
-        "greedy_survival": float(np.nanmean(survival)) if survival else float("nan"),
+        "survival": float(np.nanmean(survival)) if survival else float("nan"),
+        "driver": str(driver) if driver is not None else "greedy",
+    }
+    parts = [part]
+    if earlier is not None:
+        theirs = earlier.meta.get("env") or {}
+        if theirs != env_meta:
+            keys = sorted(k for k in {*theirs, *env_meta} if theirs.get(k) != env_meta.get(k))
+            raise DemoError(
+                f"{merge}: recorded on another env (it differs in {', '.join(keys)}): merge only "
+                "demonstrations of the same training env"
+            )
+        shapes = {k: (getattr(earlier, k).shape[1:], arrays[k].shape[1:]) for k in _ARRAYS}
+        bad = [k for k, (a, b) in shapes.items() if a != b]
+        if bad:
+            raise DemoError(f"{merge}: its {', '.join(bad)} rows have other shapes than this env's")
+        arrays = {k: np.concatenate([getattr(earlier, k), arrays[k]]) for k in _ARRAYS}
+        parts = [*earlier.meta.get("parts", [_legacy_part(earlier.meta)]), part]
+    meta = {
+        "format": DEMO_FORMAT,
+        "env": env_meta,
+        "episodes": int(sum(p["episodes"] for p in parts)),
+        "seeds": [int(seed), int(seed + episodes - 1)] if earlier is None else earlier.meta["seeds"],
+        "greedy_survival": _greedy_survival(parts),
         "strategy": "greedy (act_every_ticks 1, at the env's decision points)",
+        "parts": parts,
     }
     demos = Demos(**arrays, meta=meta)
     demos.save(out)
     return demos, time.perf_counter() - t0
+
+
+def _legacy_part(meta: dict[str, Any]) -> dict[str, Any]:
+    """The ``parts`` entry of a file recorded before files could be merged."""
+    return {
+        "episodes": int(meta.get("episodes", 0)),
+        "seeds": meta.get("seeds"),
+        "survival": meta.get("greedy_survival"),
+        "driver": "greedy",
+    }
+
+
+def _greedy_survival(parts: list[dict[str, Any]]) -> float:
+    """Survival over the episodes greedy itself drove (NaN if none)."""
+    own = [p for p in parts if p["driver"] == "greedy" and p["episodes"]]
+    if not own:
+        return float("nan")
+    return float(sum(p["survival"] * p["episodes"] for p in own) / sum(p["episodes"] for p in own))
+
+
+class _Driver:
+    """A learned policy moving the robots of a recording env (sampled, as at inference)."""
+
+    def __init__(self, path: str | Path, env: Any) -> None:
+        from firescape.policies.learned import load_learned
+
+        self.policy = load_learned(path)
+        space = env.observation_space(env.robot_agents[0])
+        grid, vector = tuple(space["grid"].shape), int(space["vector"].shape[0])
+        if grid != tuple(self.policy.grid_shape) or vector != self.policy.vector_dim:
+            raise DemoError(
+                f"{path}: the policy sees grids {tuple(self.policy.grid_shape)} and vectors "
+                f"({self.policy.vector_dim},) but the recording env gives {grid} and ({vector},)"
+            )
+        self.env = env
+        self.rng = np.random.default_rng()
+        self.state: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+
+    def reset(self, seed: int) -> None:
+        from firescape.policies.learned import _SAMPLE_SEED
+
+        m = self.policy.memory_size
+        self.rng = np.random.default_rng([_SAMPLE_SEED, int(seed)])
+        self.state = {a: (np.zeros(m, np.float32), np.zeros(m, np.float32)) for a in self.env.robot_agents}
+
+    def act(self, obs: dict[str, Any]) -> dict[str, Any]:
+        from firescape.policies.learned import _sample
+
+        policy, m = self.policy, self.policy.memory_size
+        agents = [a for a in self.env.agents if a in obs]
+        grid = np.stack([obs[a]["grid"] for a in agents]).astype(np.float32, copy=False)
+        vector = np.stack([obs[a]["vector"] for a in agents]).astype(np.float32, copy=False)
+        h = np.stack([self.state[a][0] for a in agents]) if m else None
+        c = np.stack([self.state[a][1] for a in agents]) if m else None
+        with policy.session():
+            _, logits, h, c, mean, log_std = policy(grid, vector, h, c)
+        target, command = _sample(self.rng, mean, log_std, logits, policy.action_scale)
+        if m:
+            for i, a in enumerate(agents):
+                self.state[a] = (h[i], c[i])
+        return {a: {"target": target[i], "command": int(command[i])} for i, a in enumerate(agents)}
 
 
 class BehavioralCloning:
