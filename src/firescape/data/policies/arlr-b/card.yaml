@@ -4,16 +4,16 @@ description: 'ARLR-B: robots trained (MA-POCA) against the adversarial fire agen
   (PPO), basic reward'
 policy:
   file: policy.pt
-  sha256: 10356599fbef07c00a09f1e278fbb28d49f100ffb207c07709d185adb32cd5f6
-  step: 86016
-  source: arlr-b/policy.pt
+  sha256: 885834db54fc41cc61972e71dff555b44df74b2aaa1b1a0c0a1ab743a6959cd3
+  step: 150528
+  source: arlr-b-demos600/policy.pt
 training:
-  run_id: arlr-b
+  run_id: arlr-b-demos600
   seed: 0
-  env_steps: 86016
-  updates: 41
-  fire_updates: 10
-  wall_time_s: 5453.964430254999
+  env_steps: 150528
+  updates: 74
+  fire_updates: 19
+  wall_time_s: 2501.505840236
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -29,6 +29,7 @@ training:
       grid_size: 40
       max_cycles: null
       navigation_credit: once_toward_exit
+      route_features: door_deadlines
       rewards:
         evacuated_bonus: null
         death_penalty: null
@@ -68,7 +69,7 @@ training:
         memory_size: 20
         look_round_looks: 3
         side_glances: true
-        follow_radius_m: 6.0
+        follow_radius_m: 10.0
         follow_distance_m: 1.5
         leader_grace_s: 3.0
         think_interval_s: 0.3
@@ -118,7 +119,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy.npz
+        demo_path: results/demos/greedy_routes_600.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -159,11 +160,11 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 18fb34073b7dc6a2c74fcc6bd0e29e3cb57a7ef1
-evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
+commit: 3f5f48f894af803ca9eab4c6e361b2f35950b266
+evaluated_at_commit: 3f5f48f894af803ca9eab4c6e361b2f35950b266
 machine:
   cpu_cores: 2
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
   python: 3.11.7
   torch: 2.13.0+cpu
   hosts:
@@ -253,35 +254,35 @@ evaluation:
     level: L1
     n: 10
     survival_pct: 96.333
-    survival_pct_sem: 0.737
-    global_health: 55.496
-    global_health_sem: 0.955
+    survival_pct_sem: 0.544
+    global_health: 57.036
+    global_health_sem: 0.677
   - strategy: arlr-b
     level: L2
     n: 10
-    survival_pct: 93.667
-    survival_pct_sem: 1.356
-    global_health: 53.96
-    global_health_sem: 1.402
+    survival_pct: 94.333
+    survival_pct_sem: 0.868
+    global_health: 54.975
+    global_health_sem: 1.152
   - strategy: arlr-b
     level: L3
     n: 10
-    survival_pct: 60.0
-    survival_pct_sem: 1.972
-    global_health: 36.233
-    global_health_sem: 1.173
+    survival_pct: 65.5
+    survival_pct_sem: 2.345
+    global_health: 37.409
+    global_health_sem: 0.905
   - strategy: arlr-b
     level: L4
     n: 10
-    survival_pct: 63.0
-    survival_pct_sem: 1.7
-    global_health: 41.212
-    global_health_sem: 1.028
+    survival_pct: 63.833
+    survival_pct_sem: 2.264
+    global_health: 42.307
+    global_health_sem: 1.338
   - strategy: arlr-b
     level: L5
     n: 10
-    survival_pct: 57.833
-    survival_pct_sem: 2.919
-    global_health: 36.92
-    global_health_sem: 1.708
-shipped_at: '2026-12-17T03:27:30+00:00'
+    survival_pct: 58.833
+    survival_pct_sem: 3.461
+    global_health: 38.065
+    global_health_sem: 1.711
+shipped_at: '2026-12-17T12:35:16+00:00'

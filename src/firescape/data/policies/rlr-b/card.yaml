@@ -3,16 +3,16 @@ name: rlr-b
 description: 'RLR-B: robots trained (MA-POCA) against random fire, basic reward'
 policy:
   file: policy.pt
-  sha256: 7a20be448816db3d84397e92494d0904243273c950656566b426014b48557598
-  step: 89376
-  source: rlr-b/policy.pt
+  sha256: 398857cb91d6f8eb57255e9a5bc432ccfcc225f75c28be7fd8811e6341d48b5b
+  step: 150528
+  source: rlr-b-demos600/policy.pt
 training:
-  run_id: rlr-b
+  run_id: rlr-b-demos600
   seed: 0
-  env_steps: 89376
-  updates: 43
+  env_steps: 150528
+  updates: 74
   fire_updates: 0
-  wall_time_s: 5453.080424431999
+  wall_time_s: 2424.195448828
   wall_time_from: checkpoint
   sessions: 1
   config:
@@ -28,6 +28,7 @@ training:
       grid_size: 40
       max_cycles: null
       navigation_credit: once_toward_exit
+      route_features: door_deadlines
       rewards:
         evacuated_bonus: null
         death_penalty: null
@@ -67,7 +68,7 @@ training:
         memory_size: 20
         look_round_looks: 3
         side_glances: true
-        follow_radius_m: 6.0
+        follow_radius_m: 10.0
         follow_distance_m: 1.5
         leader_grace_s: 3.0
         think_interval_s: 0.3
@@ -117,7 +118,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy.npz
+        demo_path: results/demos/greedy_routes_600.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -158,11 +159,11 @@ training:
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 18fb34073b7dc6a2c74fcc6bd0e29e3cb57a7ef1
-evaluated_at_commit: deff68e8bee7f01f5fcc06154929498c80908e89
+commit: 3f5f48f894af803ca9eab4c6e361b2f35950b266
+evaluated_at_commit: 3f5f48f894af803ca9eab4c6e361b2f35950b266
 machine:
   cpu_cores: 2
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
   python: 3.11.7
   torch: 2.13.0+cpu
   hosts:
@@ -251,36 +252,36 @@ evaluation:
   - strategy: rlr-b
     level: L1
     n: 10
-    survival_pct: 97.0
-    survival_pct_sem: 0.484
-    global_health: 56.234
-    global_health_sem: 1.008
+    survival_pct: 96.5
+    survival_pct_sem: 0.678
+    global_health: 56.392
+    global_health_sem: 0.972
   - strategy: rlr-b
     level: L2
     n: 10
-    survival_pct: 94.5
-    survival_pct_sem: 1.167
-    global_health: 54.451
-    global_health_sem: 1.44
+    survival_pct: 95.333
+    survival_pct_sem: 0.737
+    global_health: 55.67
+    global_health_sem: 0.943
   - strategy: rlr-b
     level: L3
     n: 10
-    survival_pct: 60.333
-    survival_pct_sem: 1.262
-    global_health: 36.28
-    global_health_sem: 1.088
+    survival_pct: 62.833
+    survival_pct_sem: 2.109
+    global_health: 37.149
+    global_health_sem: 0.905
   - strategy: rlr-b
     level: L4
     n: 10
-    survival_pct: 61.0
-    survival_pct_sem: 1.912
-    global_health: 39.4
-    global_health_sem: 1.203
+    survival_pct: 63.667
+    survival_pct_sem: 2.015
+    global_health: 42.333
+    global_health_sem: 1.156
   - strategy: rlr-b
     level: L5
     n: 10
     survival_pct: 55.333
-    survival_pct_sem: 2.895
-    global_health: 35.728
-    global_health_sem: 1.582
-shipped_at: '2026-12-17T03:26:39+00:00'
+    survival_pct_sem: 3.121
+    global_health: 35.963
+    global_health_sem: 1.737
+shipped_at: '2026-12-17T12:35:26+00:00'
