@@ -32,7 +32,7 @@ import json
 import os
 import tempfile
 import weakref
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -330,6 +330,50 @@ def _sample(
     return target, command
 
 
+class PolicyActor:
+    """One policy acting for a set of robots through an episode: each robot's LSTM state and the
+    episode's action noise (seeded by the episode's seed, so rows stay reproducible). Call it
+    inside ``policy.session()``. ``pad`` zeros are inserted at ``pad_at`` in every vector (the
+    fire-source slots a policy saw in training that this env lacks)."""
+
+    def __init__(
+        self, policy: Any, *, deterministic: bool = False, name: str = "", pad_at: int = 0, pad: int = 0
+    ) -> None:
+        self.policy, self.deterministic, self.name = policy, deterministic, name
+        self.pad_at, self.pad = pad_at, pad
+        self.rng = np.random.default_rng()
+        self.state: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+
+    def reset(self, agents: Iterable[str], seed: int) -> None:
+        m = self.policy.memory_size
+        self.rng = np.random.default_rng([_SAMPLE_SEED, int(seed)])
+        self.state = {a: (np.zeros(m, np.float32), np.zeros(m, np.float32)) for a in agents}
+
+    def act(self, obs: dict[str, Any], agents: list[str]) -> dict[str, dict[str, Any]]:
+        """The actions of ``agents`` for their observations in ``obs``."""
+        policy, m = self.policy, self.policy.memory_size
+        grid = np.stack([obs[a]["grid"] for a in agents]).astype(np.float32, copy=False)
+        vector = np.stack([obs[a]["vector"] for a in agents]).astype(np.float32, copy=False)
+        if self.pad:
+            vector = np.insert(vector, [self.pad_at] * self.pad, 0.0, axis=1)
+        h = np.stack([self.state[a][0] for a in agents]) if m else None
+        c = np.stack([self.state[a][1] for a in agents]) if m else None
+        target, logits, h, c, mean, log_std = policy(grid, vector, h, c)
+        if not self.deterministic:
+            if mean is None:
+                raise LearnedStrategyError(
+                    f"{policy.path}: this export cannot sample actions (re-export it, or play "
+                    f"'{self.name}{DETERMINISTIC_SUFFIX}')"
+                )
+            target, command = _sample(self.rng, mean, log_std, logits, policy.action_scale)
+        else:
+            command = np.argmax(logits, axis=-1)
+        if m:
+            for i, a in enumerate(agents):
+                self.state[a] = (h[i], c[i])
+        return {a: {"target": target[i], "command": int(command[i])} for i, a in enumerate(agents)}
+
+
 class LearnedEpisodes:
     """A learned strategy bound to one run's env: ``play(seed)`` plays one episode."""
 
@@ -432,38 +476,21 @@ class LearnedEpisodes:
 
     def _play(self, seed: int, started: Any):
         env, policy = self.env, self.strategy.policy
-        m = policy.memory_size
         obs, _ = env.reset(seed=int(seed))
         if started is not None:
             started(env.sim)
-        rng = np.random.default_rng([_SAMPLE_SEED, int(seed)])
-        sampled = not self.strategy.deterministic
-        state = {a: (np.zeros(m, np.float32), np.zeros(m, np.float32)) for a in env.agents}
+        actor = PolicyActor(
+            policy,
+            deterministic=self.strategy.deterministic,
+            name=self.strategy.name,
+            pad_at=self._pad_at,
+            pad=self._pad,
+        )
+        actor.reset(env.agents, seed)
         infos: dict[str, Any] = {}
         with policy.session():
             while env.agents:
-                agents = list(env.agents)
-                grid = np.stack([obs[a]["grid"] for a in agents]).astype(np.float32, copy=False)
-                vector = np.stack([obs[a]["vector"] for a in agents]).astype(np.float32, copy=False)
-                if self._pad:
-                    vector = np.insert(vector, [self._pad_at] * self._pad, 0.0, axis=1)
-                h = np.stack([state[a][0] for a in agents]) if m else None
-                c = np.stack([state[a][1] for a in agents]) if m else None
-                target, logits, h, c, mean, log_std = policy(grid, vector, h, c)
-                if sampled:
-                    if mean is None:
-                        raise LearnedStrategyError(
-                            f"{policy.path}: this export cannot sample actions (re-export it, or play "
-                            f"'{self.strategy.name}{DETERMINISTIC_SUFFIX}')"
-                        )
-                    target, command = _sample(rng, mean, log_std, logits, policy.action_scale)
-                else:
-                    command = np.argmax(logits, axis=-1)
-                actions = {a: {"target": target[i], "command": int(command[i])} for i, a in enumerate(agents)}
-                if m:
-                    for i, a in enumerate(agents):
-                        state[a] = (h[i], c[i])
-                obs, _, _, _, infos = env.step(actions)
+                obs, _, _, _, infos = env.step(actor.act(obs, list(env.agents)))
         episode = next((m for m in map(episode_metrics, infos.values()) if m is not None), None)
         group_return = float(episode["group_return"]) if episode is not None else float(env._group_return)
         return env.sim.result(), group_return

@@ -142,7 +142,16 @@ def record_demos(
     if config.fire.value == "adversary":
         raise ConfigError("record-demos: fire 'adversary' needs a trained fire agent; use random or a level")
     t0 = time.perf_counter()
+    env_meta = {k: (v.value if hasattr(v, "value") else v) for k, v in kwargs.items()}
     earlier = load_demos(merge) if merge is not None else None
+    if earlier is not None:
+        theirs = earlier.meta.get("env") or {}
+        if theirs != env_meta:
+            keys = sorted(k for k in {*theirs, *env_meta} if theirs.get(k) != env_meta.get(k))
+            raise DemoError(
+                f"{merge}: recorded on another env (it differs in {', '.join(keys)}): merge only "
+                "demonstrations of the same training env"
+            )
     e = FirescapeEnv(config)
     robots = list(e.robot_agents)
     drive = _Driver(driver, e) if driver is not None else None
@@ -188,7 +197,6 @@ def record_demos(
         if progress is not None:
             progress(k + 1)
     arrays = {k: np.stack(v) for k, v in rows.items()}
-    env_meta = {k: (v.value if hasattr(v, "value") else v) for k, v in kwargs.items()}
     part = {
         "episodes": int(episodes),
         "seeds": [int(seed), int(seed + episodes - 1)],
@@ -197,13 +205,6 @@ def record_demos(
     }
     parts = [part]
     if earlier is not None:
-        theirs = earlier.meta.get("env") or {}
-        if theirs != env_meta:
-            keys = sorted(k for k in {*theirs, *env_meta} if theirs.get(k) != env_meta.get(k))
-            raise DemoError(
-                f"{merge}: recorded on another env (it differs in {', '.join(keys)}): merge only "
-                "demonstrations of the same training env"
-            )
         shapes = {k: (getattr(earlier, k).shape[1:], arrays[k].shape[1:]) for k in _ARRAYS}
         bad = [k for k, (a, b) in shapes.items() if a != b]
         if bad:
@@ -246,43 +247,25 @@ class _Driver:
     """A learned policy moving the robots of a recording env (sampled, as at inference)."""
 
     def __init__(self, path: str | Path, env: Any) -> None:
-        from firescape.policies.learned import load_learned
+        from firescape.policies.learned import PolicyActor, load_learned
 
-        self.policy = load_learned(path)
+        policy = load_learned(path)
         space = env.observation_space(env.robot_agents[0])
         grid, vector = tuple(space["grid"].shape), int(space["vector"].shape[0])
-        if grid != tuple(self.policy.grid_shape) or vector != self.policy.vector_dim:
+        if grid != tuple(policy.grid_shape) or vector != policy.vector_dim:
             raise DemoError(
-                f"{path}: the policy sees grids {tuple(self.policy.grid_shape)} and vectors "
-                f"({self.policy.vector_dim},) but the recording env gives {grid} and ({vector},)"
+                f"{path}: the policy sees grids {tuple(policy.grid_shape)} and vectors "
+                f"({policy.vector_dim},) but the recording env gives {grid} and ({vector},)"
             )
         self.env = env
-        self.rng = np.random.default_rng()
-        self.state: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self.actor = PolicyActor(policy, name=str(path))
 
     def reset(self, seed: int) -> None:
-        from firescape.policies.learned import _SAMPLE_SEED
-
-        m = self.policy.memory_size
-        self.rng = np.random.default_rng([_SAMPLE_SEED, int(seed)])
-        self.state = {a: (np.zeros(m, np.float32), np.zeros(m, np.float32)) for a in self.env.robot_agents}
+        self.actor.reset(self.env.robot_agents, seed)
 
     def act(self, obs: dict[str, Any]) -> dict[str, Any]:
-        from firescape.policies.learned import _sample
-
-        policy, m = self.policy, self.policy.memory_size
-        agents = [a for a in self.env.agents if a in obs]
-        grid = np.stack([obs[a]["grid"] for a in agents]).astype(np.float32, copy=False)
-        vector = np.stack([obs[a]["vector"] for a in agents]).astype(np.float32, copy=False)
-        h = np.stack([self.state[a][0] for a in agents]) if m else None
-        c = np.stack([self.state[a][1] for a in agents]) if m else None
-        with policy.session():
-            _, logits, h, c, mean, log_std = policy(grid, vector, h, c)
-        target, command = _sample(self.rng, mean, log_std, logits, policy.action_scale)
-        if m:
-            for i, a in enumerate(agents):
-                self.state[a] = (h[i], c[i])
-        return {a: {"target": target[i], "command": int(command[i])} for i, a in enumerate(agents)}
+        with self.actor.policy.session():
+            return self.actor.act(obs, [a for a in self.env.agents if a in obs])
 
 
 class BehavioralCloning:
