@@ -112,3 +112,43 @@ def test_the_door_deadlines_are_priced_as_the_greedy_robots_price_routes():
 def test_an_unknown_route_features_value_is_refused_naming_the_key():
     with pytest.raises(ValueError, match="route_features.*'door_deadlines'"):
         FirescapeEnv(route_features="doors")
+
+
+def test_the_greedy_plan_adds_the_door_deadlines_then_five_plan_values_and_changes_nothing_else():
+    routed, planned = _random_play("door_deadlines", 4), _random_play("greedy_plan", 4)
+    assert len(routed) == len(planned) > 3
+    for (r0, v0, t0), (r1, v1, t1) in zip(routed, planned, strict=True):
+        assert r0 == r1 and t0 == t1  # planning alongside moves no robot
+        for agent, vector in v0.items():
+            assert v1[agent].shape == (vector.shape[0] + 5,)
+            assert np.array_equal(v1[agent][: vector.shape[0]], vector)
+            plan = v1[agent][vector.shape[0] :]
+            assert np.all(np.abs(plan[:2]) <= 1.0)
+            assert sorted(plan[2:].tolist()) == [0.0, 0.0, 1.0]  # one command
+
+
+def test_the_greedy_plan_is_what_the_greedy_robots_then_do():
+    from firescape.policies.greedy import GreedyStrategy
+
+    env = FirescapeEnv(fire="level", level="L3", route_features="greedy_plan")
+    b = env.sim.building
+    obs, _ = env.reset(seed=2)
+    greedy = GreedyStrategy(GreedySettings(act_every_ticks=1))
+    greedy.reset(env.sim)
+    compared = commands = 0
+    while env.agents:
+        greedy.act(env.sim)
+        actions = {}
+        for k, agent in enumerate(env.robot_agents):
+            if agent not in env.agents:
+                continue
+            x, y = greedy.plan_xy[k]
+            target = np.array([2 * x / b.width_m - 1, 2 * y / b.depth_m - 1], dtype=np.float32)
+            plan = obs[agent]["vector"][-5:]
+            assert np.allclose(plan[:2], target, atol=1e-6)
+            assert int(np.argmax(plan[2:])) == greedy.plan_command[k]
+            commands += int(greedy.plan_command[k] != 0)
+            compared += 1
+            actions[agent] = {"target": target, "command": int(greedy.plan_command[k])}
+        obs, *_ = env.step(actions)
+    assert compared > 20 and commands > 0

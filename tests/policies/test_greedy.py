@@ -274,3 +274,25 @@ def test_the_no_fetch_zone_near_flames_grows_with_the_fire_through_an_episode() 
             before[robot] = int(zone.sum())
             checked += 1
     assert checked > 100 and grown >= 3  # the fire spread on several floors while it was checked
+
+
+def test_greedy_planning_without_applying_moves_no_robot_and_plans_what_acting_would_do():
+    def play(apply: bool) -> tuple[list, list]:
+        sim = Simulation(default_building(), fire=FireScenario.from_name("L3"), population=30)
+        sim.reset(5)
+        greedy = GreedyStrategy()
+        greedy.reset(sim)
+        plans, targets = [], []
+        for _ in range(150):
+            greedy.act(sim, apply=apply)
+            plans.append((greedy.plan_xy.copy(), greedy.plan_command.copy()))
+            targets.append(np.array(sim.robot_target))
+            sim.step()
+        return plans, targets
+
+    planned, idle = play(apply=False)
+    acted, moved = play(apply=True)
+    assert all(np.array_equal(t, idle[0]) for t in idle)  # nobody moved the robots
+    assert not all(np.array_equal(t, moved[0]) for t in moved)
+    assert np.array_equal(planned[0][0], acted[0][0]) and np.array_equal(planned[0][1], acted[0][1])
+    assert any(not np.array_equal(p[0], planned[0][0]) for p in planned)  # the plan follows the crowd

@@ -46,6 +46,7 @@ class RouteFeatures(Enum):
 
     NONE = "none"  # the paper's observations
     DOOR_DEADLINES = "door_deadlines"  # per stair door, how long it stays worth taking
+    GREEDY_PLAN = "greedy_plan"  # the door deadlines, then what the greedy robots would tell this robot
 
 
 @dataclass(frozen=True)

@@ -40,7 +40,11 @@ Observations
     level), the burning fraction of each floor; robots add a one-hot of their own floor (all robots see the
     same world) and, with ``route_features="door_deadlines"`` (ours), two values per stair door: how
     long a team there may still take it and get out ahead of the fire, and its onward route under
-    today's flames (``firescape.env.route_features``). Positions map the floor's extent to [-1, 1],
+    today's flames (``firescape.env.route_features``); ``route_features="greedy_plan"`` (ours) adds,
+    after those, what the scripted greedy robots (``firescape.sim.greedy``, planning alongside but
+    moving nothing) would tell this robot now: its target (x, y) and a one-hot of its command (exit,
+    downstairs, upstairs), so that a learner can start from the scripted plan and learn where to depart
+    from it. Positions map the floor's extent to [-1, 1],
     floors 1..F to [-1, 1]; absent things are zeros. ``state()`` is the fire agent's vector plus
     every floor's flame grid, flattened.
 
@@ -92,7 +96,7 @@ Arguments (``EnvConfig``)
     placement is penalised and makes no fire; False relocates it), population=None,
     render_mode=None|"rgb_array"|"human", max_decision_interval_s=10.0, grid_size=40, max_cycles=None
     (truncate every agent after that many steps, PettingZoo's convention),
-    navigation_credit="once_toward_exit"|"paper", route_features="none"|"door_deadlines",
+    navigation_credit="once_toward_exit"|"paper", route_features="none"|"door_deadlines"|"greedy_plan",
     rewards=RewardWeights (or a dict), sim=SimConfig (or a dict).
 
 Version history
@@ -116,10 +120,12 @@ from firescape.env.observation import fill_flame_grid, fill_world_vector
 from firescape.env.route_features import DoorDeadlines
 from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
+from firescape.sim.greedy import GreedySettings, GreedyStrategy
 from firescape.sim.simulation import EventTally, Simulation
 from firescape.sim.state import Command, PersonStatus
 
 FRAME_S = 0.02  # the paper's frame
+GREEDY_PLAN_SIZE = 2 + len(Command)  # route_features="greedy_plan": target (x, y), one-hot command
 _NON_INTERACTIVE_BACKENDS = {"agg", "cairo", "pdf", "pgf", "ps", "svg", "template"}
 # the episode's metrics in every info, as flat floats (0.0 until ``episode_over``)
 EPISODE_KEYS = (
@@ -185,9 +191,12 @@ class FirescapeEnv(ParallelEnv):
         self._source_slots = max(self.sim.fire_slots, self.sim.config.fire_sources)
         n, r, s = self.sim.n_people, self.sim.n_robots, self._source_slots
         self._world_dim = 4 * n + 4 * r + r + 1 + 4 * s + self.n_floors
-        routed = cfg.route_features == RouteFeatures.DOOR_DEADLINES
+        routed = cfg.route_features in (RouteFeatures.DOOR_DEADLINES, RouteFeatures.GREEDY_PLAN)
         self._door_deadlines = DoorDeadlines(b) if routed else None
+        planned = cfg.route_features == RouteFeatures.GREEDY_PLAN
+        self._greedy = GreedyStrategy(GreedySettings(act_every_ticks=1)) if planned else None
         robot_extra = self.n_floors + (self._door_deadlines.size if self._door_deadlines is not None else 0)
+        robot_extra += GREEDY_PLAN_SIZE if planned else 0
         grid_shape = (self.n_floors, 3, cfg.grid_size, cfg.grid_size)
         grid_box = gymnasium.spaces.Box(0.0, 1.0, grid_shape, np.float32)
         self._obs_spaces = {
@@ -279,6 +288,8 @@ class FirescapeEnv(ParallelEnv):
             self._door_deadlines.reset(
                 level.spread_rate_per_s if level is not None else self.sim.config.spread_rate_per_s
             )
+        if self._greedy is not None:
+            self._greedy.reset(self.sim)
         if self.config.robot_command == RobotCommandMode.AUTO:
             for r in range(self.sim.n_robots):
                 self.sim.set_robot_command(r, Command.EXIT if r == 0 else Command.DOWNSTAIRS)
@@ -444,6 +455,7 @@ class FirescapeEnv(ParallelEnv):
         if self._door_deadlines is not None:
             routes = np.empty(self._door_deadlines.size, dtype=np.float32)
             self._door_deadlines.fill(routes, self.sim.burning, self.sim.t_s)
+        plans = self._greedy_plans() if self._greedy is not None else None
         obs = {}
         for agent in self.agents:
             if agent == "fire":
@@ -451,9 +463,23 @@ class FirescapeEnv(ParallelEnv):
             else:
                 onehot = np.zeros(self.n_floors, dtype=np.float32)
                 onehot[int(agent.split("_")[1])] = 1.0
-                vector = np.concatenate([world, onehot] if routes is None else [world, onehot, routes])
+                parts = [world, onehot] if routes is None else [world, onehot, routes]
+                if plans is not None:
+                    parts.append(plans[int(agent.split("_")[1])])
+                vector = np.concatenate(parts)
             obs[agent] = {"grid": grid, "vector": vector}
         return obs
+
+    def _greedy_plans(self) -> np.ndarray:
+        """Each robot's row of the greedy plan block: target (x, y) scaled to [-1, 1] over the floor
+        and a one-hot of the command, as the greedy robots would set them now."""
+        g = self._greedy
+        g.act(self.sim, apply=False)
+        plans = np.zeros((self.sim.n_robots, GREEDY_PLAN_SIZE), dtype=np.float32)
+        plans[:, 0] = np.clip(2.0 * g.plan_xy[:, 0] / self._scale[0] - 1.0, -1.0, 1.0)
+        plans[:, 1] = np.clip(2.0 * g.plan_xy[:, 1] / self._scale[1] - 1.0, -1.0, 1.0)
+        plans[np.arange(self.sim.n_robots), 2 + g.plan_command] = 1.0
+        return plans
 
     def state(self) -> np.ndarray:
         return np.concatenate([self._world_vector(), self._flame_grid().ravel()]).astype(np.float32)
