@@ -178,8 +178,10 @@ def test_the_shipped_policies_configs_are_their_base_configs_with_cloning_route_
         base = yaml.safe_load((CONFIGS / f"{name}.yaml").read_text())
         shipped = yaml.safe_load((CONFIGS / "shipped" / f"{name}.yaml").read_text())
         bc = shipped["robots"].pop("behavioral_cloning")
-        assert bc["demo_path"] == "results/demos/greedy_routes_600.npz" and bc["warm_start_epochs"] > 0
-        assert shipped["env"].pop("route_features") == "door_deadlines"
+        features = "greedy_plan" if name.endswith("optimized") else "door_deadlines"
+        demos = "greedy_plan_600" if name.endswith("optimized") else "greedy_routes_600"
+        assert bc["demo_path"] == f"results/demos/{demos}.npz" and bc["warm_start_epochs"] > 0
+        assert shipped["env"].pop("route_features") == features
         assert "route_features" not in base["env"]  # the base configs keep the paper's observations
         for key in ("workers", "max_steps"):
             base.pop(key), shipped.pop(key)

@@ -1,6 +1,6 @@
 # The shipped rlr-b policy's training (firescape/data/policies/rlr-b/): configs/train/rlr_basic.yaml with
 # behavioural cloning from the greedy robots and a run length that fits this 2-core machine. First:
-#   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_routes_600.npz
+#   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_basic.yaml --out results/demos/greedy_routes_600.npz
 # then: firescape train configs/train/shipped/rlr_basic.yaml --run-id rlr-b   (Ctrl-C and --resume are fine)
 # RLR-B (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "basic".
 # Values from the paper's Table II unless marked (ours).

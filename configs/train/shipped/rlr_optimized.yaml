@@ -1,6 +1,6 @@
 # The shipped rlr-o policy's training (firescape/data/policies/rlr-o/): configs/train/rlr_optimized.yaml with
 # behavioural cloning from the greedy robots and a run length that fits this 2-core machine. First:
-#   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_routes_600.npz
+#   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_plan_600.npz
 # then: firescape train configs/train/shipped/rlr_optimized.yaml --run-id rlr-o   (Ctrl-C and --resume are fine)
 # RLR-O (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "optimized".
 # Values from the paper's Table II unless marked (ours).
@@ -11,10 +11,10 @@ env:
   building: null            # the shipped default building
   training: true            # invalid fire placements are penalised
   navigation_credit: once_toward_exit  # (ours) "paper" pays every hand-off, repeatable, upstairs too
-  route_features: door_deadlines  # (ours) per stair door, how long it stays worth taking (firescape.env.route_features)
+  route_features: greedy_plan  # (ours) door deadlines, then what the greedy robots would do now (firescape.env.route_features)
 robots:                     # MA-POCA
   behavioral_cloning:       # (ours) ML-Agents' BC from demonstrations of the greedy robots
-    demo_path: results/demos/greedy_routes_600.npz
+    demo_path: results/demos/greedy_plan_600.npz
     strength: 0.5
     steps: 100000            # the BC loss fades linearly to 0 over these env steps
     samples_per_update: 0    # the whole file at every update
@@ -64,7 +64,7 @@ adversarial:
   solver_updates_per_generator_update: 4   # (ours)
 num_envs: 16                # (ours)
 workers: 1                  # (ours) four runs share the machine's two cores
-max_steps: 150000           # (ours) the budget of one run on this machine (about 90 min with four at once)
+max_steps: 100000           # (ours) the budget of one run on this machine (about 70 min with two at once); BC has faded out by then
 checkpoint_interval: 50000  # (ours) and after the first update
 keep_checkpoints: 5         # (ours)
 summary_freq: 5000          # (ours)

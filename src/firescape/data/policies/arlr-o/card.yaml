@@ -4,18 +4,18 @@ description: 'ARLR-O: robots trained (MA-POCA) against the adversarial fire agen
   (PPO), optimized reward (the paper''s ARLR)'
 policy:
   file: policy.pt
-  sha256: a6d34dce78a70e066a1782db18706677632b5e8485b54c23a8475f4d2eb0c5fe
-  step: 150528
-  source: arlr-o-demos600/policy.pt
+  sha256: 452255d00a83cfb96b9eb2509673f4b3413a49d30956a185543aa1a7cbb81535
+  step: 100352
+  source: arlr-o-plan/policy.pt
 training:
-  run_id: arlr-o-demos600
+  run_id: arlr-o-plan
   seed: 0
-  env_steps: 150528
-  updates: 73
-  fire_updates: 19
-  wall_time_s: 6711.331769995988
+  env_steps: 100352
+  updates: 49
+  fire_updates: 12
+  wall_time_s: 2371.440594275
   wall_time_from: checkpoint
-  sessions: 2
+  sessions: 1
   config:
     env:
       building: null
@@ -29,7 +29,7 @@ training:
       grid_size: 40
       max_cycles: null
       navigation_credit: once_toward_exit
-      route_features: door_deadlines
+      route_features: greedy_plan
       rewards:
         evacuated_bonus: null
         death_penalty: null
@@ -119,7 +119,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy_routes_600.npz
+        demo_path: results/demos/greedy_plan_600.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -153,18 +153,18 @@ training:
       solver_updates_per_generator_update: 4
     num_envs: 16
     workers: 1
-    max_steps: 150000
+    max_steps: 100000
     checkpoint_interval: 50000
     keep_checkpoints: 5
     summary_freq: 5000
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: 03a1a6ab2341ef5d69ac101043fc6d2488b55e29
-evaluated_at_commit: 3fb9e7d4dde9b02b5124ea06a4d73dbe52a0b081
+commit: 76285e2750656d9d0edc2f4a8e8e216850578f50
+evaluated_at_commit: 76285e2750656d9d0edc2f4a8e8e216850578f50
 machine:
   cpu_cores: 2
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v4990-x86_64-with-glibc2.36
   python: 3.11.7
   torch: 2.13.0+cpu
   hosts:
@@ -253,36 +253,36 @@ evaluation:
   - strategy: arlr-o
     level: L1
     n: 20
-    survival_pct: 97.25
-    survival_pct_sem: 0.531
-    global_health: 57.192
-    global_health_sem: 0.572
+    survival_pct: 97.0
+    survival_pct_sem: 0.462
+    global_health: 56.682
+    global_health_sem: 0.582
   - strategy: arlr-o
     level: L2
     n: 20
-    survival_pct: 94.5
-    survival_pct_sem: 0.803
-    global_health: 55.197
-    global_health_sem: 0.748
+    survival_pct: 94.25
+    survival_pct_sem: 0.678
+    global_health: 55.052
+    global_health_sem: 0.751
   - strategy: arlr-o
     level: L3
     n: 20
-    survival_pct: 62.667
-    survival_pct_sem: 1.531
-    global_health: 36.276
-    global_health_sem: 0.713
+    survival_pct: 71.417
+    survival_pct_sem: 1.293
+    global_health: 38.914
+    global_health_sem: 0.53
   - strategy: arlr-o
     level: L4
     n: 20
-    survival_pct: 64.5
-    survival_pct_sem: 1.461
-    global_health: 42.637
-    global_health_sem: 0.786
+    survival_pct: 65.583
+    survival_pct_sem: 1.406
+    global_health: 42.834
+    global_health_sem: 0.765
   - strategy: arlr-o
     level: L5
     n: 20
-    survival_pct: 58.667
-    survival_pct_sem: 2.198
-    global_health: 37.688
-    global_health_sem: 1.421
-shipped_at: '2026-12-17T10:30:27+00:00'
+    survival_pct: 57.25
+    survival_pct_sem: 2.333
+    global_health: 36.488
+    global_health_sem: 1.566
+shipped_at: '2026-12-22T06:59:25+00:00'

@@ -4,18 +4,18 @@ description: 'RLR-O: robots trained (MA-POCA) against random fire, optimized rew
   (the paper''s RLR)'
 policy:
   file: policy.pt
-  sha256: 601a9495c4c497b94dd608cad2c02e3a64148cf49c56ad154c3b951c6618a94b
-  step: 150528
-  source: rlr-o-demos600/policy.pt
+  sha256: 67aa474d54f2e44ff4f675fd2c045fe6bd7a8183bb719f2f2e907e9107e6b863
+  step: 100352
+  source: rlr-o-plan/policy.pt
 training:
-  run_id: rlr-o-demos600
+  run_id: rlr-o-plan
   seed: 0
-  env_steps: 150528
-  updates: 73
+  env_steps: 100352
+  updates: 49
   fire_updates: 0
-  wall_time_s: 5528.470612212004
+  wall_time_s: 2342.7401401009997
   wall_time_from: checkpoint
-  sessions: 2
+  sessions: 1
   config:
     env:
       building: null
@@ -29,7 +29,7 @@ training:
       grid_size: 40
       max_cycles: null
       navigation_credit: once_toward_exit
-      route_features: door_deadlines
+      route_features: greedy_plan
       rewards:
         evacuated_bonus: null
         death_penalty: null
@@ -119,7 +119,7 @@ training:
         memory_size: 128
         sequence_length: 16
       behavioral_cloning:
-        demo_path: results/demos/greedy_routes_600.npz
+        demo_path: results/demos/greedy_plan_600.npz
         strength: 0.5
         steps: 100000
         samples_per_update: 0
@@ -153,18 +153,18 @@ training:
       solver_updates_per_generator_update: 4
     num_envs: 16
     workers: 1
-    max_steps: 150000
+    max_steps: 100000
     checkpoint_interval: 50000
     keep_checkpoints: 5
     summary_freq: 5000
     seed: 0
     torch_threads: 1
     update_threads: 1
-commit: bb1261d47f790ac6b3b7d56e11daf58159c631fa
-evaluated_at_commit: 03a1a6ab2341ef5d69ac101043fc6d2488b55e29
+commit: 76285e2750656d9d0edc2f4a8e8e216850578f50
+evaluated_at_commit: 76285e2750656d9d0edc2f4a8e8e216850578f50
 machine:
   cpu_cores: 2
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v4990-x86_64-with-glibc2.36
   python: 3.11.7
   torch: 2.13.0+cpu
   hosts:
@@ -253,36 +253,36 @@ evaluation:
   - strategy: rlr-o
     level: L1
     n: 20
-    survival_pct: 95.167
-    survival_pct_sem: 0.399
-    global_health: 56.43
-    global_health_sem: 0.614
+    survival_pct: 96.0
+    survival_pct_sem: 0.884
+    global_health: 55.445
+    global_health_sem: 0.811
   - strategy: rlr-o
     level: L2
     n: 20
-    survival_pct: 94.417
-    survival_pct_sem: 0.786
-    global_health: 55.233
-    global_health_sem: 0.728
+    survival_pct: 95.667
+    survival_pct_sem: 0.688
+    global_health: 55.324
+    global_health_sem: 0.726
   - strategy: rlr-o
     level: L3
     n: 20
-    survival_pct: 61.583
-    survival_pct_sem: 1.242
-    global_health: 36.206
-    global_health_sem: 0.627
+    survival_pct: 71.333
+    survival_pct_sem: 1.439
+    global_health: 38.927
+    global_health_sem: 0.648
   - strategy: rlr-o
     level: L4
     n: 20
-    survival_pct: 63.833
-    survival_pct_sem: 1.658
-    global_health: 42.225
-    global_health_sem: 0.898
+    survival_pct: 65.167
+    survival_pct_sem: 1.394
+    global_health: 42.542
+    global_health_sem: 0.793
   - strategy: rlr-o
     level: L5
     n: 20
-    survival_pct: 56.25
-    survival_pct_sem: 2.173
-    global_health: 36.543
-    global_health_sem: 1.224
-shipped_at: '2026-12-17T08:51:16+00:00'
+    survival_pct: 57.917
+    survival_pct_sem: 2.562
+    global_health: 36.937
+    global_health_sem: 1.611
+shipped_at: '2026-12-22T06:59:27+00:00'
