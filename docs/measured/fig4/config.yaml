@@ -4,7 +4,7 @@ methods:
   RLR-O: configs/train/rlr_optimized.yaml
   ARLR-B: configs/train/arlr_basic.yaml
   ARLR-O: configs/train/arlr_optimized.yaml
-runs: 3
+runs: 5
 seed: 0
 max_steps: 30000
 num_envs: null
