@@ -461,11 +461,12 @@ class FirescapeEnv(ParallelEnv):
             if agent == "fire":
                 vector = world
             else:
+                robot = int(agent.split("_")[1])
                 onehot = np.zeros(self.n_floors, dtype=np.float32)
-                onehot[int(agent.split("_")[1])] = 1.0
+                onehot[robot] = 1.0
                 parts = [world, onehot] if routes is None else [world, onehot, routes]
                 if plans is not None:
-                    parts.append(plans[int(agent.split("_")[1])])
+                    parts.append(plans[robot])
                 vector = np.concatenate(parts)
             obs[agent] = {"grid": grid, "vector": vector}
         return obs
