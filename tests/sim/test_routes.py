@@ -1,4 +1,5 @@
-"""The routes' searches: the backward search for every start agrees with the forward one per start."""
+"""The routes' searches: the backward search for every start agrees with the forward one per start;
+the breadth-first search gives the heap's distances bit for bit where every step costs the same."""
 
 from __future__ import annotations
 
@@ -13,6 +14,8 @@ from firescape.sim.routes import (
     fire_walk_m,
     heap_scratch,
     latest_starts,
+    route_costs_heap,
+    route_costs_with,
     stair_partner_flat,
     timed_arrival_s,
 )
@@ -74,3 +77,42 @@ def test_latest_starts_give_the_forward_searchs_answer_for_every_start_and_time(
         both_ways += np.isfinite(bound) and bound > 0.0
     assert agree > 300
     assert both_ways > 5, "the set-up needs starts that are open now and cut later"
+
+
+@pytest.mark.parametrize("n_costs", [1, 2, 3, 4])
+@pytest.mark.parametrize("stairs", [False, True])
+def test_the_queue_search_gives_the_heaps_distances_bit_for_bit(n_costs: int, stairs: bool) -> None:
+    b = default_building()
+    rng = np.random.default_rng(n_costs)
+    partner = stair_partner_flat(b) if stairs else np.full(b.cells.size, -1, dtype=np.int64)
+    walls = b.cells == CellType.WALL
+    climbed = 0
+    for trial in range(8):
+        values = rng.choice([1.0, 0.3, 0.7, 4.0, 2.5, np.pi], size=n_costs, replace=False)
+        cost = np.where(walls | (rng.random(b.cells.shape) < 0.03), np.inf, rng.choice(values, b.cells.shape))
+        ground = np.flatnonzero(np.isfinite(cost[0]))  # flat indices of floor 1 are those of its cells
+        sources = rng.choice(ground, size=1 + trial % 5).astype(np.int64)
+        queued, plain = np.empty(cost.shape), np.empty(cost.shape)
+        stair_m = 15.0 if trial % 2 else 0.7
+        route_costs_with(cost, partner, sources, stair_m, queued, *heap_scratch(cost.size))
+        route_costs_heap(cost, partner, sources, stair_m, plain, *heap_scratch(cost.size))
+        assert np.array_equal(queued, plain)
+        assert np.isfinite(queued).sum() > 20
+        assert stairs or not np.isfinite(queued[1:]).any()  # floors join only by their stairs
+        climbed += bool(np.isfinite(queued[2]).any())
+    assert climbed >= (4 if stairs else 0)
+
+
+def test_fire_walk_metres_are_the_heaps_distances_from_the_flames() -> None:
+    b = default_building()
+    rng = np.random.default_rng(2)
+    walls = b.cells == CellType.WALL
+    burning = (rng.random(b.cells.shape) < 0.01) & ~walls
+    fire_m = fire_walk_m(b, burning)
+    plain = np.empty(b.cells.shape)
+    cost = np.where(walls, np.inf, float(b.cell_size_m))
+    no_partner = np.full(b.cells.size, -1, dtype=np.int64)
+    flames = np.flatnonzero(burning).astype(np.int64)
+    route_costs_heap(cost, no_partner, flames, 0.0, plain, *heap_scratch(cost.size))
+    assert np.array_equal(fire_m, plain)
+    assert (fire_m[burning] == 0.0).all() and np.isfinite(fire_m).sum() > 1000

@@ -181,6 +181,14 @@ class GreedyStrategy:
                 elif d.kind == CellType.STAIR_UP and self.settings.up_and_over:
                     ways.append(_WayOut(goal, door, Command.UPSTAIRS, True))
             self._ways.append(ways)
+        self._way_arrays = [
+            (
+                np.array([w.goal for w in ways], dtype=np.int64),
+                np.array([w.door for w in ways], dtype=np.int64),
+                np.array([w.up for w in ways], dtype=np.bool_),
+            )
+            for ways in self._ways
+        ]
 
     @staticmethod
     def _door_fields(b) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -281,14 +289,6 @@ class GreedyStrategy:
                     hi = mid
             self._door_last_s[k] = now_s + lo
 
-    def _in_time(self, way: _WayOut, field: np.ndarray) -> bool:
-        """Whether a team led from the robot through ``way`` reaches an exit ahead of the fire."""
-        s = self.settings
-        t0_s = field[way.goal // field.shape[1], way.goal % field.shape[1]] / s.plan_walk_mps
-        if not np.isfinite(t0_s):
-            return False
-        return self._reaches_in_time(way.door, t0_s)
-
     def _reaches_in_time(self, door: int, t0_s: float) -> bool:
         """Whether a team at stair door or exit ``door`` (flat cell) at ``t0_s`` (seconds, on the clock
         of the fire front priced last) reaches an exit ahead of the front: the answer of
@@ -304,45 +304,45 @@ class GreedyStrategy:
         """The team's walking cost (metres) from the robot to every main-area cell of its floor."""
         b = sim.building
         cs = b.cell_size_m
-        s = self.settings
-        near = cs * (1.0 + s.fire_penalty_per_m)  # the robot may pass flames' clearance, at a price
-        cost = self._robot_cost
-        _fill_robot_cost(b.main_area[robot], sim.burning[robot], self._cost[robot], near, cost[0])
+        near = cs * (1.0 + self.settings.fire_penalty_per_m)  # it may pass flames' clearance, at a price
         x, y = sim.robot_pos[robot]
         r0, c0 = min(b.rows - 1, int(y / cs)), min(b.cols - 1, int(x / cs))
-        if not np.isfinite(cost[0, r0, c0]):
-            cost[0, r0, c0] = cs
-        start = np.array([r0 * b.cols + c0], dtype=np.int64)
-        route_costs_with(cost, self._no_partner, start, 0.0, self._robot_m, *self._floor_heap)
+        _robot_field_from(
+            b.main_area[robot],
+            sim.burning[robot],
+            self._cost[robot],
+            near,
+            r0 * b.cols + c0,
+            cs,
+            self._no_partner,
+            self._robot_cost,
+            self._robot_m,
+            *self._floor_heap,
+        )
         return self._robot_m[0]
 
     def _way_out(self, robot: int, field: np.ndarray) -> _WayOut | None:
         """The robot's way out: its current one while it stays open and nearly the cheapest.
         With ``timed_routes``, ways the fire would cut ahead of the team count only when no other
         way is left."""
-        cols = field.shape[1]
-        out = self._out_m.reshape(-1)
+        goals, doors, ups = self._way_arrays[robot]
         current = self._chosen[robot]
-        timed = (True, False) if self.settings.timed_routes else (False,)
-        for check_time in timed:
-            best: _WayOut | None = None
-            best_m = np.inf
-            current_m = np.inf
-            for up in (False, True):
-                for way in self._ways[robot]:
-                    if way.up != up:
-                        continue
-                    m = field[way.goal // cols, way.goal % cols] + out[way.door]
-                    if check_time and np.isfinite(m) and not self._in_time(way, field):
-                        m = np.inf
-                    if way == current:
-                        current_m = m
-                    if m < best_m:
-                        best, best_m = way, m
-                if best is not None:
-                    break
-            if best is not None:
-                break
+        current_k = self._ways[robot].index(current) if current is not None else -1
+        best_k, best_m, current_m = _best_way(
+            field,
+            self._out_m.reshape(-1),
+            goals,
+            doors,
+            ups,
+            current_k,
+            self.settings.timed_routes,
+            self.settings.plan_walk_mps,
+            self._is_exit.reshape(-1),
+            self._partner,
+            self._stair_s,
+            self._latest_start_s,
+        )
+        best = self._ways[robot][best_k] if best_k >= 0 else None
         open_m = np.isfinite(current_m)  # an up door is priced only when it competes (else inf)
         if current is not None and open_m and current_m <= best_m + self.settings.switch_margin_m:
             return current
@@ -450,17 +450,7 @@ class GreedyStrategy:
 
     def _grown(self, burning_f: np.ndarray) -> np.ndarray:
         """``burning_f`` grown by ``fire_margin_cells`` cells (4-neighbour steps)."""
-        near = burning_f.copy()
-        if not near.any():
-            return near
-        for _ in range(self.settings.fire_margin_cells):
-            grown = near.copy()
-            grown[1:, :] |= near[:-1, :]
-            grown[:-1, :] |= near[1:, :]
-            grown[:, 1:] |= near[:, :-1]
-            grown[:, :-1] |= near[:, 1:]
-            near = grown
-        return near
+        return _grow(np.ascontiguousarray(burning_f), self.settings.fire_margin_cells)
 
     def _nearest_to_fetch(
         self, sim: Simulation, robot: int, field: np.ndarray, radius_m: float
@@ -495,13 +485,19 @@ class GreedyStrategy:
 
 
 @njit(cache=True)
-def _fill_robot_cost(main_f, burning_f, cost_f, near_m, out):
-    """The robot's step costs on its floor: the people's costs capped at ``near_m`` (it may pass
-    flames' clearance, at a price) on main-area cells that are not burning, inf elsewhere."""
+def _robot_field_from(main_f, burning_f, cost_f, near_m, start, cs, no_partner, cost, out, keys, nodes):
+    """The robot's walking costs from flat cell ``start`` of its floor into ``out`` (1, rows, cols):
+    its step costs (``cost``) are the people's capped at ``near_m`` (it may pass flames' clearance,
+    at a price) on main-area cells that are not burning, inf elsewhere, and ``cs`` where it stands."""
     rows, cols = main_f.shape
+    step = cost[0]
     for r in range(rows):
         for c in range(cols):
-            out[r, c] = min(cost_f[r, c], near_m) if main_f[r, c] and not burning_f[r, c] else np.inf
+            step[r, c] = min(cost_f[r, c], near_m) if main_f[r, c] and not burning_f[r, c] else np.inf
+    r0, c0 = start // cols, start % cols
+    if not np.isfinite(step[r0, c0]):
+        step[r0, c0] = cs
+    route_costs_with(cost, no_partner, np.array([start], dtype=np.int64), 0.0, out, keys, nodes)
 
 
 @njit(cache=True)
@@ -555,3 +551,74 @@ def _pick_person(
         if d <= radius_m and d < best_d:
             best, best_cell, best_d = i, k, d
     return best, best_cell
+
+
+@njit(cache=True)
+def _grow(burning_f, margin_cells):
+    """``burning_f`` (rows, cols) grown by ``margin_cells`` 4-neighbour steps (a new array)."""
+    rows, cols = burning_f.shape
+    near = burning_f.copy()
+    if not near.any():
+        return near
+    grown = np.empty_like(near)
+    for _ in range(margin_cells):
+        for r in range(rows):
+            for c in range(cols):
+                g = near[r, c]
+                if not g:
+                    g = (
+                        (r > 0 and near[r - 1, c])
+                        or (r < rows - 1 and near[r + 1, c])
+                        or (c > 0 and near[r, c - 1])
+                        or (c < cols - 1 and near[r, c + 1])
+                    )
+                grown[r, c] = g
+        near, grown = grown, near
+    return near
+
+
+@njit(cache=True)
+def _best_way(
+    field, out_m, goals, doors, ups, current, timed, walk_mps, is_exit, partner, stair_s, latest_start_s
+):
+    """The cheapest way (index into the floor's ways, -1 if none) by the team's route from the robot
+    (``field`` metres) plus the route onward from its door (``out_m``); stair-up ways only when no
+    other has a route; with ``timed``, ways the fire would cut ahead of the team only when no way is
+    in time. Returns (best, its metres, the metres of way ``current`` in the round that chose)."""
+    cols = field.shape[1]
+    best = -1
+    best_m = np.inf
+    current_m = np.inf
+    for check_time in (True, False):
+        if check_time and not timed:
+            continue
+        best = -1
+        best_m = np.inf
+        current_m = np.inf
+        for up in (False, True):
+            for k in range(goals.shape[0]):
+                if ups[k] != up:
+                    continue
+                goal = goals[k]
+                m = field[goal // cols, goal % cols] + out_m[doors[k]]
+                if check_time and np.isfinite(m):
+                    t0_s = field[goal // cols, goal % cols] / walk_mps
+                    door = doors[k]
+                    if not np.isfinite(t0_s):
+                        m = np.inf
+                    elif not is_exit[door]:
+                        q = partner[door]
+                        if q >= 0:
+                            if not t0_s + stair_s < latest_start_s[q]:
+                                m = np.inf
+                        elif not t0_s < latest_start_s[door]:
+                            m = np.inf
+                if k == current:
+                    current_m = m
+                if m < best_m:
+                    best, best_m = k, m
+            if best >= 0:
+                break
+        if best >= 0:
+            break
+    return best, best_m, current_m

@@ -111,44 +111,49 @@ def _fire_costs(walkable, burning, cs, margin_m, penalty, clearance_m, out):
                     out[f, r, c] = cs
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _heap_push(keys, nodes, size, key, node):
+    """Push onto the binary min-heap ``keys[:size]`` / ``nodes[:size]``; returns the new size."""
     i = size
-    keys[i] = key
-    nodes[i] = node
     while i > 0:
         parent = (i - 1) >> 1
-        if keys[parent] <= keys[i]:
+        parent_key = keys[parent]
+        if parent_key <= key:
             break
-        keys[parent], keys[i] = keys[i], keys[parent]
-        nodes[parent], nodes[i] = nodes[i], nodes[parent]
+        keys[i] = parent_key
+        nodes[i] = nodes[parent]
         i = parent
+    keys[i] = key
+    nodes[i] = node
     return size + 1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _heap_pop(keys, nodes, size):
-    key, node = keys[0], nodes[0]
+    """Pop the heap's smallest key: (key, node, new size)."""
+    top_key, top_node = keys[0], nodes[0]
     size -= 1
-    keys[0] = keys[size]
-    nodes[0] = nodes[size]
+    key, node = keys[size], nodes[size]
     i = 0
     while True:
-        left = 2 * i + 1
-        if left >= size:
+        child = 2 * i + 1
+        if child >= size:
             break
-        child = left
-        if left + 1 < size and keys[left + 1] < keys[left]:
-            child = left + 1
-        if keys[i] <= keys[child]:
+        if child + 1 < size and keys[child + 1] < keys[child]:
+            child += 1
+        child_key = keys[child]
+        if key <= child_key:
             break
-        keys[i], keys[child] = keys[child], keys[i]
-        nodes[i], nodes[child] = nodes[child], nodes[i]
+        keys[i] = child_key
+        nodes[i] = nodes[child]
         i = child
-    return key, node, size
+    if size > 0:
+        keys[i] = key
+        nodes[i] = node
+    return top_key, top_node, size
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _grid_neighbours(u, per_floor, rows, cols, nbr):
     """The 4-connected neighbours of flat cell ``u`` on its floor, written to ``nbr``; returns how many."""
     rc = u % per_floor
@@ -170,9 +175,12 @@ def _grid_neighbours(u, per_floor, rows, cols, nbr):
     return m
 
 
+_QUEUES = 13  # the sources' queue, and one per (increment, onto a stair door or not): 6 x 2
+
+
 def heap_scratch(n_cells: int) -> tuple[np.ndarray, np.ndarray]:
     """Scratch (keys, nodes) for the searches below over ``n_cells`` cells, to reuse between calls."""
-    cap = 6 * n_cells + 8
+    cap = _QUEUES * (n_cells + 8)  # the heap needs 5 x cells + sources, the queues 13 x cells
     return np.empty(cap), np.empty(cap, dtype=np.int64)
 
 
@@ -186,13 +194,134 @@ def route_costs(cost, partner, sources, stair_m, out):
     partner's side (a cell next to the partner door, plus ``stair_m``) and leads only onto its
     own floor.
     """
-    cap = 6 * cost.size + 8
+    cap = _QUEUES * (cost.size + 8)
     route_costs_with(cost, partner, sources, stair_m, out, np.empty(cap), np.empty(cap, dtype=np.int64))
 
 
 @njit(cache=True)
 def route_costs_with(cost, partner, sources, stair_m, out, keys, nodes):
-    """``route_costs`` with the heap's scratch arrays given (``heap_scratch(cost.size)``)."""
+    """``route_costs`` with scratch arrays given (``heap_scratch(cost.size)``).
+
+    Where the open cells take at most three distinct costs (on the people's routes: the cell size
+    and the fire-margin price), a step adds one of a few increments, and one first-in-first-out
+    queue per increment replaces the heap (``_route_costs_queues``); otherwise the heap's search
+    (``route_costs_heap``) runs. Both settle cells in order of distance, and every such search gives
+    the same distances, bit for bit (float addition is monotone and no step is negative); the tests
+    check that the two agree.
+    """
+    if not _route_costs_queues(cost, partner, sources, stair_m, out, keys, nodes):
+        route_costs_heap(cost, partner, sources, stair_m, out, keys, nodes)
+
+
+@njit(cache=True)
+def _route_costs_queues(cost, partner, sources, stair_m, out, keys, nodes):
+    """``route_costs`` with one FIFO queue per step increment (Dial's idea for few edge lengths): a
+    queue's keys are appended in rising order, so the smallest head is the next cell to settle, and
+    a cell enters each queue at most once. False (``out`` not final) when the open cells take more
+    than three costs or the scratch holds fewer than ``_QUEUES`` x cells entries."""
+    n_floors, rows, cols = cost.shape
+    flat = cost.reshape(-1)
+    dist = out.reshape(-1)
+    n = flat.shape[0]
+    per_floor = rows * cols
+    cap = min(keys.shape[0], nodes.shape[0]) // _QUEUES
+    if cap < n:
+        return False
+    v0 = v1 = v2 = np.inf
+    for i in range(n):
+        x = flat[i]
+        if x == np.inf or x in (v0, v1, v2):
+            continue
+        if v0 == np.inf:
+            v0 = x
+        elif v1 == np.inf:
+            v1 = x
+        elif v2 == np.inf:
+            v2 = x
+        else:
+            return False
+    increments = np.empty(_QUEUES)
+    onto_door = np.empty(_QUEUES, dtype=np.bool_)
+    head = np.zeros(_QUEUES, dtype=np.int64)
+    tail = np.zeros(_QUEUES, dtype=np.int64)
+    increments[0] = -1.0  # queue 0 holds the sources, all at 0
+    onto_door[0] = False
+    n_queues = 1
+    dist[:] = np.inf
+    for s in sources:
+        if flat[s] < np.inf and dist[s] > 0.0:
+            dist[s] = 0.0
+            keys[tail[0]] = 0.0
+            nodes[tail[0]] = s
+            tail[0] += 1
+    while True:
+        best_q = -1
+        du = np.inf
+        for q in range(n_queues):
+            if head[q] < tail[q]:
+                key = keys[q * cap + head[q]]
+                if best_q < 0 or key < du:
+                    best_q, du = q, key
+        if best_q < 0:
+            break
+        u = nodes[best_q * cap + head[best_q]]
+        head[best_q] += 1
+        if du > dist[u]:
+            continue  # improved since it was queued
+        rc = u % per_floor
+        r = rc // cols
+        c = rc - r * cols
+        cost_u = flat[u]
+        u_door = partner[u] >= 0
+        for j in range(4):  # the 4-connected neighbours on u's floor
+            if j == 0:
+                if r == 0:
+                    continue
+                v = u - cols
+            elif j == 1:
+                if r == rows - 1:
+                    continue
+                v = u + cols
+            elif j == 2:
+                if c == 0:
+                    continue
+                v = u - 1
+            else:
+                if c == cols - 1:
+                    continue
+                v = u + 1
+            cost_v = flat[v]
+            if cost_v == np.inf:
+                continue
+            step = 0.5 * (cost_u + cost_v)
+            w = partner[v]
+            door = w >= 0
+            if door:
+                if u_door or flat[w] == np.inf:
+                    continue
+                nd = du + step + stair_m  # someone at door w takes it, arrives at door v, steps onto u
+            else:
+                w = v
+                nd = du + step
+            if nd < dist[w]:
+                dist[w] = nd
+                q = 1
+                while q < n_queues and not (increments[q] == step and onto_door[q] == door):
+                    q += 1
+                if q == n_queues:  # 3 costs give at most 6 increments: always room
+                    increments[q] = step
+                    onto_door[q] = door
+                    n_queues += 1
+                e = q * cap + tail[q]
+                keys[e] = nd
+                nodes[e] = w
+                tail[q] += 1
+    return True
+
+
+@njit(cache=True)
+def route_costs_heap(cost, partner, sources, stair_m, out, keys, nodes):
+    """Dijkstra's search with a binary heap: ``route_costs_with`` for any costs and stair doors."""
     n_floors, rows, cols = cost.shape
     flat = cost.reshape(-1)
     dist = out.reshape(-1)
@@ -203,25 +332,41 @@ def route_costs_with(cost, partner, sources, stair_m, out, keys, nodes):
         if flat[s] < np.inf and dist[s] > 0.0:
             dist[s] = 0.0
             size = _heap_push(keys, nodes, size, 0.0, s)
-    nbr = np.empty(4, dtype=np.int64)
     while size > 0:
         du, u, size = _heap_pop(keys, nodes, size)
         if du > dist[u]:
             continue
-        m = _grid_neighbours(u, per_floor, rows, cols, nbr)
+        rc = u % per_floor
+        r = rc // cols
+        c = rc - r * cols
+        cost_u = flat[u]
         u_door = partner[u] >= 0
-        for j in range(m):
-            v = nbr[j]
-            if flat[v] == np.inf:
+        for j in range(4):  # the 4-connected neighbours on u's floor
+            if j == 0:
+                if r == 0:
+                    continue
+                v = u - cols
+            elif j == 1:
+                if r == rows - 1:
+                    continue
+                v = u + cols
+            elif j == 2:
+                if c == 0:
+                    continue
+                v = u - 1
+            else:
+                if c == cols - 1:
+                    continue
+                v = u + 1
+            cost_v = flat[v]
+            if cost_v == np.inf:
                 continue
-            step = 0.5 * (flat[u] + flat[v])
-            if partner[v] >= 0:
-                if u_door:
+            step = 0.5 * (cost_u + cost_v)
+            q = partner[v]
+            if q >= 0:
+                if u_door or flat[q] == np.inf:
                     continue
-                q = partner[v]  # someone at door q takes it, arrives at door v, steps onto u
-                if flat[q] == np.inf:
-                    continue
-                nd = du + step + stair_m
+                nd = du + step + stair_m  # someone at door q takes it, arrives at door v, steps onto u
                 if nd < dist[q]:
                     dist[q] = nd
                     size = _heap_push(keys, nodes, size, nd, q)

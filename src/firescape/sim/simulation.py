@@ -240,6 +240,7 @@ class Simulation:
         self._exit_dir = K.exit_directions(self._cells)
         self._nbr = np.zeros((max(1, self.n_people), 3))
         self._scratch = np.zeros((b.rows, b.cols), dtype=np.int32)
+        self._snapped_targets: dict[tuple[int, float, float], tuple[int, int]] = {}
         self._robot_home = []
         for f in range(b.n_floors):
             rr, cc = np.nonzero(self._main[f])
@@ -564,6 +565,27 @@ class Simulation:
             raise ValueError(f"robot {robot}: target ({x_m}, {y_m}) is not finite")
         b = self.building
         cs = b.cell_size_m
+        key = (robot, x_m, y_m)
+        snapped = self._snapped_targets.get(key)
+        if snapped is None:
+            snapped = self._snap_target(robot, x_m, y_m)
+            if len(self._snapped_targets) >= 65536:  # a scripted strategy sends few distinct points
+                self._snapped_targets.clear()
+            self._snapped_targets[key] = snapped
+        r, c = snapped
+        goal = r * b.cols + c
+        if goal != self._robot_goal[robot]:
+            self._robot_goal[robot] = goal
+            self._robot_dirty[robot] = True
+            self._robot_reached_prev[robot] = False
+        self._robot_target_xy[robot] = ((c + 0.5) * cs, (r + 0.5) * cs)
+        return float(self._robot_target_xy[robot, 0]), float(self._robot_target_xy[robot, 1])
+
+    def _snap_target(self, robot: int, x_m: float, y_m: float) -> tuple[int, int]:
+        """The cell a target (x, y) on the robot's floor goes to (``set_robot_target``): a function
+        of the building alone, so its answers are kept."""
+        b = self.building
+        cs = b.cell_size_m
         best = None
         for well in b.stairwells:
             cx, cy = well.rect.centre_xy
@@ -574,16 +596,8 @@ class Simulation:
             if d < self.config.snap_radius_m and (best is None or d < best[0]):
                 best = (d, cell)
         if best is not None:
-            r, c = best[1]
-        else:
-            r, c = self._nearest_main_cell(robot, x_m, y_m)
-        goal = r * b.cols + c
-        if goal != self._robot_goal[robot]:
-            self._robot_goal[robot] = goal
-            self._robot_dirty[robot] = True
-            self._robot_reached_prev[robot] = False
-        self._robot_target_xy[robot] = ((c + 0.5) * cs, (r + 0.5) * cs)
-        return float(self._robot_target_xy[robot, 0]), float(self._robot_target_xy[robot, 1])
+            return int(best[1][0]), int(best[1][1])
+        return self._nearest_main_cell(robot, x_m, y_m)
 
     def set_robot_command(self, robot: int, command: Command | int) -> None:
         """Set the instruction the robot gives its team."""
