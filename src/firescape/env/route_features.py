@@ -37,6 +37,7 @@ from firescape.sim.routes import (
     latest_starts,
     route_costs_with,
     stair_partner_flat,
+    walking_cost,
 )
 
 
@@ -78,6 +79,7 @@ class DoorDeadlines:
         self._fire_m = np.empty(b.cells.shape)
         self._latest = np.empty(b.cells.size)
         self._heap = heap_scratch(b.cells.size)
+        self._walk_cost = walking_cost(b)
         self._stair_s = self.settings.stair_m / self.settings.walk_mps
         self.reset(0.0)
 
@@ -97,7 +99,7 @@ class DoorDeadlines:
         onward_m = self._out_m.reshape(-1)[self._door_partner]
         near = 1.0 - np.minimum(1.0, onward_m / s.route_scale_m)
         self._onward = np.where(np.isfinite(onward_m), near, -1.0)
-        fire_walk_m(b, burning, out=self._fire_m, heap=self._heap)
+        fire_walk_m(b, burning, out=self._fire_m, heap=self._heap, walk_cost=self._walk_cost)
         latest_starts(
             self._cost,
             self._partner,

@@ -49,6 +49,7 @@ from firescape.sim.routes import (
     route_costs,
     route_costs_with,
     stair_partner_flat,
+    walking_cost,
 )
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonMode, PersonStatus, TargetKind
@@ -155,6 +156,7 @@ class GreedyStrategy:
         self._nearest_main = [self._nearest_main_cells(b, f) for f in range(b.n_floors)]
         self._partner = stair_partner_flat(b)
         self._no_partner = np.full(rows * cols, -1, dtype=np.int64)
+        self._walk_cost = walking_cost(b)
         exits = np.argwhere(b.cells[0] == CellType.EXIT)
         self._exit_flat = np.array([r * cols + c for r, c in exits], dtype=np.int64)
         self._is_exit = np.zeros(b.cells.shape, dtype=np.bool_)
@@ -246,7 +248,9 @@ class GreedyStrategy:
         )
         route_costs_with(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m, *self._heap)
         if s.timed_routes:
-            fire_walk_m(sim.building, sim.burning, out=self._fire_m, heap=self._heap)
+            fire_walk_m(
+                sim.building, sim.burning, out=self._fire_m, heap=self._heap, walk_cost=self._walk_cost
+            )
             latest_starts(
                 self._cost,
                 self._partner,

@@ -382,18 +382,26 @@ def fire_walk_m(
     burning: np.ndarray,
     out: np.ndarray | None = None,
     heap: tuple[np.ndarray, np.ndarray] | None = None,
+    walk_cost: np.ndarray | None = None,
 ) -> np.ndarray:
     """Walking distance (metres, floors, rows, cols) from every cell to the nearest flame of its
     floor, round walls as the fire itself must spread (inf where no flame can reach). ``heap``:
-    scratch from ``heap_scratch(b.cells.size)`` for callers that search often."""
+    scratch from ``heap_scratch(b.cells.size)``, and ``walk_cost``: ``walking_cost(b)``, for callers
+    that search often."""
     if out is None:
         out = np.empty(b.cells.shape)
     if heap is None:
         heap = heap_scratch(b.cells.size)
-    cost = np.where(b.cells != CellType.WALL, float(b.cell_size_m), np.inf)
+    cost = walking_cost(b) if walk_cost is None else walk_cost
     sources = np.flatnonzero(burning).astype(np.int64)
-    route_costs_with(cost, np.full(cost.size, -1, dtype=np.int64), sources, 0.0, out, *heap)
+    no_partner = np.full(cost.size, -1, dtype=np.int64)
+    route_costs_with(cost, no_partner, sources, 0.0, out, *heap)
     return out
+
+
+def walking_cost(b: Building) -> np.ndarray:
+    """Step costs of plain walking: the cell size on every cell that is not a wall, inf on walls."""
+    return np.where(b.cells != CellType.WALL, float(b.cell_size_m), np.inf)
 
 
 @njit(cache=True)
