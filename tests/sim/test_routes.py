@@ -10,6 +10,7 @@ from firescape.building import default_building
 from firescape.building.model import CellType
 from firescape.sim.fire import FireScenario
 from firescape.sim.routes import (
+    _route_costs_queues,
     fire_costs,
     fire_walk_m,
     heap_scratch,
@@ -94,8 +95,12 @@ def test_the_queue_search_gives_the_heaps_distances_bit_for_bit(n_costs: int, st
         sources = rng.choice(ground, size=1 + trial % 5).astype(np.int64)
         queued, plain = np.empty(cost.shape), np.empty(cost.shape)
         stair_m = 15.0 if trial % 2 else 0.7
-        route_costs_with(cost, partner, sources, stair_m, queued, *heap_scratch(cost.size))
+        took_queues = _route_costs_queues(cost, partner, sources, stair_m, queued, *heap_scratch(cost.size))
         route_costs_heap(cost, partner, sources, stair_m, plain, *heap_scratch(cost.size))
+        assert took_queues == (n_costs <= (2 if stairs else 3))  # else route_costs_with takes the heap
+        if took_queues:
+            assert np.array_equal(queued, plain)
+        route_costs_with(cost, partner, sources, stair_m, queued, *heap_scratch(cost.size))
         assert np.array_equal(queued, plain)
         assert np.isfinite(queued).sum() > 20
         assert stairs or not np.isfinite(queued[1:]).any()  # floors join only by their stairs

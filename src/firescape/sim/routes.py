@@ -175,12 +175,13 @@ def _grid_neighbours(u, per_floor, rows, cols, nbr):
     return m
 
 
-_QUEUES = 13  # the sources' queue, and one per (increment, onto a stair door or not): 6 x 2
+_QUEUES = 13  # at most: the sources' queue, and one per (increment, onto a stair door or not): 6 x 2
+_SCRATCH_PER_CELL = 8  # entries per cell of ``heap_scratch``: room for 7 queues (two costs with stairs)
 
 
 def heap_scratch(n_cells: int) -> tuple[np.ndarray, np.ndarray]:
     """Scratch (keys, nodes) for the searches below over ``n_cells`` cells, to reuse between calls."""
-    cap = _QUEUES * (n_cells + 8)  # the heap needs 5 x cells + sources, the queues 13 x cells
+    cap = _SCRATCH_PER_CELL * (n_cells + 1)  # the heap needs 5 x cells + sources
     return np.empty(cap), np.empty(cap, dtype=np.int64)
 
 
@@ -194,7 +195,7 @@ def route_costs(cost, partner, sources, stair_m, out):
     partner's side (a cell next to the partner door, plus ``stair_m``) and leads only onto its
     own floor.
     """
-    cap = _QUEUES * (cost.size + 8)
+    cap = _SCRATCH_PER_CELL * (cost.size + 1)
     route_costs_with(cost, partner, sources, stair_m, out, np.empty(cap), np.empty(cap, dtype=np.int64))
 
 
@@ -217,16 +218,14 @@ def route_costs_with(cost, partner, sources, stair_m, out, keys, nodes):
 def _route_costs_queues(cost, partner, sources, stair_m, out, keys, nodes):
     """``route_costs`` with one FIFO queue per step increment (Dial's idea for few edge lengths): a
     queue's keys are appended in rising order, so the smallest head is the next cell to settle, and
-    a cell enters each queue at most once. False (``out`` not final) when the open cells take more
-    than three costs or the scratch holds fewer than ``_QUEUES`` x cells entries."""
+    a cell enters each queue at most once, so each needs room for every cell. False (``out`` not
+    final) when the open cells take more than three costs or the scratch cannot hold that many
+    queues (``heap_scratch`` holds 7: two costs with stairs, three without)."""
     n_floors, rows, cols = cost.shape
     flat = cost.reshape(-1)
     dist = out.reshape(-1)
     n = flat.shape[0]
     per_floor = rows * cols
-    cap = min(keys.shape[0], nodes.shape[0]) // _QUEUES
-    if cap < n:
-        return False
     v0 = v1 = v2 = np.inf
     for i in range(n):
         x = flat[i]
@@ -240,6 +239,16 @@ def _route_costs_queues(cost, partner, sources, stair_m, out, keys, nodes):
             v2 = x
         else:
             return False
+    n_costs = (v0 < np.inf) + (v1 < np.inf) + (v2 < np.inf)
+    stairs = False
+    for i in range(partner.shape[0]):
+        if partner[i] >= 0:
+            stairs = True
+            break
+    needed = 1 + (n_costs * (n_costs + 1) // 2) * (2 if stairs else 1)
+    cap = min(keys.shape[0], nodes.shape[0]) // needed
+    if cap < n:
+        return False
     increments = np.empty(_QUEUES)
     onto_door = np.empty(_QUEUES, dtype=np.bool_)
     head = np.zeros(_QUEUES, dtype=np.int64)
@@ -308,7 +317,7 @@ def _route_costs_queues(cost, partner, sources, stair_m, out, keys, nodes):
                 q = 1
                 while q < n_queues and not (increments[q] == step and onto_door[q] == door):
                     q += 1
-                if q == n_queues:  # 3 costs give at most 6 increments: always room
+                if q == n_queues:  # never more than ``needed`` queues
                     increments[q] = step
                     onto_door[q] = door
                     n_queues += 1
