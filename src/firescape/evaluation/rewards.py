@@ -436,7 +436,8 @@ def plot_curves(
         ax.set_title(tag)
         ax.set_xlabel("training step")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        if ax.get_legend_handles_labels()[0]:  # a tag no method logged has no lines
+            ax.legend(fontsize=8)
     for ax in axes.ravel()[len(tags) :]:
         ax.set_visible(False)
     fig.suptitle(title)
