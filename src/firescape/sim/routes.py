@@ -282,6 +282,7 @@ def _route_costs_queues(cost, partner, sources, stair_m, out, keys, nodes):
         c = rc - r * cols
         cost_u = flat[u]
         u_door = partner[u] >= 0
+        # the step is route_costs_heap's, written out again: a shared inlined helper ran twice as slow
         for j in range(4):  # the 4-connected neighbours on u's floor
             if j == 0:
                 if r == 0:
