@@ -297,12 +297,11 @@ class GreedyStrategy:
         """Whether a team at stair door or exit ``door`` (flat cell) at ``t0_s`` (seconds, on the clock
         of the fire front priced last) reaches an exit ahead of the front: the answer of
         ``timed_arrival_s``, read off the latest starts ``latest_starts`` found for every cell."""
-        if self._is_exit.reshape(-1)[door]:
-            return True
-        q = self._partner[door]
-        if q >= 0:
-            return bool(t0_s + self._stair_s < self._latest_start_s[q])
-        return bool(t0_s < self._latest_start_s[door])
+        return bool(
+            _team_in_time(
+                door, t0_s, self._is_exit.reshape(-1), self._partner, self._stair_s, self._latest_start_s
+            )
+        )
 
     def _robot_field(self, sim: Simulation, robot: int) -> np.ndarray:
         """The team's walking cost (metres) from the robot to every main-area cell of its floor."""
@@ -590,9 +589,7 @@ def _best_way(
     other has a route; with ``timed``, ways the fire would cut ahead of the team only when no way is
     in time. Returns (best, its metres, the metres of way ``current`` in the round that chose)."""
     cols = field.shape[1]
-    best = -1
-    best_m = np.inf
-    current_m = np.inf
+    best, best_m, current_m = -1, np.inf, np.inf
     for check_time in (True, False):
         if check_time and not timed:
             continue
@@ -605,18 +602,10 @@ def _best_way(
                     continue
                 goal = goals[k]
                 m = field[goal // cols, goal % cols] + out_m[doors[k]]
-                if check_time and np.isfinite(m):
+                if check_time and np.isfinite(m):  # the walk to the goal is finite too
                     t0_s = field[goal // cols, goal % cols] / walk_mps
-                    door = doors[k]
-                    if not np.isfinite(t0_s):
+                    if not _team_in_time(doors[k], t0_s, is_exit, partner, stair_s, latest_start_s):
                         m = np.inf
-                    elif not is_exit[door]:
-                        q = partner[door]
-                        if q >= 0:
-                            if not t0_s + stair_s < latest_start_s[q]:
-                                m = np.inf
-                        elif not t0_s < latest_start_s[door]:
-                            m = np.inf
                 if k == current:
                     current_m = m
                 if m < best_m:
@@ -626,3 +615,15 @@ def _best_way(
         if best >= 0:
             break
     return best, best_m, current_m
+
+
+@njit(cache=True)
+def _team_in_time(door, t0_s, is_exit, partner, stair_s, latest_start_s):
+    """Whether a team at stair door or exit ``door`` (flat cell) at ``t0_s`` reaches an exit ahead of
+    the fire front, read off ``latest_starts``' latest start of every cell (``latest_start_s``)."""
+    if is_exit[door]:
+        return True
+    q = partner[door]
+    if q >= 0:
+        return t0_s + stair_s < latest_start_s[q]
+    return t0_s < latest_start_s[door]

@@ -583,7 +583,7 @@ class Simulation:
 
     def _snap_target(self, robot: int, x_m: float, y_m: float) -> tuple[int, int]:
         """The cell a target (x, y) on the robot's floor goes to (``set_robot_target``): a function
-        of the building alone, so its answers are kept."""
+        of the building and the config alone, so its answers are kept."""
         b = self.building
         cs = b.cell_size_m
         best = None
