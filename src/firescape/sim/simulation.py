@@ -9,6 +9,7 @@ ticks a ``step()`` loop would pass without looking in one compiled call (same re
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
 
@@ -942,6 +943,24 @@ class Simulation:
             source_floors=tuple(floors),
             invalid_placements=self._invalid_placements,
         )
+
+    def fork(self, *holders: object) -> tuple[Simulation, ...]:
+        """An independent copy of this simulation that goes on bit for bit as this one would, with
+        copies of ``holders`` (a strategy, say) whose references into it point at the copy; the
+        building is shared. Returns ``(sim, *holders)``. For lookahead (rollouts) from a state."""
+        if self._seed is None:
+            raise RuntimeError("call reset(seed) before fork()")
+        copies = copy.deepcopy((self, *holders), {id(self.building): self.building})
+        sim = copies[0]
+        # re-tie the buffers the fire kernel reads through two views (a deep copy splits them)
+        buf = np.zeros(len(sim._burn_dead), dtype=np.bool_)
+        buf[: sim._burning.size] = sim._burning.reshape(-1)
+        sim._burning = buf[: sim._burning.size].reshape(sim._burning.shape)
+        sim._burn_words = buf.view(np.uint64)
+        sim._dead_words = sim._burn_dead.view(np.uint64)
+        sim._views()
+        sim._tick_state = sim._kernel_state()
+        return copies
 
     def run(self, controller=None) -> EpisodeResult:
         """Step to the end, calling ``controller.act(self)`` before each tick if given."""
