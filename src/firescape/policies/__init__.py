@@ -1,4 +1,5 @@
-"""Robot strategies: ``none`` (no robots in the building), ``greedy`` (scripted, full map knowledge)
+"""Robot strategies: ``none`` (no robots in the building), ``greedy`` (scripted, full map knowledge),
+``lookahead`` / ``lookahead-oracle`` (greedy with decision-time rollouts on sampled / true futures)
 and learned policies (a path: ``results/ID/policy.pt``, a checkpoint, a run folder or an ``.onnx``
 export). A scripted strategy drives a ``Simulation`` through ``act(sim)`` before each tick; a learned
 one plays its episodes through ``FirescapeEnv`` (:mod:`firescape.policies.learned`)."""
@@ -7,9 +8,15 @@ from __future__ import annotations
 
 from firescape.policies.base import Strategy
 from firescape.policies.greedy import GreedyStrategy
+from firescape.policies.lookahead import Lookahead, LookaheadOracle
 from firescape.policies.none import NoRobots
 
-SCRIPTED = {"none": NoRobots, "greedy": GreedyStrategy}
+SCRIPTED = {
+    "none": NoRobots,
+    "greedy": GreedyStrategy,
+    "lookahead": Lookahead,
+    "lookahead-oracle": LookaheadOracle,
+}
 
 
 def is_learned(name: str) -> bool:

@@ -352,6 +352,17 @@ class GreedyStrategy:
         self._chosen[robot] = best
         return best
 
+    def way_targets(self, sim: Simulation, robot: int) -> list[tuple[float, float, int]]:
+        """Every way out of the robot's floor as (x_m, y_m, command): where a robot leading there
+        drives to and what it tells its team (exits, stair-down and, with ``up_and_over``, stair-up doors)."""
+        b = sim.building
+        cs = b.cell_size_m
+        out = []
+        for way in self._ways[robot]:
+            r, c = divmod(way.goal, b.cols)
+            out.append(((c + 0.5) * cs, (r + 0.5) * cs, int(way.command)))
+        return out
+
     # ------------------------------------------------------------------ acting
     def act(self, sim: Simulation, *, apply: bool = True) -> None:
         """Plan (every ``act_every_ticks`` ticks) and, with ``apply``, send the robots their targets and

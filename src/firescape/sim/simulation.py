@@ -10,6 +10,7 @@ ticks a ``step()`` loop would pass without looking in one compiled call (same re
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -21,6 +22,7 @@ from firescape.sim.config import SimConfig
 from firescape.sim.fire import (
     FireMode,
     FireScenario,
+    FireSource,
     PlacementOutcome,
     check_level_fits,
     difficulty,
@@ -961,6 +963,26 @@ class Simulation:
         sim._views()
         sim._tick_state = sim._kernel_state()
         return copies
+
+    def resample_future(self, seed: int) -> None:
+        """Give this simulation (a fork, say) a future of its own from ``seed``: new fire-spread and
+        behaviour draws and, for a level, its sources still to come at random valid cells of random
+        floors (as random fire places them). The past and the present state are kept."""
+        rng = np.random.default_rng([int(seed), 0xF0F0])
+        self._rng = rng
+        self._fire_seed = int(rng.integers(2**62)) & (2**63 - 1)
+        self._kernel_seed = int(rng.integers(2**62))
+        level = self.fire.level
+        if self.fire.mode == FireMode.LEVEL and level is not None and self._slots_done < len(level.sources):
+            sources = list(level.sources)
+            for k in range(self._slots_done, len(sources)):
+                found = self._random_valid_cell()
+                if found is not None:
+                    sources[k] = FireSource(sources[k].time_s, *found)
+            self.fire = dataclasses.replace(
+                self.fire, level=dataclasses.replace(level, sources=tuple(sources))
+            )
+        self._tick_state = self._kernel_state()
 
     def run(self, controller=None) -> EpisodeResult:
         """Step to the end, calling ``controller.act(self)`` before each tick if given."""
