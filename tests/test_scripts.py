@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import os
 import subprocess
 import sys
@@ -26,3 +27,24 @@ def test_deaths_by_stairwell_accounts_for_every_person_of_every_episode() -> Non
     assert {r[0] for r in rows} <= {"north", "south", "none"} and {r[3] for r in rows} & {"evacuated"}
     assert all(r[2] in ("team", "alone") for r in rows)
     assert any(r[0] != "none" and r[1] in ("2", "3") for r in rows)  # people came down the stairs
+
+
+def test_the_lookahead_probe_pairs_the_oracle_with_greedy_and_resumes_its_csv(tmp_path: Path) -> None:
+    env = {**os.environ, "NUMBA_NUM_THREADS": "1"}
+    out = tmp_path / "probe.csv"
+    cmd = [sys.executable, str(ROOT / "scripts" / "lookahead_probe.py"), "--level", "L3", "--episodes", "1"]
+    cmd += ["--futures", "0", "--window", "40", "--out", str(out)]
+    first = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True, timeout=600)
+    with out.open() as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 1 and rows[0]["level"] == "L3" and int(rows[0]["decisions"]) > 0
+    row = {k: float(v) for k, v in rows[0].items() if k != "level"}
+    # the oracle's bound is on the score it maximises: 100 x survival rate + global health
+    assert row["lookahead_survival"] + row["lookahead_global_health"] >= (
+        row["greedy_survival"] + row["greedy_global_health"]
+    )
+    again = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True, timeout=600)
+    with out.open() as fh:
+        assert len(list(csv.DictReader(fh))) == 1  # the episode on record is not played again
+    assert "seed 0" in first.stderr and "seed 0" not in again.stderr
+    assert again.stdout.splitlines()[1].split()[:2] == ["L3", "1"]

@@ -65,6 +65,9 @@ def test_a_resampled_future_keeps_the_present_and_redraws_the_sources_to_come() 
     while not fork.done and fork.t_s < 60.0:
         fork.step()
     assert fork.t_s > sim.t_s  # the fork runs on its own
+    known, _ = sim.fork(greedy)
+    known.resample_future(7, sources=False)
+    assert known.fire.level.sources == past
 
 
 def test_lookahead_strategies_are_scripted_strategies_by_name() -> None:

@@ -16,7 +16,9 @@ strategy a robot could follow. With ``futures = M > 0`` each alternative is scor
 ``M`` sampled futures (new spread and behaviour draws, and every source still to come at a random
 valid cell of a random floor), the same ``M`` for every alternative of a decision, seeded from the
 episode's seed and the tick: what a planner that knows the building, the people and today's fire, but
-not the future, can do.
+not the future, can do. With ``resample_sources`` off, a level's sources still to come stay where the
+level puts them (a planner that knows the level file but not how the fire spreads); ``margin`` asks an
+alternative to beat the best so far by more than that many score points, against choosing by noise.
 """
 
 from __future__ import annotations
@@ -39,6 +41,8 @@ class LookaheadSettings:
     window_s: float = 10.0  # how long a chosen alternative is held before the robots choose again
     futures: int = 3  # sampled futures per alternative; 0: the true future (an oracle)
     fetch_candidates: int = 3  # the nearest people in no team a robot may drive to instead
+    margin: float = 0.0  # an alternative must beat the best so far by more than this (score points)
+    resample_sources: bool = True  # sampled futures draw a level's sources still to come anew
 
 
 class LookaheadStrategy:
@@ -90,7 +94,7 @@ class LookaheadStrategy:
             pick = None
             for target in self._candidates(sim, robot):
                 score = self._score(sim, {**chosen, robot: target}, until_tick, futures)
-                if score > best:
+                if score > best + self.settings.margin:
                     best, pick = score, target
             if pick is not None:
                 chosen[robot] = pick
@@ -121,7 +125,7 @@ class LookaheadStrategy:
         for seed in futures or [None]:
             fork, greedy = sim.fork(self.greedy)
             if seed is not None:
-                fork.resample_future(seed)
+                fork.resample_future(seed, sources=self.settings.resample_sources)
             while not fork.done and fork.tick < until_tick:
                 _act(fork, greedy, chosen)
                 fork.advance(max_ticks=min(greedy.ticks_to_next_act(fork), until_tick - fork.tick))

@@ -964,16 +964,21 @@ class Simulation:
         sim._tick_state = sim._kernel_state()
         return copies
 
-    def resample_future(self, seed: int) -> None:
+    def resample_future(self, seed: int, *, sources: bool = True) -> None:
         """Give this simulation (a fork, say) a future of its own from ``seed``: new fire-spread and
-        behaviour draws and, for a level, its sources still to come at random valid cells of random
-        floors (as random fire places them). The past and the present state are kept."""
+        behaviour draws and, for a level with ``sources``, its sources still to come at random valid
+        cells of random floors (as random fire places them). The past and the present are kept."""
         rng = np.random.default_rng([int(seed), 0xF0F0])
         self._rng = rng
         self._fire_seed = int(rng.integers(2**62)) & (2**63 - 1)
         self._kernel_seed = int(rng.integers(2**62))
         level = self.fire.level
-        if self.fire.mode == FireMode.LEVEL and level is not None and self._slots_done < len(level.sources):
+        if (
+            sources
+            and self.fire.mode == FireMode.LEVEL
+            and level is not None
+            and self._slots_done < len(level.sources)
+        ):
             sources = list(level.sources)
             for k in range(self._slots_done, len(sources)):
                 found = self._random_valid_cell()

@@ -1,0 +1,174 @@
+"""How much can the robots' decisions add over greedy? Greedy and the lookahead robots
+(:mod:`firescape.sim.lookahead`) on the same episodes, paired by seed.
+
+    python scripts/lookahead_probe.py --level L4 L5 --episodes 10 --futures 0      # the oracle
+    python scripts/lookahead_probe.py --level L4 L5 --episodes 10 --futures 3      # sampled futures
+
+One CSV row per episode (``--out``, appended; a rerun skips the rows already there) and a table of
+the means and the paired gains with their standard errors. ``--futures 0`` scores every alternative
+on the episode's true future (an upper bound, not a strategy a robot could follow).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+FIELDS = [
+    "level",
+    "seed",
+    "futures",
+    "resample_sources",
+    "margin",
+    "window_s",
+    "greedy_survival",
+    "greedy_global_health",
+    "lookahead_survival",
+    "lookahead_global_health",
+    "decisions",
+    "overrides",
+    "wall_s",
+]
+
+
+def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]:
+    from firescape.building import default_building
+    from firescape.sim.fire import FireScenario
+    from firescape.sim.greedy import GreedyStrategy
+    from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
+    from firescape.sim.simulation import Simulation
+
+    level, seed, futures, resample_sources, margin, window_s = job
+    t0 = time.perf_counter()
+    sim = Simulation(default_building(), fire=FireScenario.from_name(level), robots=True)
+    out: dict[str, object] = {
+        "level": level,
+        "seed": seed,
+        "futures": futures,
+        "resample_sources": int(resample_sources),
+        "margin": margin,
+        "window_s": window_s,
+    }
+    settings = LookaheadSettings(
+        window_s=window_s, futures=futures, margin=margin, resample_sources=resample_sources
+    )
+    for name, strategy in (("greedy", GreedyStrategy()), ("lookahead", LookaheadStrategy(settings))):
+        sim.reset(seed)
+        strategy.reset(sim)
+        while not sim.done:
+            strategy.act(sim)
+            sim.advance(max_ticks=strategy.ticks_to_next_act(sim))
+        result = sim.result()
+        out[f"{name}_survival"] = 100.0 * result.survival_rate
+        out[f"{name}_global_health"] = result.global_health
+    out["decisions"] = strategy.decisions
+    out["overrides"] = strategy.overrides_chosen
+    out["wall_s"] = round(time.perf_counter() - t0, 1)
+    return out
+
+
+def _mean_sem(values: list[float]) -> tuple[float, float]:
+    n = len(values)
+    mean = sum(values) / n
+    var = sum((v - mean) ** 2 for v in values) / (n - 1) if n > 1 else float("nan")
+    return mean, math.sqrt(var / n) if n > 1 else float("nan")
+
+
+def summarise(rows: list[dict[str, object]]) -> str:
+    lines = [
+        f"{'level':6} {'n':>3}  {'greedy surv.':>12}  {'lookahead':>9}  {'gain':>12}  "
+        f"{'greedy GH':>9}  {'lookahead':>9}  {'gain':>12}  overrides"
+    ]
+    levels = sorted({str(r["level"]) for r in rows})
+    for level in [*levels, "all"]:
+        mine = [r for r in rows if level in ("all", r["level"])]
+        if not mine:
+            continue
+        gs = [float(r["greedy_survival"]) for r in mine]
+        ls = [float(r["lookahead_survival"]) for r in mine]
+        gh = [float(r["greedy_global_health"]) for r in mine]
+        lh = [float(r["lookahead_global_health"]) for r in mine]
+        ds, ss = _mean_sem([b - a for a, b in zip(gs, ls, strict=True)])
+        dh, sh = _mean_sem([b - a for a, b in zip(gh, lh, strict=True)])
+        share = sum(int(r["overrides"]) for r in mine) / max(1, sum(int(r["decisions"]) for r in mine))
+        lines.append(
+            f"{level:6} {len(mine):>3}  {_mean_sem(gs)[0]:>12.1f}  {_mean_sem(ls)[0]:>9.1f}  "
+            f"{ds:>+6.1f} ± {ss:<4.1f}  {_mean_sem(gh)[0]:>9.2f}  {_mean_sem(lh)[0]:>9.2f}  "
+            f"{dh:>+6.2f} ± {sh:<4.2f}  {100 * share:.0f} %"
+        )
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--level", nargs="+", default=["L1", "L2", "L3", "L4", "L5"])
+    ap.add_argument("--episodes", type=int, default=10, help="seeds --seed .. --seed + N - 1 per level")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--futures", type=int, default=3, help="sampled futures per alternative; 0: the true one")
+    ap.add_argument("--keep-sources", action="store_true", help="sampled futures keep the level's sources")
+    ap.add_argument("--margin", type=float, default=0.0, help="score points an alternative must gain")
+    ap.add_argument("--window", type=float, default=10.0, help="seconds a choice is held")
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--out", type=Path, default=None, help="CSV of one row per episode (appended)")
+    args = ap.parse_args(argv)
+    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+
+    def key(level: str, seed: int) -> tuple:
+        return (level, seed, args.futures, int(not args.keep_sources), args.margin, args.window)
+
+    done: dict[tuple, dict[str, object]] = {}
+    if args.out is not None and args.out.exists():
+        with args.out.open(newline="") as fh:
+            for raw in csv.DictReader(fh):
+                if None in raw.values() or not raw.get("wall_s"):
+                    continue  # a row cut short by an interruption
+                k = (raw["level"], int(raw["seed"]), int(raw["futures"]), int(raw["resample_sources"]))
+                k = (*k, float(raw["margin"]), float(raw["window_s"]))
+                done[k] = raw
+    jobs = [
+        (level, seed, args.futures, not args.keep_sources, args.margin, args.window)
+        for level in args.level
+        for seed in range(args.seed, args.seed + args.episodes)
+        if key(level, seed) not in done
+    ]
+    seeds = range(args.seed, args.seed + args.episodes)
+    rows = [done[key(level, s)] for level in args.level for s in seeds if key(level, s) in done]
+    sink = None
+    if args.out is not None:
+        # the rows kept, rewritten atomically (drops a row cut short), then new rows appended
+        tmp = args.out.with_name(args.out.name + ".tmp")
+        with tmp.open("w", newline="") as fh:
+            kept = csv.DictWriter(fh, fieldnames=FIELDS)
+            kept.writeheader()
+            kept.writerows(done.values())
+        os.replace(tmp, args.out)
+        sink = args.out.open("a", newline="")
+        writer = csv.DictWriter(sink, fieldnames=FIELDS)
+    try:
+        with ProcessPoolExecutor(max_workers=max(1, args.workers)) as pool:
+            for row in pool.map(_episode, jobs):
+                rows.append(row)
+                if sink is not None:
+                    writer.writerow(row)
+                    sink.flush()
+                print(
+                    f"{row['level']} seed {row['seed']}: greedy {row['greedy_survival']:.1f} %, "
+                    f"lookahead {row['lookahead_survival']:.1f} % ({row['wall_s']} s)",
+                    file=sys.stderr,
+                    flush=True,
+                )
+    finally:
+        if sink is not None:
+            sink.close()
+    print(summarise(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
