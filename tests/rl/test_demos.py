@@ -100,3 +100,16 @@ def test_demos_driven_by_a_learned_policy_are_labelled_by_greedy_and_merge_onto_
 def test_merging_demos_of_another_env_is_an_error_naming_the_file_and_keys(demo_file, tmp_path):
     with pytest.raises(DemoError, match=r"greedy.npz.*population"):
         record_demos(1, tmp_path / "x.npz", env={**ENV, "population": 9}, seed=0, merge=demo_file)
+
+
+def test_the_lookahead_teacher_moves_and_labels_the_robots_and_is_named_in_the_file(tmp_path):
+    path = tmp_path / "lookahead.npz"
+    short = {**ENV, "sim": {"max_duration_s": 60.0}}
+    demos, _ = record_demos(1, path, env=short, seed=0, teacher="lookahead")
+    part = load_demos(path).meta["parts"][-1]
+    assert part["teacher"] == part["driver"] == "lookahead" and part["episodes"] == 1
+    assert demos.steps > 5 and np.abs(demos.target).max() <= 1.0
+    greedy, _ = record_demos(1, tmp_path / "greedy.npz", env=short, seed=0)
+    assert greedy.meta["parts"][-1]["teacher"] == "greedy"
+    with pytest.raises(ValueError, match="unknown teacher 'oracle'"):
+        record_demos(1, tmp_path / "x.npz", env=ENV, teacher="oracle")

@@ -250,6 +250,15 @@ def build_parser() -> argparse.ArgumentParser:
     demos.add_argument(
         "--merge", metavar="FILE.npz", help="start from the steps of this demonstrations file (same env)"
     )
+    demos.add_argument(
+        "--teacher",
+        choices=("greedy", "lookahead"),
+        default="greedy",
+        help=(
+            "who labels the steps (and moves the robots without --driver): greedy (default), or "
+            "lookahead (greedy with rollouts on sampled futures; about 100x slower)"
+        ),
+    )
     demos.set_defaults(handler=_cmd_record_demos)
 
     ship = sub.add_parser(
@@ -775,7 +784,13 @@ def _cmd_record_demos(args: argparse.Namespace) -> int:
             if getattr(args, key) is not None:
                 env[key] = getattr(args, key)
         demos, wall_s = record_demos(
-            args.episodes, args.out, env=env, seed=args.seed, driver=args.driver, merge=args.merge
+            args.episodes,
+            args.out,
+            env=env,
+            seed=args.seed,
+            driver=args.driver,
+            merge=args.merge,
+            teacher=args.teacher,
         )
     except (ConfigError, ValueError, OSError) as exc:
         raise UsageError(str(exc)) from None
@@ -783,7 +798,7 @@ def _cmd_record_demos(args: argparse.Namespace) -> int:
         print(f"{PROG}: interrupted; nothing written to {args.out}", file=sys.stderr)
         return EXIT_INTERRUPTED
     part = demos.meta["parts"][-1]
-    who = "greedy" if args.driver is None else f"{args.driver} (labelled by greedy)"
+    who = args.teacher if args.driver is None else f"{args.driver} (labelled by {args.teacher})"
     merged = f", {demos.meta['episodes']} episodes in all with {args.merge}" if args.merge else ""
     print(
         f"demonstrations: {args.out} ({args.episodes} episodes driven by {who}, survival "

@@ -123,6 +123,7 @@ def record_demos(
     progress: Callable[[int], None] | None = None,
     driver: str | Path | None = None,
     merge: str | Path | None = None,
+    teacher: str = "greedy",
 ) -> tuple[Demos, float]:
     """Record ``episodes`` greedy episodes (seeds ``seed``, ``seed + 1``, ...) through the env built
     from ``env`` (``firescape.parallel_env`` keywords; ``training`` defaults to True, as in training)
@@ -132,11 +133,16 @@ def record_demos(
     robots, its actions sampled and seeded by the episode's seed, while every step is labelled with
     what greedy would do there (DAgger's aggregation step, ours): the clone then learns to recover
     from the states its own mistakes lead to. ``merge`` prepends the steps of an earlier
-    demonstrations file recorded on the same env."""
+    demonstrations file recorded on the same env. ``teacher`` is who labels (and, without a driver,
+    moves) the robots: ``greedy``, or ``lookahead`` (greedy with decision-time rollouts on three
+    sampled futures, :mod:`firescape.sim.lookahead`; about 100x slower to record)."""
     from firescape.env.config import EnvConfig
     from firescape.env.firescape_env import FirescapeEnv
     from firescape.policies.greedy import GreedySettings, GreedyStrategy
+    from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
 
+    if teacher not in ("greedy", "lookahead"):
+        raise ConfigError(f"record-demos: unknown teacher '{teacher}': expected greedy or lookahead")
     kwargs = {"training": True, **(env or {})}
     config = EnvConfig.from_kwargs(**kwargs)
     if config.fire.value == "adversary":
@@ -160,7 +166,14 @@ def record_demos(
     survival = []
     for k in range(episodes):
         obs, infos = e.reset(seed=seed + k)
-        greedy = GreedyStrategy(GreedySettings(act_every_ticks=1))
+        if teacher == "lookahead":
+            greedy = LookaheadStrategy(
+                LookaheadSettings(futures=3),
+                greedy=GreedySettings(act_every_ticks=1),
+                rollout_greedy=GreedySettings(),
+            )
+        else:
+            greedy = GreedyStrategy(GreedySettings(act_every_ticks=1))
         greedy.reset(e.sim)
         first = True
         episode = None
@@ -201,7 +214,8 @@ def record_demos(
         "episodes": int(episodes),
         "seeds": [int(seed), int(seed + episodes - 1)],
         "survival": float(np.nanmean(survival)) if survival else float("nan"),
-        "driver": str(driver) if driver is not None else "greedy",
+        "driver": str(driver) if driver is not None else teacher,
+        "teacher": teacher,
     }
     parts = [part]
     if earlier is not None:
@@ -217,7 +231,7 @@ def record_demos(
         "episodes": int(sum(p["episodes"] for p in parts)),
         "seeds": [int(seed), int(seed + episodes - 1)] if earlier is None else earlier.meta["seeds"],
         "greedy_survival": _greedy_survival(parts),
-        "strategy": "greedy (act_every_ticks 1, at the env's decision points)",
+        "strategy": f"{teacher} (at the env's decision points)",
         "parts": parts,
     }
     demos = Demos(**arrays, meta=meta)

@@ -52,7 +52,10 @@ class LookaheadStrategy:
     robots_present = True
 
     def __init__(
-        self, settings: LookaheadSettings | None = None, greedy: GreedySettings | None = None
+        self,
+        settings: LookaheadSettings | None = None,
+        greedy: GreedySettings | None = None,
+        rollout_greedy: GreedySettings | None = None,
     ) -> None:
         self.settings = settings or LookaheadSettings()
         if self.settings.window_s <= 0 or self.settings.futures < 0 or self.settings.fetch_candidates < 0:
@@ -60,6 +63,9 @@ class LookaheadStrategy:
                 f"LookaheadSettings: window_s must be > 0 and the counts >= 0, got {self.settings}"
             )
         self.greedy = GreedyStrategy(greedy)
+        # the greedy robots of the rollouts (default: the same as the robots' own); e.g. the demo
+        # recorder's greedy acts at every env decision, its rollouts' every act_every_ticks
+        self._rollout_greedy = rollout_greedy
         self.overrides_chosen = 0  # alternatives chosen over greedy's decision, this episode
         self.decisions = 0  # robot decisions made, this episode
         self.expected_score = float("nan")  # the chosen plan's score at the last decision
@@ -124,6 +130,8 @@ class LookaheadStrategy:
         total = 0.0
         for seed in futures or [None]:
             fork, greedy = sim.fork(self.greedy)
+            if self._rollout_greedy is not None:
+                greedy.settings = self._rollout_greedy
             if seed is not None:
                 fork.resample_future(seed, sources=self.settings.resample_sources)
             while not fork.done and fork.tick < until_tick:
