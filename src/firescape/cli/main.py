@@ -93,8 +93,8 @@ def _add_episode_args(parser: argparse.ArgumentParser) -> None:
         default="greedy",
         metavar="NAME",
         help=(
-            "the strategy: none, greedy, a shipped policy (rlr, arlr, rlr-b, rlr-o, arlr-b, arlr-o) or a "
-            "policy path (default: greedy)"
+            "the strategy: none, greedy, lookahead, lookahead-oracle, a shipped policy (rlr, arlr, rlr-b, "
+            "rlr-o, arlr-b, arlr-o) or a policy path (default: greedy)"
         ),
     )
     parser.add_argument(
@@ -141,10 +141,11 @@ def build_parser() -> argparse.ArgumentParser:
         default=["greedy"],
         metavar="NAME",
         help=(
-            "one or more strategies: none, greedy, a shipped policy (rlr = rlr-o, arlr = arlr-o, rlr-b, "
-            "arlr-b), or a learned policy (results/ID/policy.pt, a checkpoint, a run folder, or an .onnx "
-            "export); a learned policy's actions are sampled, seeded by the episode's seed; "
-            "NAME:deterministic plays the mean action (default: greedy)"
+            "one or more strategies: none, greedy, lookahead (greedy with rollouts on sampled futures; "
+            "slow), lookahead-oracle (rollouts on the true future: a bound), a shipped policy (rlr = "
+            "rlr-o, arlr = arlr-o, rlr-b, arlr-b), or a learned policy (results/ID/policy.pt, a "
+            "checkpoint, a run folder, or an .onnx export); a learned policy's actions are sampled, "
+            "seeded by the episode's seed; NAME:deterministic plays the mean action (default: greedy)"
         ),
     )
     run.add_argument(
