@@ -167,20 +167,20 @@ def record_demos(
     for k in range(episodes):
         obs, infos = e.reset(seed=seed + k)
         if teacher == "lookahead":
-            greedy = LookaheadStrategy(
+            labeller = LookaheadStrategy(
                 LookaheadSettings(futures=3),
                 greedy=GreedySettings(act_every_ticks=1),
                 rollout_greedy=GreedySettings(),
             )
         else:
-            greedy = GreedyStrategy(GreedySettings(act_every_ticks=1))
-        greedy.reset(e.sim)
+            labeller = GreedyStrategy(GreedySettings(act_every_ticks=1))
+        labeller.reset(e.sim)
         first = True
         episode = None
         if drive is not None:
             drive.reset(seed + k)
         while e.agents:
-            greedy.act(e.sim)
+            labeller.act(e.sim)
             sim = e.sim
             grid, vector = _robot_obs(obs, robots)
             alive = np.array([r in e.agents for r in robots])

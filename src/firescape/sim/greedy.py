@@ -355,13 +355,7 @@ class GreedyStrategy:
     def way_targets(self, sim: Simulation, robot: int) -> list[tuple[float, float, int]]:
         """Every way out of the robot's floor as (x_m, y_m, command): where a robot leading there
         drives to and what it tells its team (exits, stair-down and, with ``up_and_over``, stair-up doors)."""
-        b = sim.building
-        cs = b.cell_size_m
-        out = []
-        for way in self._ways[robot]:
-            r, c = divmod(way.goal, b.cols)
-            out.append(((c + 0.5) * cs, (r + 0.5) * cs, int(way.command)))
-        return out
+        return [(*_cell_centre(sim, way.goal), int(way.command)) for way in self._ways[robot]]
 
     # ------------------------------------------------------------------ acting
     def act(self, sim: Simulation, *, apply: bool = True) -> None:
@@ -443,12 +437,11 @@ class GreedyStrategy:
         return phase
 
     def _go(self, sim: Simulation, robot: int, cell: int, command: Command) -> None:
-        cs = sim.building.cell_size_m
-        r, c = divmod(int(cell), sim.building.cols)
-        self.plan_xy[robot] = ((c + 0.5) * cs, (r + 0.5) * cs)
+        x_m, y_m = _cell_centre(sim, cell)
+        self.plan_xy[robot] = (x_m, y_m)
         self.plan_command[robot] = int(command)
         if self._apply:
-            sim.set_robot_target(robot, (c + 0.5) * cs, (r + 0.5) * cs)
+            sim.set_robot_target(robot, x_m, y_m)
             sim.set_robot_command(robot, command)
 
     def _near_fire(self, sim: Simulation, robot: int) -> np.ndarray:
@@ -496,6 +489,13 @@ class GreedyStrategy:
             self.settings.plan_walk_mps,
         )
         return (int(person), int(cell)) if person >= 0 else (-1, None)
+
+
+def _cell_centre(sim: Simulation, cell: int) -> tuple[float, float]:
+    """The centre (x_m, y_m) of a floor's flat (row * cols + col) cell."""
+    cs = sim.building.cell_size_m
+    r, c = divmod(int(cell), sim.building.cols)
+    return (c + 0.5) * cs, (r + 0.5) * cs
 
 
 @njit(cache=True)

@@ -265,8 +265,7 @@ class Simulation:
         # the burning cells, in a zero-padded buffer that the fire kernel also reads as uint64 words
         n_cells = nf * rows * cols
         buf = np.zeros(-(-n_cells // 8) * 8, dtype=np.bool_)
-        self._burning = buf[:n_cells].reshape(nf, rows, cols)
-        self._burn_words = buf.view(np.uint64)
+        self._tie_burning(buf, (nf, rows, cols))
         # burning cells with nothing left to ignite round them (found by the fire kernel)
         self._burn_dead = np.zeros(len(buf), dtype=np.bool_)
         self._dead_words = self._burn_dead.view(np.uint64)
@@ -946,6 +945,12 @@ class Simulation:
             invalid_placements=self._invalid_placements,
         )
 
+    def _tie_burning(self, buf: np.ndarray, shape: tuple[int, ...]) -> None:
+        """The burning cells as a (floor, row, col) view of the zero-padded ``buf``, which the fire
+        kernel also reads as uint64 words."""
+        self._burning = buf[: math.prod(shape)].reshape(shape)
+        self._burn_words = buf.view(np.uint64)
+
     def fork(self, *holders: object) -> tuple[Simulation, ...]:
         """An independent copy of this simulation that goes on bit for bit as this one would, with
         copies of ``holders`` (a strategy, say) whose references into it point at the copy; the
@@ -957,8 +962,7 @@ class Simulation:
         # re-tie the buffers the fire kernel reads through two views (a deep copy splits them)
         buf = np.zeros(len(sim._burn_dead), dtype=np.bool_)
         buf[: sim._burning.size] = sim._burning.reshape(-1)
-        sim._burning = buf[: sim._burning.size].reshape(sim._burning.shape)
-        sim._burn_words = buf.view(np.uint64)
+        sim._tie_burning(buf, sim._burning.shape)
         sim._dead_words = sim._burn_dead.view(np.uint64)
         sim._views()
         sim._tick_state = sim._kernel_state()
@@ -970,7 +974,7 @@ class Simulation:
         cells of random floors (as random fire places them). The past and the present are kept."""
         rng = np.random.default_rng([int(seed), 0xF0F0])
         self._rng = rng
-        self._fire_seed = int(rng.integers(2**62)) & (2**63 - 1)
+        self._fire_seed = int(rng.integers(2**62))
         self._kernel_seed = int(rng.integers(2**62))
         level = self.fire.level
         if (
@@ -979,14 +983,12 @@ class Simulation:
             and level is not None
             and self._slots_done < len(level.sources)
         ):
-            sources = list(level.sources)
-            for k in range(self._slots_done, len(sources)):
+            drawn = list(level.sources)
+            for k in range(self._slots_done, len(drawn)):
                 found = self._random_valid_cell()
                 if found is not None:
-                    sources[k] = FireSource(sources[k].time_s, *found)
-            self.fire = dataclasses.replace(
-                self.fire, level=dataclasses.replace(level, sources=tuple(sources))
-            )
+                    drawn[k] = FireSource(drawn[k].time_s, *found)
+            self.fire = dataclasses.replace(self.fire, level=dataclasses.replace(level, sources=tuple(drawn)))
         self._tick_state = self._kernel_state()
 
     def run(self, controller=None) -> EpisodeResult:
