@@ -9,7 +9,14 @@ result as it is (a refactor, a speed-up) must leave unchanged.
 - env: ``vector_env(6, fire="adversary")`` for 150 batched steps of seeded random actions; every
   observation array, reward, termination, truncation and info in order (auto-resets included);
 - csv: ``firescape run --strategy none greedy --level L1 L3 L5 --episodes 6`` (the CSV it writes,
-  which holds no wall-clock column).
+  which holds no wall-clock column);
+- learned: ``firescape run --strategy rlr arlr --level L3 --episodes 2`` (the shipped learned robots,
+  sampled actions: policy loading, observations and the episode runner);
+- train: a short ``firescape train`` of ``configs/train/arlr_basic.yaml`` shrunk to two envs, one
+  worker and small buffers, so that both the robots (MA-POCA) and the fire adversary (PPO) update
+  twice; every tensor of the final ``policy.pt`` and of the newest checkpoint (its wall time left out);
+- exp: ``firescape experiment exp2 --strategies none greedy --levels L1 L4 --episodes 3`` (its
+  episode rows, aggregates and ANOVA files; the report, which holds wall time, is left out).
 """
 
 from __future__ import annotations
@@ -28,6 +35,8 @@ from pathlib import Path  # noqa: E402
 
 import gymnasium  # noqa: E402
 import numpy as np  # noqa: E402
+import torch  # noqa: E402
+import yaml  # noqa: E402
 
 import firescape  # noqa: E402
 from firescape.building import default_building  # noqa: E402
@@ -40,6 +49,19 @@ SIM_SAMPLE_EVERY = 50
 ENV_COUNT = 6
 ENV_STEPS = 150
 CSV_ARGS = ["--strategy", "none", "greedy", "--level", "L1", "L3", "L5", "--episodes", "6"]
+LEARNED_ARGS = ["--strategy", "rlr", "arlr", "--level", "L3", "--episodes", "2"]
+EXP_ARGS = ["--strategies", "none", "greedy", "--levels", "L1", "L4", "--episodes", "3", "--workers", "1"]
+EXP_FILES = ("episodes.csv", "aggregates.csv", "anova.csv")
+TRAIN_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "train" / "arlr_basic.yaml"
+TRAIN_SHRINK = {
+    "num_envs": 2,
+    "workers": 1,
+    "max_steps": 1024,
+    "checkpoint_interval": 512,
+    "summary_freq": 512,
+    "robots": {"batch_size": 128, "buffer_size": 512},
+    "fire": {"batch_size": 128, "buffer_size": 512},
+}
 
 
 def _feed(h, obj) -> None:
@@ -120,17 +142,91 @@ def env_digest() -> str:
     return h.hexdigest()
 
 
-def csv_digest() -> str:
+def _cli(args: list[str]) -> None:
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        rc = cli_main(args)
+    if rc != 0:
+        raise SystemExit(f"digest: firescape {' '.join(args)} exited with status {rc}")
+
+
+def _run_csv_digest(run_args: list[str]) -> str:
     with tempfile.TemporaryDirectory(prefix="firescape-digest-") as tmp:
         out = Path(tmp) / "runs.csv"
-        with contextlib.redirect_stdout(io.StringIO()):  # the summary table
-            rc = cli_main(["run", *CSV_ARGS, "--out", str(out), "--no-progress"])
-        if rc != 0:
-            raise SystemExit(f"digest: firescape run exited with status {rc}")
+        _cli(["run", *run_args, "--out", str(out), "--no-progress"])
         return hashlib.md5(out.read_bytes()).hexdigest()
 
 
-DIGESTS = {"sim": sim_digest, "env": env_digest, "csv": csv_digest}
+def csv_digest() -> str:
+    return _run_csv_digest(CSV_ARGS)
+
+
+def learned_digest() -> str:
+    return _run_csv_digest(LEARNED_ARGS)
+
+
+def _merge(base: dict, over: dict) -> dict:
+    merged = dict(base)
+    for key, value in over.items():
+        merged[key] = _merge(base[key], value) if isinstance(value, dict) else value
+    return merged
+
+
+CLOCK_KEYS = ("wall_time_s",)  # checkpoint entries that hold wall-clock time, not results
+
+
+def _feed_weights(h, path: Path) -> None:
+    state = torch.load(path, map_location="cpu", weights_only=True)
+    for key in CLOCK_KEYS:
+        state.pop(key, None)
+    _feed(h, _tensors_to_arrays(state))
+
+
+def _tensors_to_arrays(obj):
+    if isinstance(obj, torch.Tensor):
+        return obj.detach().cpu().numpy()
+    if isinstance(obj, dict):
+        return {key: _tensors_to_arrays(value) for key, value in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_tensors_to_arrays(item) for item in obj]
+    return obj
+
+
+def train_digest() -> str:
+    config = _merge(yaml.safe_load(TRAIN_CONFIG.read_text()), TRAIN_SHRINK)
+    with tempfile.TemporaryDirectory(prefix="firescape-digest-") as tmp:
+        config_path = Path(tmp) / "train.yaml"
+        config_path.write_text(yaml.safe_dump(config, sort_keys=False))
+        results = Path(tmp) / "results"
+        _cli(["train", str(config_path), "--run-id", "digest", "--results", str(results), "--no-progress"])
+        run = results / "digest"
+        h = hashlib.md5()
+        _feed_weights(h, run / "policy.pt")
+        checkpoints = sorted((run / "checkpoints").glob("*.pt"))
+        if not checkpoints:
+            raise SystemExit(f"digest: no checkpoint in {run / 'checkpoints'}")
+        _feed_weights(h, checkpoints[-1])
+        return h.hexdigest()
+
+
+def exp_digest() -> str:
+    with tempfile.TemporaryDirectory(prefix="firescape-digest-") as tmp:
+        out = Path(tmp) / "exp2"
+        _cli(["experiment", "exp2", *EXP_ARGS, "--out", str(out), "--no-progress"])
+        h = hashlib.md5()
+        for name in EXP_FILES:
+            h.update(name.encode())
+            h.update((out / name).read_bytes())
+        return h.hexdigest()
+
+
+DIGESTS = {
+    "sim": sim_digest,
+    "env": env_digest,
+    "csv": csv_digest,
+    "learned": learned_digest,
+    "train": train_digest,
+    "exp": exp_digest,
+}
 
 
 def main() -> None:
@@ -140,7 +236,7 @@ def main() -> None:
     for name in args.only:
         t0 = time.perf_counter()
         digest = DIGESTS[name]()
-        print(f"{name:<4} {digest}  ({time.perf_counter() - t0:.1f} s)", flush=True)
+        print(f"{name:<7} {digest}  ({time.perf_counter() - t0:.1f} s)", flush=True)
 
 
 if __name__ == "__main__":
