@@ -109,9 +109,7 @@ def github_anchor(heading: str) -> str:
     """The anchor GitHub gives a Markdown heading: lower case, punctuation dropped, spaces to '-'."""
     text = re.sub(r"`([^`]*)`", r"\1", heading.strip().lower())
     text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", text)
-    kept = "".join(
-        ch for ch in text if ch in " -_" or unicodedata.category(ch)[0] in "LN"
-    )
+    kept = "".join(ch for ch in text if ch in " -_" or unicodedata.category(ch)[0] in "LN")
     return kept.replace(" ", "-")
 
 
@@ -162,3 +160,28 @@ def test_no_doc_names_a_machine_path():
     for path in markdown_files():
         text = path.read_text(encoding="utf-8")
         assert "/work/" not in text and "/tmp/" not in text, f"{path.relative_to(ROOT)} names a machine path"
+
+
+def design_sections() -> set[str]:
+    text = DESIGN.read_text(encoding="utf-8")
+    return set(re.findall(r"^#{2,3} (\d+(?:\.\d+)?)\.? ", text, flags=re.MULTILINE))
+
+
+def test_every_design_citation_in_the_code_names_a_section_that_exists():
+    sections = design_sections()
+    assert {"1", "1.2", "1.4", "1.7", "2.1", "2.4", "2.5", "4", "5"} <= sections
+    cited = 0
+    for folder in ("src", "tests", "benchmarks", "scripts"):
+        for path in sorted((ROOT / folder).rglob("*")):
+            if path.suffix not in {".py", ".yaml"} or "__pycache__" in path.parts or path == Path(__file__):
+                continue
+            text = path.read_text(encoding="utf-8")
+            assert not re.search(r"\bSPEC\b", text), (
+                f"{path.relative_to(ROOT)} cites a SPEC not in the repository"
+            )
+            for section in re.findall(r"docs/design\.md §(\d+(?:\.\d+)?)", text):
+                cited += 1
+                assert section in sections, (
+                    f"{path.relative_to(ROOT)} cites docs/design.md §{section}, not there"
+                )
+    assert cited >= 18

@@ -1,4 +1,4 @@
-"""The shipped default building (SPEC section 1.2)."""
+"""The shipped default building (docs/design.md §1.2)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Reward bookkeeping (SPEC §2.4, eq. 3-6 and 10), recomputed independently from the simulator's events.
+"""Reward bookkeeping (docs/design.md §2.4, eq. 3-6, 10) recomputed independently from the simulator's events.
 
 Each episode is played with seeded random actions while ``env.sim.step`` is wrapped to record, after
 every tick, what happened (evacuations with the health they left with, deaths, navigations with the

@@ -1,4 +1,4 @@
-"""Means, standard errors, ANOVA and the difficulty h (SPEC §5)."""
+"""Means, standard errors, ANOVA and the difficulty h (docs/design.md §5)."""
 
 from __future__ import annotations
 

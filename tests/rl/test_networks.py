@@ -1,4 +1,4 @@
-"""Networks on the env's real observation shapes (SPEC §4, Fig. 3)."""
+"""Networks on the env's real observation shapes (docs/design.md §4, Fig. 3)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""PPO loss terms on hand-made numbers and the linear schedules (SPEC §4, eq. 7)."""
+"""PPO loss terms on hand-made numbers and the linear schedules (docs/design.md §4, eq. 7)."""
 
 from __future__ import annotations
 

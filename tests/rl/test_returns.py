@@ -1,4 +1,4 @@
-"""GAE and lambda-returns against plain Python loops (SPEC §4)."""
+"""GAE and lambda-returns against plain Python loops (docs/design.md §4)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Behaviour of people, robots, stairs and fire on tiny hand-drawn buildings (SPEC §1)."""
+"""Behaviour of people, robots, stairs and fire on tiny hand-drawn buildings (docs/design.md §1)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
-"""Radiant heat near flames (SPEC §1.4): health drains fast within the heat radius of a burning cell,
-and a death from it is a fire death; smoke alone still kills at 200 s."""
+"""Radiant heat near flames (docs/design.md §1.4): health drains fast within the heat radius of a
+burning cell, and a death from it is a fire death; smoke alone still kills at 200 s."""
 
 from __future__ import annotations
 

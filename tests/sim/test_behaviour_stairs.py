@@ -1,4 +1,4 @@
-"""Stairs (SPEC §1.2): transit time from the flight's length and each person's own stair speed, the
+"""Stairs (docs/design.md §1.2): transit time from the flight's length and each person's own stair speed, the
 stairwell's flow limit, and the up-and-over route of a person a robot sends upstairs."""
 
 from __future__ import annotations

@@ -12,7 +12,7 @@ from firescape.sim.config import ConfigError, SimConfig
 
 
 class FireControl(Enum):
-    """Who places the fire sources (SPEC §2.5)."""
+    """Who places the fire sources (docs/design.md §2.5)."""
 
     ADVERSARY = "adversary"  # the `fire` agent (ARLR training)
     RANDOM = "random"  # uniformly random valid cells (RLR training, Experiment 1)

@@ -9,12 +9,12 @@ Observation space       ``Dict(grid=Box(0, 1, (F, 3, G, G)), vector=Box(-1, 1, (
 State space             ``Box(-1, 1, (D_state,))``
 ======================  ==================================================================
 
-A building burns (SPEC §1); its people, who do not know the building, look for the way out. One
+A building burns (docs/design.md §1); its people, who do not know the building, look for the way out. One
 robot per floor (``robot_k`` on floor k + 1) can lead them: people who see it follow it, and leave
 it for a door that matches its command. The robots share the group reward; an optional
 adversarial ``fire`` agent places the fire sources.
 
-Decisions are event-driven (SPEC §2.1): ``step()`` advances the simulator tick by tick until some
+Decisions are event-driven (docs/design.md §2.1): ``step()`` advances the simulator tick by tick until some
 robot reaches its target or comes within 1 m of fire, a robot has gone ``max_decision_interval_s``
 without a decision, a robot is destroyed, a fire source is due (fire="adversary"), or the episode
 ends. Every live robot acts at every step (``infos[agent]["needs_action"]`` is True); the fire

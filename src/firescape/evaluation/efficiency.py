@@ -1,4 +1,4 @@
-"""The evacuation efficiency E(R, h) of eq. 12 and its calibration (§III-E-2, SPEC §5).
+"""The evacuation efficiency E(R, h) of eq. 12 and its calibration (§III-E-2, docs/design.md §5).
 
     E(R, h) = (b^(R/α) / c + h² / (k α²)) / β
 

@@ -14,7 +14,7 @@ resuming refuses a file whose rows for the requested episodes were made from oth
 files written before these columns existed have another header and are refused on resume.
 
 :func:`summarise` turns rows into per-(strategy, level) means and standard errors of the six metrics
-of SPEC §5; :func:`format_summary` prints them as ``mean ± sem``.
+of docs/design.md §5; :func:`format_summary` prints them as ``mean ± sem``.
 """
 
 from __future__ import annotations
@@ -63,7 +63,7 @@ COLUMNS: tuple[str, ...] = (
 _INT_COLUMNS = frozenset({"seed", "smoke_deaths", "fire_deaths", "spread_fires", "evacuated", "population"})
 _STR_COLUMNS = frozenset({"strategy", "level", "building", "inputs"})
 
-# The six metrics of SPEC §5 that the summary reports, with their table headings.
+# The six metrics of docs/design.md §5 that the summary reports, with their table headings.
 METRICS: tuple[str, ...] = (
     "smoke_deaths",
     "fire_deaths",

@@ -1,4 +1,4 @@
-"""Statistics of SPEC §5: means with standard errors and the one-way ANOVA of Experiment 2."""
+"""Statistics of docs/design.md §5: means with standard errors and the one-way ANOVA of Experiment 2."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Policy and value networks (SPEC §4, the paper's Fig. 3).
+"""Policy and value networks (docs/design.md §4, the paper's Fig. 3).
 
 Observation path: every floor's grid ``(C, H, W)`` goes through its own :class:`GridEncoder` (ML-Agents'
 "simple" visual encoder: conv 8x8 stride 4 -> 16 channels, conv 4x4 stride 2 -> 32 channels, dense to the
@@ -140,7 +140,7 @@ class ObservationEncoder(nn.Module):
     """Per-floor grid encoders + (normalised) vector -> MLP of ``layers`` x ``hidden`` (Swish activations).
 
     ``grid_shape`` is one observation's ``(F, C, H, W)``; ``vector_dim`` its vector length (0 for none).
-    ``normalize`` puts a :class:`RunningNorm` on the vector (SPEC: robots True, fire False).
+    ``normalize`` puts a :class:`RunningNorm` on the vector (docs/design.md §4: robots True, fire False).
     ``forward`` accepts an observation mapping ``{"grid", "vector"}`` or the two tensors.
     """
 

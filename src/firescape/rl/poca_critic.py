@@ -1,4 +1,4 @@
-"""MA-POCA critic: centralised value and per-agent counterfactual baselines (SPEC §4).
+"""MA-POCA critic: centralised value and per-agent counterfactual baselines (docs/design.md §4).
 
 The critic follows the structure of ML-Agents' MA-POCA (Cohen et al., "On the Use and Misuse of
 Absorbing States in Multi-agent Reinforcement Learning", 2021):

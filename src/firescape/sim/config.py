@@ -1,4 +1,4 @@
-"""Simulator settings: every number SPEC §1 leaves open, with its default and its unit."""
+"""Simulator settings: every number the paper leaves open, with its default and unit (docs/design.md §1.7)."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ class ConfigError(ValueError):
 
 @dataclass(frozen=True)
 class SimConfig:
-    """World settings. Defaults follow SPEC.md; the ones marked (ours) there are choices of ours."""
+    """World settings. Defaults and what each means: docs/design.md §1.7, Decisions (ours)."""
 
     dt_s: float = 0.1
     max_duration_s: float = 300.0

@@ -1,4 +1,4 @@
-"""``Simulation``: the world of SPEC §1 advanced one tick at a time, with no RL attached.
+"""``Simulation``: the world of docs/design.md §1 advanced one tick at a time, with no RL attached.
 
 State lives in arrays (one entry per person, robot or cell); each tick runs the compiled kernels of
 ``firescape.sim.kernels``. Robots are driven from outside through ``set_robot_target`` and
@@ -78,7 +78,7 @@ class EventTally:
 
 @dataclass(frozen=True)
 class EpisodeResult:
-    """The metrics of SPEC §5 for one finished (or stopped) episode."""
+    """The metrics of docs/design.md §5 for one finished (or stopped) episode."""
 
     population: int
     evacuated: int
@@ -121,7 +121,7 @@ class Simulation:
 
     Args:
         building: the building to simulate.
-        config: world settings (SPEC §1 defaults).
+        config: world settings (defaults: docs/design.md §1.7).
         fire: where fire sources come from (default: random valid cells).
         robots: whether the building has its guidance robots (False for the no-robot baseline).
         population: total head count overriding the building's own (spread evenly over floors).

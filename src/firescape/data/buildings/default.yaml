@@ -1,4 +1,4 @@
-# firescape default building (SPEC section 1.2).
+# firescape default building (docs/design.md §1.2).
 #
 # Main structure 60 m wide x 40 m deep (map rows 5-44), two stairwells outside it: north (rows 1-4,
 # near the east end) and south (rows 45-48, near the west end). Each stairwell is a small ':' landing

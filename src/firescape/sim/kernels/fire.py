@@ -2,7 +2,7 @@
 the harm to the people inside (death on a burning cell, smoke damage each tick, radiant heat near
 flames).
 
-Radiant heat (SPEC §1.4): a person on a cell within ``heat_radius_m`` of a burning cell (centre to
+Radiant heat (docs/design.md §1.4): a person on a cell within ``heat_radius_m`` of a burning cell (centre to
 centre) loses ``heat_damage_per_s`` on top of smoke: one rate over the zone, which on a 1 m grid is
 the flame's neighbours. 1.5 m is about where a burning 1 m² cell (some 250 kW, 30 % radiated, point
 source) falls to the 2.5 kW/m² tenability limit of ISO 13571; beside a fire front the flux is well

@@ -340,7 +340,7 @@ def tally_events(
     ev_fire,
     ev_destroyed,
 ):
-    """Add the rewards of the last tick's events to the agents' pending rewards (SPEC §2.4).
+    """Add the rewards of the last tick's events to the agents' pending rewards (docs/design.md §2.4).
 
     The learning interface's event terms (eq. 3-6 and 10) computed where the events are, so that
     ``advance`` need not stop at every evacuation or death. ``pending[k] = (group, individual)`` of
