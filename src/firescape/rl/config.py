@@ -18,8 +18,9 @@ and the key path)::
     torch_threads: 1           # torch threads while collecting (the env workers use the other cores)
     update_threads: 1          # torch threads during an update
 
-Values the paper's Table II gives are the defaults here; everything else is marked (ours) in the
-README. ``TrainConfig.to_dict()`` is what is saved as ``results/ID/config.yaml``.
+Values the paper's Table II gives are the defaults here; everything else is ours, with its reason in
+docs/design.md §4 and docs/learning.md. ``TrainConfig.to_dict()`` is what is saved as
+``results/ID/config.yaml``.
 """
 
 from __future__ import annotations
