@@ -1,5 +1,5 @@
 """Count the pinned: people who stood in a 1.5 m box, not queueing, for their last 60 s inside and
-did not get out (``firescape.evaluation.stalls``). A script, not a test.
+did not get out (``firescape.sim.stalls``). A script, not a test.
 
     python benchmarks/pinned.py [--building default] [--level none L1] [--strategy none greedy]
                                 [--seeds 20] [--list]
@@ -17,7 +17,7 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")  # before numba is imported
 import argparse  # noqa: E402
 
 from firescape.building import default_building, generate_building  # noqa: E402
-from firescape.evaluation.stalls import StallWatch  # noqa: E402
+from firescape.sim.stalls import StallWatch  # noqa: E402
 from firescape.policies import make_strategy  # noqa: E402
 from firescape.sim.fire import FireMode, FireScenario  # noqa: E402
 from firescape.sim.simulation import Simulation  # noqa: E402

@@ -1,5 +1,5 @@
 """How much can the robots' decisions add over greedy? Greedy and the lookahead robots
-(:mod:`firescape.sim.lookahead`) on the same episodes, paired by seed.
+(:mod:`firescape.strategies.lookahead`) on the same episodes, paired by seed.
 
     python scripts/lookahead_probe.py --level L4 L5 --episodes 10 --futures 0      # the oracle
     python scripts/lookahead_probe.py --level L4 L5 --episodes 10 --futures 3      # sampled futures
@@ -40,8 +40,8 @@ FIELDS = [
 def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]:
     from firescape.building import default_building
     from firescape.sim.fire import FireScenario
-    from firescape.sim.greedy import GreedyStrategy
-    from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
+    from firescape.strategies.planner import GreedyStrategy
+    from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
     from firescape.sim.simulation import Simulation
 
     level, seed, futures, resample_sources, margin, window_s = job

@@ -198,7 +198,7 @@ def test_torch_threads_are_restored_after_a_serial_episode(policy):
 
 
 def test_an_exp2_config_may_list_a_policy_among_its_strategies(policy, tmp_path):
-    from firescape.evaluation.experiments import exp2_config_from_dict, run_exp2
+    from firescape.evaluation.experiments.exp2 import exp2_config_from_dict, run_exp2
 
     config = exp2_config_from_dict(
         {

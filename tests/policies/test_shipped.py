@@ -14,7 +14,7 @@ from policytools import train_tiny_run  # noqa: E402
 
 from firescape.building import default_building  # noqa: E402
 from firescape.evaluation import run_episodes  # noqa: E402
-from firescape.evaluation.experiments import strategy_label  # noqa: E402
+from firescape.evaluation.experiments.exp2 import strategy_label  # noqa: E402
 from firescape.evaluation.fingerprint import _digest, strategy_digest  # noqa: E402
 from firescape.evaluation.shipping import CARD_FORMAT, ShipError, ship_policy  # noqa: E402
 from firescape.policies import is_learned, make_strategy  # noqa: E402

@@ -5,8 +5,8 @@ import pytest
 
 from firescape.building import default_building
 from firescape.sim.fire import FireScenario
-from firescape.sim.greedy import GreedyStrategy
 from firescape.sim.simulation import Simulation
+from firescape.strategies.planner import GreedyStrategy
 
 
 def _play(sim: Simulation, greedy: GreedyStrategy, until_s: float = np.inf) -> None:

@@ -520,7 +520,7 @@ def _cmd_validate(args: argparse.Namespace) -> int:
 
 def _cmd_calibrate(args: argparse.Namespace) -> int:
     from firescape.building import default_building, load_building
-    from firescape.evaluation.efficiency import calibrate, save_constants
+    from firescape.evaluation.experiments.efficiency import calibrate, save_constants
 
     try:
         building = load_building(args.building) if args.building else default_building()
@@ -556,7 +556,7 @@ _EXP_ONLY = {
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
-    from firescape.evaluation.experiments import (
+    from firescape.evaluation.experiments.exp2 import (
         ExperimentConfigError,
         exp2_config_from_dict,
         load_exp2_config,
@@ -573,7 +573,11 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     overrides = {key: getattr(args, key) for key in keys if getattr(args, key) is not None}
     try:
         if args.name == "exp1":
-            from firescape.evaluation.exp1 import exp1_config_from_dict, load_exp1_config, run_exp1
+            from firescape.evaluation.experiments.exp1 import (
+                exp1_config_from_dict,
+                load_exp1_config,
+                run_exp1,
+            )
 
             load, from_dict, run = load_exp1_config, exp1_config_from_dict, run_exp1
         else:
@@ -595,8 +599,12 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
 
 
 def _cmd_experiment_rewards(args: argparse.Namespace) -> int:
-    from firescape.evaluation.experiments import ExperimentConfigError
-    from firescape.evaluation.rewards import load_rewards_config, rewards_config_from_dict, run_rewards
+    from firescape.evaluation.experiments.exp2 import ExperimentConfigError
+    from firescape.evaluation.experiments.rewards import (
+        load_rewards_config,
+        rewards_config_from_dict,
+        run_rewards,
+    )
 
     others = ("episodes", "workers", "building", *_EXP_ONLY["exp1"], *_EXP_ONLY["exp2"])
     wrong = [key for key in others if getattr(args, key) is not None]
@@ -833,7 +841,7 @@ def _cmd_ship_policy(args: argparse.Namespace) -> int:
 
 
 def _cmd_curves(args: argparse.Namespace) -> int:
-    from firescape.evaluation.rewards import plot_runs
+    from firescape.evaluation.experiments.rewards import plot_runs
 
     for run in args.runs:
         if not Path(run).is_dir():

@@ -41,7 +41,7 @@ Observations
     same world) and, with ``route_features="door_deadlines"`` (ours), two values per stair door: how
     long a team there may still take it and get out ahead of the fire, and its onward route under
     today's flames (``firescape.env.route_features``); ``route_features="greedy_plan"`` (ours) adds,
-    after those, what the scripted greedy robots (``firescape.sim.greedy``, planning alongside but
+    after those, what the scripted greedy robots (``firescape.strategies.planner``, planning alongside but
     moving nothing) would tell this robot now: its target (x, y) and a one-hot of its command (exit,
     downstairs, upstairs), so that a learner can start from the scripted plan and learn where to depart
     from it. Positions map the floor's extent to [-1, 1],
@@ -120,9 +120,9 @@ from firescape.env.observation import fill_flame_grid, fill_world_vector
 from firescape.env.route_features import DoorDeadlines
 from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
-from firescape.sim.greedy import GreedySettings, GreedyStrategy
 from firescape.sim.simulation import EventTally, Simulation
 from firescape.sim.state import Command, PersonStatus
+from firescape.strategies.planner import GreedySettings, GreedyStrategy
 
 FRAME_S = 0.02  # the paper's frame
 GREEDY_PLAN_SIZE = 2 + len(Command)  # route_features="greedy_plan": target (x, y), one-hot command

@@ -6,10 +6,10 @@ one plays its episodes through ``FirescapeEnv`` (:mod:`firescape.policies.learne
 
 from __future__ import annotations
 
-from firescape.policies.base import Strategy
 from firescape.policies.greedy import GreedyStrategy
 from firescape.policies.lookahead import Lookahead, LookaheadOracle
-from firescape.policies.none import NoRobots
+from firescape.strategies.base import Strategy
+from firescape.strategies.none import NoRobots
 
 SCRIPTED = {
     "none": NoRobots,

@@ -135,11 +135,11 @@ def record_demos(
     from the states its own mistakes lead to. ``merge`` prepends the steps of an earlier
     demonstrations file recorded on the same env. ``teacher`` is who labels (and, without a driver,
     moves) the robots: ``greedy``, or ``lookahead`` (greedy with decision-time rollouts on three
-    sampled futures, :mod:`firescape.sim.lookahead`; about 100x slower to record)."""
+    sampled futures, :mod:`firescape.strategies.lookahead`; about 100x slower to record)."""
     from firescape.env.config import EnvConfig
     from firescape.env.firescape_env import FirescapeEnv
     from firescape.policies.greedy import GreedySettings, GreedyStrategy
-    from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
+    from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
 
     if teacher not in ("greedy", "lookahead"):
         raise ConfigError(f"record-demos: unknown teacher '{teacher}': expected greedy or lookahead")

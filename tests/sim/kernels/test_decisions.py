@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from firescape.building import CellType, default_building, generate_building
-from firescape.evaluation.stalls import StallWatch
 from firescape.sim.fire import FireMode, FireScenario
 from firescape.sim.kernels.decisions import steer_to_door
 from firescape.sim.kernels.sight import line_of_sight
 from firescape.sim.simulation import Simulation
+from firescape.sim.stalls import StallWatch
 
 
 def _walk_by_steering(cells_f, x, y, door, max_ratio=2.0, step_m=0.4, max_steps=200):

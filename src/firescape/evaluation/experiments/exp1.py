@@ -24,16 +24,16 @@ import yaml
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape.building import default_building, load_building
-from firescape.evaluation.efficiency import (
+from firescape.evaluation.experiments.efficiency import (
     ConstantsError,
     EfficiencyConstants,
     calibrate,
     load_constants,
     save_constants,
 )
-from firescape.evaluation.experiments import ExperimentConfigError, _write_csv, read_experiment_file
+from firescape.evaluation.experiments.exp2 import ExperimentConfigError, _write_csv, read_experiment_file
+from firescape.evaluation.experiments.statistics import mean_sem
 from firescape.evaluation.runner import run_episodes
-from firescape.evaluation.statistics import mean_sem
 
 PAPER_NOTES = (
     "E >= 1.4: survival about 85-96 % and global health 57.39-66.72 at every difficulty.",

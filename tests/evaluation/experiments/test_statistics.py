@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from firescape.evaluation.statistics import anova_by_level, mean_sem, one_way_anova
+from firescape.evaluation.experiments.statistics import anova_by_level, mean_sem, one_way_anova
 from firescape.sim.fire import difficulty
 
 

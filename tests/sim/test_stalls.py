@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from firescape.evaluation.stalls import StallWatch
+from firescape.sim.stalls import StallWatch
 from firescape.sim.state import PersonStatus, TargetKind
 
 

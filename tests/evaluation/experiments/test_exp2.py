@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from firescape.building import generate_building, save_building
-from firescape.evaluation.experiments import (
+from firescape.evaluation.experiments.exp2 import (
     ExperimentConfigError,
     exp2_config_from_dict,
     load_exp2_config,
@@ -85,14 +85,14 @@ def test_exp2_config_is_strict_and_flags_override_the_file(tmp_path: Path) -> No
 
 
 def test_the_shipped_exp2_config_loads() -> None:
-    cfg = load_exp2_config(Path(__file__).parents[2] / "configs" / "experiments" / "exp2.yaml")
+    cfg = load_exp2_config(Path(__file__).parents[3] / "configs" / "experiments" / "exp2.yaml")
     assert cfg.episodes == 200 and cfg.anova_sample == 40 and cfg.levels == ("L1", "L2", "L3", "L4", "L5")
 
 
 def test_exp2_report_states_the_real_group_sizes_and_titles_the_plot_by_what_was_run(
     small_building: str, tmp_path: Path
 ) -> None:
-    from firescape.evaluation.experiments import bars_title
+    from firescape.evaluation.experiments.exp2 import bars_title
 
     config = dataclasses.replace(_config(small_building, 2), anova_sample=40)
     result = run_exp2(config, tmp_path, progress=False)
@@ -105,7 +105,7 @@ def test_exp2_report_states_the_real_group_sizes_and_titles_the_plot_by_what_was
 
 
 def test_remaining_health_and_evacuation_time_are_linear_twins_and_others_are_not() -> None:
-    from firescape.evaluation.experiments import linear_twins
+    from firescape.evaluation.experiments.exp2 import linear_twins
 
     rows = [
         {"remaining_health": 100 - 0.5 * t, "evacuation_time_s": t, "survival_rate": s}
@@ -120,7 +120,7 @@ def test_remaining_health_and_evacuation_time_are_linear_twins_and_others_are_no
 
 
 def test_reports_name_learned_strategies_by_run_id_not_by_path() -> None:
-    from firescape.evaluation.experiments import strategy_label
+    from firescape.evaluation.experiments.exp2 import strategy_label
 
     assert strategy_label("greedy") == "greedy"
     assert strategy_label("/home/someone/results/arlr_o/policy.pt") == "arlr_o"

@@ -40,7 +40,7 @@ import yaml
 from scipy import stats
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
-from firescape.evaluation.experiments import ExperimentConfigError, read_experiment_file
+from firescape.evaluation.experiments.exp2 import ExperimentConfigError, read_experiment_file
 
 GROUP_REWARD = "Environment/Group Cumulative Reward"
 SCALARS = (
@@ -71,7 +71,7 @@ PAPER_NOTES = (
 )
 POLICY_FILE = "policy.pt"
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
-_PROJECT_ROOT = Path(__file__).resolve().parents[3]  # the checkout (src layout), for configs/train/...
+_PROJECT_ROOT = Path(__file__).resolve().parents[4]  # the checkout (src layout), for configs/train/...
 
 Trainer = Callable[..., Any]
 

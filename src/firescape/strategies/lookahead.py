@@ -27,9 +27,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from firescape.sim.greedy import GreedySettings, GreedyStrategy
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import PersonStatus
+from firescape.strategies.planner import GreedySettings, GreedyStrategy
 
 _Target = tuple[float, float, int]  # x_m, y_m, command
 

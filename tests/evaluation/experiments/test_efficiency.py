@@ -10,7 +10,7 @@ import pytest
 
 from firescape.building import default_building, generate_building
 from firescape.env.rewards import resolved_weights
-from firescape.evaluation.efficiency import (
+from firescape.evaluation.experiments.efficiency import (
     ConstantsError,
     EfficiencyConstants,
     best_case_reward,
@@ -85,7 +85,7 @@ def test_the_greedy_worst_case_is_no_better_than_its_random_start() -> None:
     building = generate_building(3, rows=20, cols=24, population_per_floor=5)
     sim = Simulation(building, fire=FireScenario(FireMode.EXTERNAL))
     weights = resolved_weights("optimized")
-    from firescape.evaluation.efficiency import play_with_fires
+    from firescape.evaluation.experiments.efficiency import play_with_fires
 
     worst, fires = greedy_worst_case(sim, "greedy", 4, weights, candidates=2)
     assert play_with_fires(sim, "greedy", 4, fires, weights) == worst  # deterministic replay

@@ -11,9 +11,9 @@ import pytest
 from scipy import stats
 
 from firescape.cli.main import main
-from firescape.evaluation import rewards
-from firescape.evaluation.experiments import ExperimentConfigError
-from firescape.evaluation.rewards import (
+from firescape.evaluation.experiments import rewards
+from firescape.evaluation.experiments.exp2 import ExperimentConfigError
+from firescape.evaluation.experiments.rewards import (
     GROUP_REWARD,
     align_curves,
     load_rewards_config,
@@ -23,7 +23,7 @@ from firescape.evaluation.rewards import (
     run_rewards,
 )
 
-SHIPPED = Path(__file__).parents[2] / "configs" / "experiments" / "rewards.yaml"
+SHIPPED = Path(__file__).parents[3] / "configs" / "experiments" / "rewards.yaml"
 
 
 def curve_value(method: str, seed: int, step: int) -> float:
@@ -297,7 +297,7 @@ def test_a_curve_logged_at_one_step_is_drawn_as_a_point(tmp_path) -> None:
     import numpy as np
     from PIL import Image
 
-    from firescape.evaluation.rewards import plot_curves
+    from firescape.evaluation.experiments.rewards import plot_curves
 
     one = {"grid": np.array([64]), "mean": np.array([5.0]), "sem": np.array([np.nan]), "seeds": [0]}
     paths = plot_curves(

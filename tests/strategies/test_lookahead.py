@@ -5,14 +5,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_greedy import cut_at, two_wells
+from test_planner import cut_at, two_wells
 
 from firescape.building import default_building
 from firescape.policies import make_strategy
 from firescape.policies.greedy import GreedyStrategy
 from firescape.sim.fire import FireScenario
-from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
 from firescape.sim.simulation import Simulation
+from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
 
 
 def _score(sim: Simulation) -> float:

@@ -8,8 +8,13 @@ from pathlib import Path
 import pytest
 
 from firescape.building import generate_building, save_building
-from firescape.evaluation.exp1 import difficulty_bands, exp1_config_from_dict, load_exp1_config, run_exp1
-from firescape.evaluation.experiments import ExperimentConfigError
+from firescape.evaluation.experiments.exp1 import (
+    difficulty_bands,
+    exp1_config_from_dict,
+    load_exp1_config,
+    run_exp1,
+)
+from firescape.evaluation.experiments.exp2 import ExperimentConfigError
 
 
 @pytest.fixture(scope="module")
@@ -78,7 +83,7 @@ def test_difficulty_bands_split_by_quantiles() -> None:
 
 
 def test_exp1_config_is_strict_and_the_shipped_file_loads(tmp_path: Path) -> None:
-    shipped = Path(__file__).parents[2] / "configs" / "experiments" / "exp1.yaml"
+    shipped = Path(__file__).parents[3] / "configs" / "experiments" / "exp1.yaml"
     cfg = load_exp1_config(shipped)
     assert cfg.episodes == 1000 and cfg.strategy == "greedy" and cfg.thresholds == (1.0, 1.1, 1.2, 1.3, 1.4)
     assert load_exp1_config(shipped, episodes=5).episodes == 5

@@ -22,8 +22,8 @@ import yaml
 from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape._yaml import read_yaml
 from firescape.building import default_building, load_building
+from firescape.evaluation.experiments.statistics import AnovaResult, anova_by_level, mean_sem
 from firescape.evaluation.runner import METRICS, run_episodes
-from firescape.evaluation.statistics import AnovaResult, anova_by_level, mean_sem
 
 ANOVA_METRICS = ("survival_rate", "global_health", "remaining_health", "evacuation_time_s")
 METRIC_TITLES = {

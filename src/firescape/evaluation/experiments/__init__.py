@@ -1,0 +1,3 @@
+"""The paper's experiments on top of the episode runner: Experiment 1 (:mod:`.exp1`, with its
+efficiency constants calibrated by :mod:`.efficiency`), Experiment 2 (:mod:`.exp2`), the reward
+comparison (:mod:`.rewards`) and their statistics (:mod:`.statistics`)."""
