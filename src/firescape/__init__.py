@@ -8,11 +8,10 @@ from __future__ import annotations
 
 from typing import Any
 
+from firescape._version import __version__
 from firescape.building import default_building, generate_building, load_building
 from firescape.sim.config import SimConfig
 from firescape.sim.simulation import Simulation
-
-__version__ = "0.1.0"
 
 _LAZY = {
     "parallel_env": ("firescape.env", "parallel_env"),
@@ -35,6 +34,7 @@ def __getattr__(name: str) -> Any:
 
 __all__ = [
     "SimConfig",
+    "__version__",
     "Simulation",
     "default_building",
     "env",

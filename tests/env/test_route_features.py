@@ -12,8 +12,8 @@ from firescape.building import default_building
 from firescape.building.model import CellType
 from firescape.env.firescape_env import FirescapeEnv
 from firescape.env.route_features import DoorDeadlines, DoorDeadlineSettings
-from firescape.policies.greedy import GreedySettings
 from firescape.sim.routes import timed_arrival_s
+from firescape.strategies.planner import GreedySettings
 
 
 def _random_play(route_features: str, seed: int) -> list[tuple]:
@@ -128,7 +128,7 @@ def test_the_greedy_plan_adds_the_door_deadlines_then_five_plan_values_and_chang
 
 
 def test_the_greedy_plan_is_what_the_greedy_robots_then_do():
-    from firescape.policies.greedy import GreedyStrategy
+    from firescape.strategies.planner import GreedyStrategy
 
     env = FirescapeEnv(fire="level", level="L3", route_features="greedy_plan")
     b = env.sim.building

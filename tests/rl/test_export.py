@@ -16,9 +16,9 @@ from policytools import save_policy, tiny_actor  # noqa: E402
 
 from firescape.building import default_building  # noqa: E402
 from firescape.evaluation import run_episodes  # noqa: E402
-from firescape.policies.learned import ONNX_FORMAT, LearnedStrategyError, load_learned  # noqa: E402
 from firescape.rl.export import check_onnx, export_onnx  # noqa: E402
 from firescape.rl.policy_io import load_policy  # noqa: E402
+from firescape.rl.policy_runtime import ONNX_FORMAT, LearnedStrategyError, load_learned  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -9,10 +9,10 @@ from test_planner import cut_at, two_wells
 
 from firescape.building import default_building
 from firescape.policies import make_strategy
-from firescape.policies.greedy import GreedyStrategy
 from firescape.sim.fire import FireScenario
 from firescape.sim.simulation import Simulation
 from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
+from firescape.strategies.planner import GreedyStrategy
 
 
 def _score(sim: Simulation) -> float:

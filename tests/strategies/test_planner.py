@@ -8,12 +8,12 @@ import pytest
 
 from firescape.building import default_building
 from firescape.building.model import Building, Rect
-from firescape.policies.greedy import GreedySettings, GreedyStrategy, Phase
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireMode, FireScenario, FireSource, Level
 from firescape.sim.routes import fire_costs, route_costs, stair_partner_flat
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, PersonStatus, TargetKind
+from firescape.strategies.planner import GreedySettings, GreedyStrategy, Phase
 
 # Two floors joined by a west and an east stairwell; the only exit is in floor 1's south wall near
 # the west stairwell's foot, so the west stairwell is the cheaper way down until fire cuts floor

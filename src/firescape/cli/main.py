@@ -19,9 +19,10 @@ import argparse
 import signal
 import sys
 from collections.abc import Sequence
-from importlib import metadata
 from pathlib import Path
 from typing import NoReturn
+
+from firescape._version import __version__
 
 PROG = "firescape"
 EXIT_USAGE = 2
@@ -40,10 +41,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _version() -> str:
-    try:
-        return metadata.version("firescape")
-    except metadata.PackageNotFoundError:
-        return "unknown"
+    return __version__
 
 
 def _positive_int(text: str) -> int:

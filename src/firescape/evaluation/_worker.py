@@ -56,12 +56,13 @@ def restore_writeable(building: Any, writeable: dict[str, bool]) -> None:
 
 def play(episode: Any) -> dict[str, Any]:
     """Play one episode on this worker's simulation for the episode's (strategy, level)."""
-    from firescape.evaluation.runner import _new_simulation, _play
+    # imported here, not at the top: the worker must set NUMBA_NUM_THREADS before Numba loads
+    from firescape.evaluation.episode import new_simulation, play_episode
 
     sims = _STATE["sims"]
     key = (episode.strategy, episode.level, episode.reward)
     if key not in sims:
-        sims[key] = _new_simulation(
+        sims[key] = new_simulation(
             _STATE["building"],
             episode.strategy,
             episode.level,
@@ -69,7 +70,7 @@ def play(episode: Any) -> dict[str, Any]:
             _STATE["config"],
             episode.reward,
         )
-    return _play(sims[key], episode, _STATE["building"].name)
+    return play_episode(sims[key], episode, _STATE["building"].name)
 
 
 class RayWorker:

@@ -26,7 +26,6 @@ import multiprocessing
 import os
 import time
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -36,8 +35,15 @@ from tqdm import tqdm
 from firescape.building.model import Building
 from firescape.evaluation import _worker
 from firescape.evaluation import fingerprint as fp
+from firescape.evaluation.episode import (
+    Episode,
+    check_level_building,
+    level_scenario,
+    new_simulation,
+    play_episode,
+)
+from firescape.policies import make_strategy
 from firescape.sim.config import SimConfig
-from firescape.sim.fire import FireScenario, LevelError
 from firescape.sim.simulation import Simulation
 
 # The per-episode CSV columns, in order.
@@ -95,23 +101,6 @@ class ResultsFileError(ValueError):
     """The results CSV cannot be used as asked (exists, wrong header, malformed row); names the file."""
 
 
-@dataclass(frozen=True)
-class _Episode:
-    """One requested episode; ``index`` is its place in the requested order."""
-
-    index: int
-    strategy: str
-    level: str  # the level as given (a name or a path)
-    label: str  # the level's label as written in the CSV
-    seed: int
-    reward: str = "optimized"  # the reward variant of the group_return column
-    inputs: str = ""  # the fingerprint of what the row is made from (firescape.evaluation.fingerprint)
-
-    @property
-    def key(self) -> tuple[int, str, str]:
-        return (self.seed, self.strategy, self.label)
-
-
 def _as_list(value: str | Iterable[str], what: str) -> list[str]:
     items = [value] if isinstance(value, str) else list(value)
     if not items:
@@ -123,89 +112,6 @@ def _as_list(value: str | Iterable[str], what: str) -> list[str]:
         if item not in unique:
             unique.append(item)
     return unique
-
-
-def _scenario(level: str) -> FireScenario:
-    """``FireScenario.from_name`` with an unreadable shipped level reported as a LevelError."""
-    try:
-        return FireScenario.from_name(level)
-    except LevelError:
-        raise
-    except OSError as exc:
-        raise LevelError(f"level '{level}': cannot read its level file ({exc})") from None
-
-
-def check_level_building(scenario: FireScenario, building: Building) -> None:
-    """A level file's ``building:`` must name the building it is used on: its name, or its file's
-    stem (``default`` for the shipped building); a LevelError naming both otherwise."""
-    level = scenario.level
-    if level is None:
-        return
-    stem = Path(building.source).stem if building.source and not building.source.startswith("<") else ""
-    if level.building in (building.name, stem):
-        return
-    where = level.source_file or level.name
-    suggestion = stem or building.name
-    raise LevelError(
-        f"{where}: level '{level.name}' is made for building '{level.building}', not '{building.name}'; "
-        f"set its 'building:' to '{suggestion}' if it fits, or use --level random"
-    )
-
-
-def _make_strategy(name: str):
-    from firescape.policies import make_strategy  # imported late: policies import the simulator
-
-    return make_strategy(name)
-
-
-def _new_simulation(
-    building: Building,
-    strategy: str,
-    level: str,
-    population: int | None,
-    config: SimConfig | None,
-    reward: str = "optimized",
-) -> Any:
-    """The ``Simulation`` a scripted strategy's episodes run on, or, for a learned strategy, its
-    ``LearnedEpisodes`` (the policy bound to a ``FirescapeEnv`` of this run; checks its shapes)."""
-    made = _make_strategy(strategy)
-    if hasattr(made, "bind"):  # a learned strategy plays through FirescapeEnv
-        _scenario(level)  # a bad level is reported as for the scripted strategies
-        return made.bind(building, level, population=population, config=config, reward=reward)
-    robots = made.robots_present
-    return Simulation(building, config=config, fire=_scenario(level), robots=robots, population=population)
-
-
-def _play(sim: Any, episode: _Episode, building_name: str) -> dict[str, Any]:
-    """Run one episode on ``sim`` with a fresh strategy and return its CSV row (with R, the
-    cumulative group reward under ``episode.reward``'s weights, summed after every tick with events).
-    A learned strategy's ``LearnedEpisodes`` plays the episode through its env (R: the env's
-    cumulative group reward, under the same weights)."""
-    from firescape.env.rewards import group_reward, resolved_weights
-
-    if not isinstance(sim, Simulation):
-        result, group_return = sim.play(episode.seed)
-    else:
-        weights = resolved_weights(episode.reward)
-        strategy = _make_strategy(episode.strategy)
-        sim.reset(episode.seed)
-        strategy.reset(sim)
-        group_return = 0.0
-        next_act = getattr(strategy, "ticks_to_next_act", None)
-        while not sim.done:  # Simulation.run, with the group reward summed as it goes
-            strategy.act(sim)
-            # the ticks until the strategy acts again in one compiled call; it stops after any tick
-            # with events, so every event tick is still seen
-            sim.advance(max_ticks=next_act(sim) if next_act is not None else 1)
-            if sim.had_events:
-                group_return += group_reward(sim.events, sim.people_health, weights)
-        result = sim.result()
-    row: dict[str, Any] = {"seed": episode.seed, "strategy": episode.strategy, "level": episode.label}
-    row.update(result.as_row())
-    row["building"] = building_name
-    row["group_return"] = group_return
-    row["inputs"] = episode.inputs
-    return {column: row[column] for column in COLUMNS}
 
 
 # --------------------------------------------------------------------------------------------------
@@ -384,13 +290,13 @@ class EpisodeRun:
         self.config = config
         self.progress = bool(progress)
         self.workers = int(workers)
-        made = {name: _make_strategy(name) for name in strategies}  # unknown names fail here
+        made = {name: make_strategy(name) for name in strategies}  # unknown names fail here
         # one simulation per (strategy, level); building it checks the level, population and building
         self._sims: dict[tuple[str, str], Simulation] = {}
         labels: dict[str, str] = {}
         level_digests: dict[str, str] = {}
         for level in levels:
-            scenario = _scenario(level)
+            scenario = level_scenario(level)
             labels[level] = scenario.label
             level_digests[level] = fp.level_digest(scenario)
             same = [other for other in labels if other != level and labels[other] == labels[level]]
@@ -402,7 +308,7 @@ class EpisodeRun:
             check_level_building(scenario, building)
         for strategy in strategies:
             for level in levels:
-                self._sims[(strategy, level)] = _new_simulation(
+                self._sims[(strategy, level)] = new_simulation(
                     building, strategy, level, population, config, reward
                 )
         common = {
@@ -421,7 +327,7 @@ class EpisodeRun:
             for level in levels
         }
         self.episodes = [
-            _Episode(i, strategy, level, labels[level], seed, reward, inputs[(strategy, level)])
+            Episode(i, strategy, level, labels[level], seed, reward, inputs[(strategy, level)])
             for i, (strategy, level, seed) in enumerate(
                 (st, lv, sd) for st in strategies for lv in levels for sd in seed_list
             )
@@ -484,7 +390,7 @@ class EpisodeRun:
             self.done[key] = row
 
     @property
-    def pending(self) -> list[_Episode]:
+    def pending(self) -> list[Episode]:
         """The requested episodes that the results file does not hold yet, in order."""
         return [e for e in self.episodes if e.key not in self.done]
 
@@ -515,7 +421,9 @@ class EpisodeRun:
                 self._run_ray(todo, results, sink, bar)
             elif self.workers == 1 or len(todo) <= 1:
                 for episode in todo:
-                    row = _play(self._sims[(episode.strategy, episode.level)], episode, self.building.name)
+                    row = play_episode(
+                        self._sims[(episode.strategy, episode.level)], episode, self.building.name
+                    )
                     self._finish(episode, row, results, sink, bar)
             else:
                 self._run_parallel(todo, results, sink, bar)
@@ -526,8 +434,9 @@ class EpisodeRun:
         return [results[e.index] for e in self.episodes]
 
     def _finish(
-        self, episode: _Episode, row: dict[str, Any], results: dict, sink: _CsvSink | None, bar: tqdm
+        self, episode: Episode, row: dict[str, Any], results: dict, sink: _CsvSink | None, bar: tqdm
     ) -> None:
+        row = {column: row[column] for column in COLUMNS}
         results[episode.index] = row
         self.done[episode.key] = row
         if sink is not None:
@@ -538,7 +447,7 @@ class EpisodeRun:
         bar.set_postfix_str(f"{episode.strategy} on {episode.label}, {rate:,.0f} ticks/s", refresh=False)
         bar.update(1)
 
-    def _run_parallel(self, todo: list[_Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
+    def _run_parallel(self, todo: list[Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
         # spawn, not fork: a forked child would inherit the parent's Numba thread pool
         context = multiprocessing.get_context("spawn")
         with concurrent.futures.ProcessPoolExecutor(
@@ -555,7 +464,7 @@ class EpisodeRun:
                 pool.shutdown(wait=True, cancel_futures=True)
                 raise
 
-    def _run_ray(self, todo: list[_Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
+    def _run_ray(self, todo: list[Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
         """Play the episodes on Ray actors (one Numba thread each): a local Ray with ``workers``
         CPUs, or the cluster at ``address`` (Ray's own conventions, e.g. "auto" or "ray://host:10001")."""
         import ray

@@ -1,22 +1,16 @@
-"""Robot strategies: ``none`` (no robots in the building), ``greedy`` (scripted, full map knowledge),
-``lookahead`` / ``lookahead-oracle`` (greedy with decision-time rollouts on sampled / true futures)
-and learned policies (a path: ``results/ID/policy.pt``, a checkpoint, a run folder or an ``.onnx``
-export). A scripted strategy drives a ``Simulation`` through ``act(sim)`` before each tick; a learned
-one plays its episodes through ``FirescapeEnv`` (:mod:`firescape.policies.learned`)."""
+"""Robot strategies by name: the scripted ones (:mod:`firescape.strategies`: ``none``, ``greedy``,
+``lookahead``, ``lookahead-oracle``) and learned policies (a path: ``results/ID/policy.pt``, a
+checkpoint, a run folder or an ``.onnx`` export, or a shipped policy's name). A scripted strategy
+drives a ``Simulation`` through ``act(sim)`` before each tick; a learned one plays its episodes
+through ``FirescapeEnv`` (:mod:`firescape.policies.learned`)."""
 
 from __future__ import annotations
 
-from firescape.policies.greedy import GreedyStrategy
-from firescape.policies.lookahead import Lookahead, LookaheadOracle
-from firescape.strategies.base import Strategy
-from firescape.strategies.none import NoRobots
+from firescape.strategies import SCRIPTED, GreedyStrategy, NoRobots, Strategy
 
-SCRIPTED = {
-    "none": NoRobots,
-    "greedy": GreedyStrategy,
-    "lookahead": Lookahead,
-    "lookahead-oracle": LookaheadOracle,
-}
+# firescape.policies.learned is imported only when a name is not a scripted strategy's: it brings
+# torch and the env (about 1 s of start-up that a scripted run, e.g. 'firescape run --strategy
+# greedy', does not need).
 
 
 def is_learned(name: str) -> bool:

@@ -38,10 +38,15 @@ import torch
 
 from firescape._atomic import write_bytes_atomic
 from firescape.env import episode_metrics
+from firescape.env.config import EnvConfig
+from firescape.env.firescape_env import FirescapeEnv
 from firescape.rl.config import TrainerSettings
 from firescape.rl.models import RobotActor
+from firescape.rl.policy_runtime import PolicyActor, load_learned
 from firescape.rl.ppo_loss import LinearSchedule, masked_mean
 from firescape.sim.config import ConfigError
+from firescape.strategies import GreedySettings, GreedyStrategy
+from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
 
 __all__ = ["DEMO_FORMAT", "DemoError", "Demos", "record_demos", "load_demos", "BehavioralCloning"]
 
@@ -136,11 +141,6 @@ def record_demos(
     demonstrations file recorded on the same env. ``teacher`` is who labels (and, without a driver,
     moves) the robots: ``greedy``, or ``lookahead`` (greedy with decision-time rollouts on three
     sampled futures, :mod:`firescape.strategies.lookahead`; about 100x slower to record)."""
-    from firescape.env.config import EnvConfig
-    from firescape.env.firescape_env import FirescapeEnv
-    from firescape.policies.greedy import GreedySettings, GreedyStrategy
-    from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
-
     if teacher not in ("greedy", "lookahead"):
         raise ConfigError(f"record-demos: unknown teacher '{teacher}': expected greedy or lookahead")
     kwargs = {"training": True, **(env or {})}
@@ -261,8 +261,6 @@ class _Driver:
     """A learned policy moving the robots of a recording env (sampled, as at inference)."""
 
     def __init__(self, path: str | Path, env: Any) -> None:
-        from firescape.policies.learned import PolicyActor, load_learned
-
         policy = load_learned(path)
         space = env.observation_space(env.robot_agents[0])
         grid, vector = tuple(space["grid"].shape), int(space["vector"].shape[0])

@@ -1,7 +1,7 @@
 """Export the robots' policy to ONNX, and check the export against PyTorch.
 
 :func:`export_onnx` writes the actor's *deterministic step* (what a learned strategy runs at evaluation
-time, :func:`firescape.policies.learned.actor_step_module`):
+time, :func:`firescape.rl.policy_runtime.actor_step_module`):
 
 ==========================  =========================================================================
 inputs                      ``grid`` (B, F, 3, G, G), ``vector`` (B, D) float32; with memory also
@@ -32,8 +32,8 @@ from typing import Any
 import numpy as np
 import torch
 
-from firescape.policies.learned import ONNX_FORMAT, actor_step_module, load_torch_policy
 from firescape.rl.policy_io import LoadedPolicy
+from firescape.rl.policy_runtime import ONNX_FORMAT, actor_step_module, load_torch_policy
 
 __all__ = ["ExportCheck", "check_onnx", "export_onnx"]
 

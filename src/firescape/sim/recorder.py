@@ -71,6 +71,7 @@ from typing import Any
 import numpy as np
 
 from firescape._atomic import write_bytes_atomic
+from firescape._version import __version__
 from firescape.building.model import CHAR_TO_CELL, MAIN_AREA_CHARS
 from firescape.sim.state import LeaderKind, PersonStatus
 
@@ -380,8 +381,6 @@ class TraceRecorder:
         sim = self.sim
         if self._last_sampled != sim.tick:
             self._sample()
-        from firescape import __version__
-
         b = sim.building
         full_meta: dict[str, Any] = {
             "strategy": "unknown",

@@ -151,3 +151,26 @@ def _act(sim: Simulation, greedy: GreedyStrategy, chosen: dict[int, _Target]) ->
         if sim.robot_alive[robot]:
             sim.set_robot_target(robot, x_m, y_m)
             sim.set_robot_command(robot, command)
+
+
+# the two named strategies: ``lookahead`` scores each alternative on sampled futures (it knows the
+# present, not the future); ``lookahead-oracle`` on the episode's true future (an upper bound on what
+# robot decisions can add over greedy, not a strategy a robot could follow)
+
+
+class Lookahead(LookaheadStrategy):
+    """``lookahead``: rollouts on three sampled futures."""
+
+    name = "lookahead"
+
+    def __init__(self) -> None:
+        super().__init__(LookaheadSettings(futures=3))
+
+
+class LookaheadOracle(LookaheadStrategy):
+    """``lookahead-oracle``: rollouts on the episode's true future."""
+
+    name = "lookahead-oracle"
+
+    def __init__(self) -> None:
+        super().__init__(LookaheadSettings(futures=0))
