@@ -17,10 +17,10 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")  # before numba is imported
 import argparse  # noqa: E402
 
 from firescape.building import default_building, generate_building  # noqa: E402
-from firescape.sim.stalls import StallWatch  # noqa: E402
 from firescape.policies import make_strategy  # noqa: E402
 from firescape.sim.fire import FireMode, FireScenario  # noqa: E402
 from firescape.sim.simulation import Simulation  # noqa: E402
+from firescape.sim.stalls import StallWatch  # noqa: E402
 
 
 def _scenario(level: str) -> FireScenario:

@@ -40,9 +40,9 @@ FIELDS = [
 def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]:
     from firescape.building import default_building
     from firescape.sim.fire import FireScenario
-    from firescape.strategies.planner import GreedyStrategy
-    from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
     from firescape.sim.simulation import Simulation
+    from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
+    from firescape.strategies.planner import GreedyStrategy
 
     level, seed, futures, resample_sources, margin, window_s = job
     t0 = time.perf_counter()

@@ -6,6 +6,7 @@ interface (``parallel_env``, ``env``, ``vector_env``) is loaded on first use and
 
 from __future__ import annotations
 
+import importlib
 from typing import Any
 
 from firescape._version import __version__
@@ -21,12 +22,8 @@ _LAZY = {
 
 def __getattr__(name: str) -> Any:
     if name == "env":  # the package firescape.env, callable as PettingZoo's env(**config)
-        import importlib
-
         return importlib.import_module("firescape.env")
     if name in _LAZY:
-        import importlib
-
         module, attr = _LAZY[name]
         return getattr(importlib.import_module(module), attr)
     raise AttributeError(f"module 'firescape' has no attribute '{name}'")

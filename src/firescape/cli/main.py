@@ -24,6 +24,10 @@ from typing import NoReturn
 
 from firescape._version import __version__
 
+# Each command imports what it runs inside its own function: importing every command's modules costs
+# about 3 s at start-up (torch, PettingZoo, Matplotlib), against about 0.5 s for this module alone, and
+# 'firescape --help' or 'firescape run --strategy greedy' needs none of torch.
+
 PROG = "firescape"
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130

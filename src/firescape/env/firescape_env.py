@@ -112,6 +112,7 @@ from typing import Any
 import gymnasium
 import numpy as np
 from pettingzoo import ParallelEnv
+from pettingzoo.utils.conversions import parallel_to_aec
 
 from firescape.building import default_building, load_building
 from firescape.building.model import CellType
@@ -516,7 +517,7 @@ class FirescapeEnv(ParallelEnv):
     def _show(self, frame: np.ndarray) -> None:
         """render_mode="human": draw the frame in a Matplotlib window (or say once why none opens)."""
         if getattr(self, "_window", None) is None:
-            import matplotlib
+            import matplotlib  # only render_mode="human" needs Matplotlib (about 0.6 s to load)
             import matplotlib.pyplot as plt
 
             backend = matplotlib.get_backend().lower()
@@ -637,6 +638,4 @@ def parallel_env(**config: Any) -> FirescapeEnv:
 
 def env(**config: Any):
     """The AEC form, through PettingZoo's converter."""
-    from pettingzoo.utils.conversions import parallel_to_aec
-
     return parallel_to_aec(parallel_env(**config))

@@ -56,10 +56,13 @@ from __future__ import annotations
 import contextlib
 import multiprocessing
 import os
+import pickle
+import signal
 import traceback
 from typing import Any
 
 import gymnasium
+import numba
 import numpy as np
 
 from firescape.env.config import EnvConfig
@@ -149,8 +152,6 @@ class _Batch:
         return np.stack([env.state() for env in self.envs]).astype(np.float32, copy=False)
 
     def describe(self) -> list[dict[str, Any]]:
-        import numba
-
         threads = int(numba.config.NUMBA_NUM_THREADS)
         return [{"pid": os.getpid(), "envs": list(self.indices), "numba_threads": threads}]
 
@@ -208,7 +209,6 @@ class _Batch:
 def _worker_main(conn, config: EnvConfig, indices: list[int]) -> None:
     """A worker's loop: build the slice, then answer (command, args) messages until "close"."""
     os.environ["NUMBA_NUM_THREADS"] = "1"  # set by the parent as well, before this module was imported
-    import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     try:
@@ -235,8 +235,6 @@ def _worker_main(conn, config: EnvConfig, indices: list[int]) -> None:
 
 def _portable_error(e: BaseException) -> tuple[BaseException | None, str, str]:
     """The exception (if it pickles), its repr and the worker's traceback."""
-    import pickle
-
     try:
         pickle.loads(pickle.dumps(e))
         exc: BaseException | None = e

@@ -34,7 +34,7 @@ def writeable_flags(building: Any) -> dict[str, bool]:
     """numpy's writeable flag of each array field of the building (dataclass)."""
     import dataclasses
 
-    import numpy as np
+    import numpy as np  # here, not at the top: see the module docstring (threads set first)
 
     return {
         f.name: bool(getattr(building, f.name).flags.writeable)

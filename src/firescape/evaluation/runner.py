@@ -467,7 +467,7 @@ class EpisodeRun:
     def _run_ray(self, todo: list[Episode], results: dict, sink: _CsvSink | None, bar: tqdm) -> None:
         """Play the episodes on Ray actors (one Numba thread each): a local Ray with ``workers``
         CPUs, or the cluster at ``address`` (Ray's own conventions, e.g. "auto" or "ray://host:10001")."""
-        import ray
+        import ray  # the optional cluster extra, needed only for backend="ray"
 
         started_here = not ray.is_initialized()
         if started_here:

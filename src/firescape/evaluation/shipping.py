@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import datetime
 import hashlib
+import io
 import math
 import os
 import platform
@@ -51,9 +52,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import torch
 import yaml
+from tensorboard.backend.event_processing.event_file_loader import EventFileLoader
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
+from firescape.building import default_building, load_building
+from firescape.evaluation.runner import EpisodeRun, summarise
 from firescape.policies.shipped import (
     CARD_FILE,
     CARD_MD_FILE,
@@ -61,6 +66,8 @@ from firescape.policies.shipped import (
     SHIPPED_NAMES,
     shipped_policy_dir,
 )
+from firescape.rl.policy_io import CHECKPOINT_FORMAT, PolicyFileError, load_policy
+from firescape.rl.trainer import latest_checkpoint
 
 CARD_FORMAT = "firescape-policy-card v1"
 DEFAULT_LEVELS: tuple[str, ...] = ("L1", "L2", "L3", "L4", "L5")
@@ -81,13 +88,6 @@ class ShipError(ValueError):
 
 def _policy_bytes(run_dir: Path) -> tuple[bytes, str, dict[str, Any]]:
     """The final policy file's bytes, where they came from (relative to the run) and its dict."""
-    import io
-
-    import torch
-
-    from firescape.rl.policy_io import CHECKPOINT_FORMAT, PolicyFileError, load_policy
-    from firescape.rl.trainer import latest_checkpoint
-
     try:
         load_policy(run_dir)  # refuses what is not a usable policy, naming the file
     except PolicyFileError as exc:
@@ -107,10 +107,6 @@ def _policy_bytes(run_dir: Path) -> tuple[bytes, str, dict[str, Any]]:
 
 def _counters(run_dir: Path, step: int) -> dict[str, int | None]:
     """Env steps and updates from the newest checkpoint (the policy's step if there is none)."""
-    import torch
-
-    from firescape.rl.trainer import latest_checkpoint
-
     ckpt = latest_checkpoint(run_dir)
     out: dict[str, int | None] = {"env_steps": int(step), "updates": None, "fire_updates": None}
     if ckpt is None:
@@ -129,8 +125,6 @@ def _counters(run_dir: Path, step: int) -> dict[str, int | None]:
 def training_wall_time(run_dir: str | os.PathLike[str]) -> tuple[float | None, int, list[str]]:
     """``(seconds, sessions, hosts)`` from the run's robot TensorBoard event files (module docstring);
     seconds None without event files."""
-    from tensorboard.backend.event_processing.event_file_loader import EventFileLoader
-
     files = sorted((Path(run_dir) / "tensorboard").glob("events.out.tfevents.*"))
     total, sessions, hosts = 0.0, 0, []
     for path in files:
@@ -163,8 +157,6 @@ def git_commit() -> str:
 
 
 def _machine(hosts: list[str]) -> dict[str, Any]:
-    import torch
-
     return {
         "cpu_cores": os.cpu_count(),
         "platform": platform.platform(),
@@ -190,8 +182,6 @@ def _evaluate(
     progress: bool,
 ) -> list[dict[str, Any]]:
     """none, greedy and the policy on ``levels`` (``episodes`` each) on the policy's own building."""
-    from firescape.building import default_building, load_building
-    from firescape.evaluation.runner import EpisodeRun, summarise
 
     building = load_building(env["building"]) if env.get("building") else default_building()
     plan = EpisodeRun(

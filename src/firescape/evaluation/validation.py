@@ -32,6 +32,7 @@ from firescape.building import Building, load_building
 from firescape.building.model import CellType
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireMode, FireScenario
+from firescape.sim.kernels import exit_directions
 from firescape.sim.simulation import Simulation
 from firescape.sim.start import positions_in_rect
 from firescape.sim.state import Command, PersonStatus
@@ -441,8 +442,6 @@ def walkable_polygon(building: Building, floor: int = 0):
     import_jupedsim()
     from shapely.geometry import Polygon, box
     from shapely.ops import unary_union
-
-    from firescape.sim.kernels import exit_directions
 
     cs = building.cell_size_m
     cells = building.cells[floor]

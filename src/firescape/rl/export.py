@@ -65,7 +65,7 @@ def export_onnx(policy: str | os.PathLike[str] | LoadedPolicy, out_path: str | o
     """Write the deterministic actor step of ``policy`` (a path for
     :func:`~firescape.rl.policy_io.load_policy` or a :class:`LoadedPolicy`) to ``out_path`` as one
     self-contained ONNX file; returns its path."""
-    import onnx
+    import onnx  # the optional export extra, needed only here
 
     loaded = _loaded(policy)
     module = actor_step_module(loaded.actor)

@@ -18,6 +18,7 @@ A training checkpoint (``results/ID/checkpoints/step-N.pt``) holds the same keys
 
 from __future__ import annotations
 
+import io
 import os
 from pathlib import Path
 from typing import Any
@@ -50,8 +51,6 @@ def policy_dict(actor: RobotActor, env: dict[str, Any], step: int) -> dict[str, 
 
 def save_torch(obj: Any, path: str | os.PathLike[str]) -> None:
     """``torch.save`` to ``path`` atomically (a reader never sees half a file)."""
-    import io
-
     buf = io.BytesIO()
     torch.save(obj, buf)
     write_bytes_atomic(Path(path), buf.getvalue())

@@ -40,12 +40,15 @@ from typing import Any
 import numpy as np
 import torch
 import yaml
+from torch.utils.tensorboard import SummaryWriter
 from tqdm import tqdm
 
 from firescape._atomic import write_text_atomic
 from firescape.env.vector import VectorEnv, vector_env
 from firescape.rl.buffer import DecisionLog, GroupSegment, RobotBuffer
 from firescape.rl.config import TrainConfig, load_train_config
+from firescape.rl.demos import BehavioralCloning
+from firescape.rl.export import export_onnx
 from firescape.rl.models import (
     FireActorCritic,
     ObsSpec,
@@ -128,8 +131,6 @@ class Trainer:
         self.fire_scaler = ReturnScaler(cfg.num_envs, cfg.fire.gamma)
         self.bc = None
         if cfg.robots.behavioral_cloning is not None:
-            from firescape.rl.demos import BehavioralCloning
-
             try:
                 self.bc = BehavioralCloning(
                     self.actor, cfg.robots, cfg.max_steps, normalizers=[self.critic.encoder.normalizer]
@@ -443,8 +444,6 @@ class Trainer:
     # ------------------------------------------------------------------ logging
     def _writer(self, name: str):
         if name not in self._writers:
-            from torch.utils.tensorboard import SummaryWriter
-
             path = self.run_dir / "tensorboard" / (name if name != "robots" else "")
             self._writers[name] = SummaryWriter(str(path), purge_step=self.step or None)
         return self._writers[name]
@@ -570,11 +569,7 @@ class Trainer:
         """Write ``policy.pt`` and, when ONNX export is installed, ``policy.onnx``."""
         path = self.run_dir / "policy.pt"
         save_torch(policy_dict(self.actor, _policy_env(self.cfg), self.step), path)
-        try:
-            from firescape.rl.export import export_onnx
-        except ImportError:
-            return
-        with contextlib.suppress(ImportError):  # onnx itself not installed
+        with contextlib.suppress(ImportError):  # onnx (the export extra) not installed
             export_onnx(path, self.run_dir / "policy.onnx")
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from firescape.building.model import Building
+from firescape.policies import make_strategy
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireScenario
 from firescape.sim.recorder import Trace, TraceRecorder
@@ -22,8 +23,6 @@ def record_episode(
     """Play ``strategy_name`` on ``level_name`` (L1..L5, random, none or a level file) with ``seed``
     to the end of the episode and return its trace (the same episode the evaluation runner plays; a
     learned strategy, a policy path or a shipped policy's name, plays it through ``FirescapeEnv``)."""
-    from firescape.policies import make_strategy  # late: policies import the simulator
-
     strategy = make_strategy(strategy_name)
     meta = {"strategy": strategy_name, "level": level_name, "seed": int(seed), "building": building.name}
     if hasattr(strategy, "bind"):  # a learned strategy plays through FirescapeEnv, as the runner does

@@ -36,9 +36,17 @@ from typing import Any
 
 import numpy as np
 import yaml
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
 
 from firescape._atomic import write_text_atomic
 from firescape._yaml import read_yaml
+from firescape.building.model import CellType
+from firescape.env.rewards import group_reward, resolved_weights
+from firescape.evaluation.runner import run_episodes
+from firescape.policies import make_strategy
+from firescape.sim.fire import FireMode, FireScenario
+from firescape.sim.simulation import Simulation, _landing_cell
 
 FORMAT = "firescape-efficiency-constants"
 _NUMBERS = ("alpha", "b", "c", "k", "beta", "r_best", "r_worst", "y_worst", "y_best")
@@ -166,11 +174,6 @@ def _exit_lengths_by_transits(sim: Any, max_transits: int) -> np.ndarray:
     n stair transits (inf if none); 4-connected steps of one cell over walkable cells. A flight counts
     as its flat-equivalent length, its plan length over the stair speed factor, so that the time is
     the length over the person's flat speed."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import dijkstra
-
-    from firescape.building.model import CellType
-    from firescape.sim.simulation import _landing_cell
 
     b = sim.building
     nf, rows, cols = b.cells.shape
@@ -259,8 +262,6 @@ def best_case_reward(sim: Any, seeds: range | list[int], weights: Any) -> tuple[
 def play_with_fires(sim: Any, strategy_name: str, seed: int, placements: list, weights: Any) -> float:
     """R of one episode whose fire sources go, in turn, to ``placements`` [(floor, x_m, y_m), ...]
     (``sim`` in FireMode.EXTERNAL, not training: an invalid cell is relocated by the simulator)."""
-    from firescape.env.rewards import group_reward
-    from firescape.policies import make_strategy
 
     strategy = make_strategy(strategy_name)
     sim.reset(int(seed))
@@ -336,11 +337,6 @@ def calibrate(
     rows with ``group_return`` and ``difficulty``) may be given instead. GWC uses ``worst_seeds``
     seeds from ``seed`` and ``candidates`` cells per fire slot; R_b ``best_seeds`` spawns.
     """
-    from firescape.env.rewards import resolved_weights
-    from firescape.evaluation.runner import run_episodes
-    from firescape.policies import make_strategy
-    from firescape.sim.fire import FireMode, FireScenario
-    from firescape.sim.simulation import Simulation
 
     if candidates < 1 or worst_seeds < 1 or best_seeds < 1 or episodes < 4:
         raise ValueError("calibrate needs candidates, worst_seeds, best_seeds >= 1 and episodes >= 4")

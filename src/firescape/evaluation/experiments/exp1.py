@@ -241,7 +241,7 @@ def rising(table: list[dict[str, Any]], config: Exp1Config) -> dict[int, dict[st
 
 def bar_charts(table: list[dict[str, Any]], config: Exp1Config, path: Path) -> None:
     """Fig. 5: one column of panels per threshold (survival on top, global health below), a bar per band."""
-    import matplotlib
+    import matplotlib  # here: the backend is chosen before pyplot loads, and only plots need it
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
@@ -24,6 +25,7 @@ from firescape._yaml import read_yaml
 from firescape.building import default_building, load_building
 from firescape.evaluation.experiments.statistics import AnovaResult, anova_by_level, mean_sem
 from firescape.evaluation.runner import METRICS, run_episodes
+from firescape.policies.shipped import is_shipped_name
 
 ANOVA_METRICS = ("survival_rate", "global_health", "remaining_health", "evacuation_time_s")
 METRIC_TITLES = {
@@ -49,8 +51,6 @@ def strategy_label(name: str) -> str:
     learned one given by path by its run id
     (``results/ID/policy.pt``, a run folder ``results/ID``), its run id and checkpoint
     (``ID step-N``) or its file's stem, never by a path of the machine that ran it."""
-    from firescape.policies.shipped import is_shipped_name
-
     if name in ("none", "greedy") or is_shipped_name(name):
         return name
     path = Path(name)
@@ -71,8 +71,6 @@ def linear_twins(rows: list[dict[str, Any]], metrics: tuple[str, ...]) -> dict[s
     falls only by smoke, at a constant rate, for as long as they are inside (fire kills on contact),
     so an episode's mean remaining health is ``initial - rate x`` its mean evacuation time.
     """
-    import numpy as np
-
     twins: dict[str, tuple[str, float, float]] = {}
     for j, b in enumerate(metrics):
         for a in metrics[:j]:
@@ -262,11 +260,10 @@ def bar_charts(
     table: list[dict[str, Any]], strategies: tuple[str, ...], levels: list[str], path: Path
 ) -> None:
     """Fig. 6: one panel per metric, bars per level and strategy with SEM error bars."""
-    import matplotlib
+    import matplotlib  # here: the backend is chosen before pyplot loads, and only plots need it
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
 
     fig, axes = plt.subplots(2, 3, figsize=(15, 8), constrained_layout=True)
     width = 0.8 / max(1, len(strategies))

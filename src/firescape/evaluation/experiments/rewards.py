@@ -38,9 +38,11 @@ from typing import Any
 import numpy as np
 import yaml
 from scipy import stats
+from tensorboard.backend.event_processing import event_accumulator as ea
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape.evaluation.experiments.exp2 import ExperimentConfigError, read_experiment_file
+from firescape.rl.trainer import train
 
 GROUP_REWARD = "Environment/Group Cumulative Reward"
 SCALARS = (
@@ -154,8 +156,6 @@ def rewards_config_from_dict(data: dict[str, Any], *, where: str = "rewards conf
 
 
 def _default_trainer() -> Trainer:
-    from firescape.rl.trainer import train
-
     return train
 
 
@@ -237,8 +237,6 @@ def read_scalars(run_dir: str | os.PathLike[str], tags: Iterable[str] = SCALARS)
     with TensorBoard's EventAccumulator, every event kept; subfolders are not read), each as a
     (steps, values) array of shape (2, n) sorted by step; a step logged more than once (a resumed
     run) keeps its latest value."""
-    from tensorboard.backend.event_processing import event_accumulator as ea
-
     wanted = set(tags)
     folder = event_folder(run_dir)
     if not folder.is_dir():
@@ -406,7 +404,7 @@ def plot_curves(
     curves: dict[str, dict[str, Any]], methods: Sequence[str], stem: Path, *, title: str
 ) -> list[Path]:
     """One panel per scalar: each method's mean curve with a mean ± SEM band; ``stem``.png and .svg."""
-    import matplotlib
+    import matplotlib  # here: the backend is chosen before pyplot loads, and only plots need it
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
