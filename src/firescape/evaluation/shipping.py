@@ -182,7 +182,6 @@ def _evaluate(
     progress: bool,
 ) -> list[dict[str, Any]]:
     """none, greedy and the policy on ``levels`` (``episodes`` each) on the policy's own building."""
-
     building = load_building(env["building"]) if env.get("building") else default_building()
     plan = EpisodeRun(
         building,

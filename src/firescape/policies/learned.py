@@ -22,7 +22,9 @@ only that differs (same grid, same head count), the missing slots are filled wit
 a source not yet placed looks in training. Any other mismatch is refused, naming the policy file.
 
 Torch inference runs on one thread (``torch.set_num_threads(1)`` for the episode), onnxruntime with one
-thread, so a row does not depend on where it was computed.
+thread, so a row does not depend on where it was computed. Loading, stepping and sampling a policy file
+live in :mod:`firescape.rl.policy_runtime` (the trainer's tools use them too); this module binds a
+policy to the env of a run.
 """
 
 from __future__ import annotations

@@ -174,7 +174,6 @@ def _exit_lengths_by_transits(sim: Any, max_transits: int) -> np.ndarray:
     n stair transits (inf if none); 4-connected steps of one cell over walkable cells. A flight counts
     as its flat-equivalent length, its plan length over the stair speed factor, so that the time is
     the length over the person's flat speed."""
-
     b = sim.building
     nf, rows, cols = b.cells.shape
     cells = nf * rows * cols
@@ -262,7 +261,6 @@ def best_case_reward(sim: Any, seeds: range | list[int], weights: Any) -> tuple[
 def play_with_fires(sim: Any, strategy_name: str, seed: int, placements: list, weights: Any) -> float:
     """R of one episode whose fire sources go, in turn, to ``placements`` [(floor, x_m, y_m), ...]
     (``sim`` in FireMode.EXTERNAL, not training: an invalid cell is relocated by the simulator)."""
-
     strategy = make_strategy(strategy_name)
     sim.reset(int(seed))
     strategy.reset(sim)
@@ -337,7 +335,6 @@ def calibrate(
     rows with ``group_return`` and ``difficulty``) may be given instead. GWC uses ``worst_seeds``
     seeds from ``seed`` and ``candidates`` cells per fire slot; R_b ``best_seeds`` spawns.
     """
-
     if candidates < 1 or worst_seeds < 1 or best_seeds < 1 or episodes < 4:
         raise ValueError("calibrate needs candidates, worst_seeds, best_seeds >= 1 and episodes >= 4")
     weights = resolved_weights(reward)
