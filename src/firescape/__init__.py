@@ -6,13 +6,13 @@ interface (``parallel_env``, ``env``, ``vector_env``) is loaded on first use and
 
 from __future__ import annotations
 
+import importlib
 from typing import Any
 
+from firescape._version import __version__
 from firescape.building import default_building, generate_building, load_building
 from firescape.sim.config import SimConfig
 from firescape.sim.simulation import Simulation
-
-__version__ = "0.1.0"
 
 _LAZY = {
     "parallel_env": ("firescape.env", "parallel_env"),
@@ -22,12 +22,8 @@ _LAZY = {
 
 def __getattr__(name: str) -> Any:
     if name == "env":  # the package firescape.env, callable as PettingZoo's env(**config)
-        import importlib
-
         return importlib.import_module("firescape.env")
     if name in _LAZY:
-        import importlib
-
         module, attr = _LAZY[name]
         return getattr(importlib.import_module(module), attr)
     raise AttributeError(f"module 'firescape' has no attribute '{name}'")
@@ -35,6 +31,7 @@ def __getattr__(name: str) -> Any:
 
 __all__ = [
     "SimConfig",
+    "__version__",
     "Simulation",
     "default_building",
     "env",

@@ -1,7 +1,7 @@
 """Export the robots' policy to ONNX, and check the export against PyTorch.
 
 :func:`export_onnx` writes the actor's *deterministic step* (what a learned strategy runs at evaluation
-time, :func:`firescape.policies.learned.actor_step_module`):
+time, :func:`firescape.rl.policy_runtime.actor_step_module`):
 
 ==========================  =========================================================================
 inputs                      ``grid`` (B, F, 3, G, G), ``vector`` (B, D) float32; with memory also
@@ -32,8 +32,8 @@ from typing import Any
 import numpy as np
 import torch
 
-from firescape.policies.learned import ONNX_FORMAT, actor_step_module, load_torch_policy
 from firescape.rl.policy_io import LoadedPolicy
+from firescape.rl.policy_runtime import ONNX_FORMAT, actor_step_module, load_torch_policy
 
 __all__ = ["ExportCheck", "check_onnx", "export_onnx"]
 
@@ -65,7 +65,7 @@ def export_onnx(policy: str | os.PathLike[str] | LoadedPolicy, out_path: str | o
     """Write the deterministic actor step of ``policy`` (a path for
     :func:`~firescape.rl.policy_io.load_policy` or a :class:`LoadedPolicy`) to ``out_path`` as one
     self-contained ONNX file; returns its path."""
-    import onnx
+    import onnx  # the optional export extra, needed only here
 
     loaded = _loaded(policy)
     module = actor_step_module(loaded.actor)
