@@ -2,8 +2,8 @@
 
     python benchmarks/bench_sim.py [--episodes 10] [--ticks 300] [--quick]
 
-(a) simulated seconds per wall-clock second on the default building (60 people, greedy robots if the
-    greedy strategy imports, else no robots; fire level L3 if it loads, else random fire);
+(a) simulated seconds per wall-clock second on the default building (60 people, the planner's
+    robots if the planner strategy imports, else no robots; fire level L3 if it loads, else random fire);
 (b) cost per tick at 60, 600 and 6000 people on generated buildings sized to hold them (no fire), the
     ticks run in compiled calls of many ticks (``Simulation.advance``) as the runner runs them;
 (c) first-run compile time (fresh NUMBA_CACHE_DIR) and warm-cache start-up time, in subprocesses.
@@ -33,8 +33,8 @@ def _strategy():
     try:
         from firescape.policies import make_strategy
 
-        return make_strategy("greedy"), "greedy"
-    except Exception as e:  # the greedy strategy is optional here
+        return make_strategy("planner"), "planner"
+    except Exception as e:  # the planner strategy is optional here
         return None, f"none ({type(e).__name__})"
 
 

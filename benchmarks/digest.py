@@ -3,12 +3,12 @@ result as it is (a refactor, a speed-up) must leave unchanged.
 
     python benchmarks/digest.py [--only sim|env|csv ...]
 
-- sim: one ``Simulation`` episode on the default building (greedy robots, fire level L3, seed 0),
+- sim: one ``Simulation`` episode on the default building (the planner's robots, fire level L3, seed 0),
   stepped tick by tick; positions, floors, status, health, modes, targets, robots and the burning
   cells every 50 ticks, and the episode's result at the end;
 - env: ``vector_env(6, fire="adversary")`` for 150 batched steps of seeded random actions; every
   observation array, reward, termination, truncation and info in order (auto-resets included);
-- csv: ``firescape run --strategy none greedy --level L1 L3 L5 --episodes 6`` (the CSV it writes,
+- csv: ``firescape run --strategy none planner --level L1 L3 L5 --episodes 6`` (the CSV it writes,
   which holds no wall-clock column).
 """
 
@@ -39,7 +39,7 @@ from firescape.sim.simulation import Simulation  # noqa: E402
 SIM_SAMPLE_EVERY = 50
 ENV_COUNT = 6
 ENV_STEPS = 150
-CSV_ARGS = ["--strategy", "none", "greedy", "--level", "L1", "L3", "L5", "--episodes", "6"]
+CSV_ARGS = ["--strategy", "none", "planner", "--level", "L1", "L3", "L5", "--episodes", "6"]
 
 
 def _feed(h, obj) -> None:
@@ -66,7 +66,7 @@ def _feed(h, obj) -> None:
 
 def sim_digest() -> str:
     sim = Simulation(default_building(), fire=FireScenario.from_name("L3"))
-    strategy = make_strategy("greedy")
+    strategy = make_strategy("planner")
     sim.reset(0)
     strategy.reset(sim)
     h = hashlib.md5()

@@ -1,7 +1,7 @@
 """Count the pinned: people who stood in a 1.5 m box, not queueing, for their last 60 s inside and
 did not get out (``firescape.evaluation.stalls``). A script, not a test.
 
-    python benchmarks/pinned.py [--building default] [--level none L1] [--strategy none greedy]
+    python benchmarks/pinned.py [--building default] [--level none L1] [--strategy none greedy planner]
                                 [--seeds 20] [--list]
 
 Prints, per (strategy, level), the pinned per episode and every stall (60 s in a box without
@@ -31,7 +31,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--building", default="default", help="'default' or 'generated:SEED'")
     ap.add_argument("--level", nargs="+", default=["none", "L1"], help="'none' (no fire) or level names")
-    ap.add_argument("--strategy", nargs="+", default=["none", "greedy"])
+    ap.add_argument("--strategy", nargs="+", default=["none", "greedy", "planner"])
     ap.add_argument("--seeds", type=int, default=20, help="episodes per cell (seeds 0..N-1)")
     ap.add_argument("--list", action="store_true", help="print every pinned person")
     args = ap.parse_args()

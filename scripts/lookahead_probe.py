@@ -40,7 +40,7 @@ FIELDS = [
 def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]:
     from firescape.building import default_building
     from firescape.sim.fire import FireScenario
-    from firescape.sim.greedy import GreedyStrategy
+    from firescape.sim.planner import PlannerStrategy
     from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
     from firescape.sim.simulation import Simulation
 
@@ -58,7 +58,7 @@ def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]
     settings = LookaheadSettings(
         window_s=window_s, futures=futures, margin=margin, resample_sources=resample_sources
     )
-    for name, strategy in (("greedy", GreedyStrategy()), ("lookahead", LookaheadStrategy(settings))):
+    for name, strategy in (("greedy", PlannerStrategy()), ("lookahead", LookaheadStrategy(settings))):
         sim.reset(seed)
         strategy.reset(sim)
         while not sim.done:

@@ -12,7 +12,7 @@ from firescape.building import default_building
 from firescape.building.model import CellType
 from firescape.env.firescape_env import FirescapeEnv
 from firescape.env.route_features import DoorDeadlines, DoorDeadlineSettings
-from firescape.policies.greedy import GreedySettings
+from firescape.policies.planner import PlannerSettings
 from firescape.sim.routes import timed_arrival_s
 
 
@@ -92,7 +92,7 @@ def test_a_door_deadline_is_when_the_forward_search_stops_getting_a_team_out():
 
 
 def test_the_door_deadlines_are_priced_as_the_greedy_robots_price_routes():
-    greedy = GreedySettings()
+    greedy = PlannerSettings()
     s = DoorDeadlineSettings()
     pairs = {
         "fire_margin_m": "fire_margin_m",
@@ -128,12 +128,12 @@ def test_the_greedy_plan_adds_the_door_deadlines_then_five_plan_values_and_chang
 
 
 def test_the_greedy_plan_is_what_the_greedy_robots_then_do():
-    from firescape.policies.greedy import GreedyStrategy
+    from firescape.policies.planner import PlannerStrategy
 
     env = FirescapeEnv(fire="level", level="L3", route_features="greedy_plan")
     b = env.sim.building
     obs, _ = env.reset(seed=2)
-    greedy = GreedyStrategy(GreedySettings(act_every_ticks=1))
+    greedy = PlannerStrategy(PlannerSettings(act_every_ticks=1))
     greedy.reset(env.sim)
     compared = commands = 0
     while env.agents:

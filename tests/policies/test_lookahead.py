@@ -9,7 +9,7 @@ from test_greedy import cut_at, two_wells
 
 from firescape.building import default_building
 from firescape.policies import make_strategy
-from firescape.policies.greedy import GreedyStrategy
+from firescape.policies.planner import PlannerStrategy
 from firescape.sim.fire import FireScenario
 from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
 from firescape.sim.simulation import Simulation
@@ -32,7 +32,7 @@ def _play(sim: Simulation, strategy, seed: int) -> float:
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_the_oracle_lookahead_never_ends_below_greedy_and_ends_as_it_planned(seed: int) -> None:
     sim = Simulation(two_wells((6, 6)), fire=cut_at(15.0), robots=True)
-    greedy = _play(sim, GreedyStrategy(), seed)
+    greedy = _play(sim, PlannerStrategy(), seed)
     oracle = LookaheadStrategy(LookaheadSettings(futures=0, window_s=5.0))
     score = _play(sim, oracle, seed)
     assert oracle.decisions > 0
@@ -49,7 +49,7 @@ def test_lookahead_on_sampled_futures_is_repeatable() -> None:
 def test_a_resampled_future_keeps_the_present_and_redraws_the_sources_to_come() -> None:
     sim = Simulation(default_building(), fire=FireScenario.from_name("L5"), robots=True)
     sim.reset(0)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     while sim.t_s < 25.0:
         greedy.act(sim)

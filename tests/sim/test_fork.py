@@ -5,11 +5,11 @@ import pytest
 
 from firescape.building import default_building
 from firescape.sim.fire import FireScenario
-from firescape.sim.greedy import GreedyStrategy
+from firescape.sim.planner import PlannerStrategy
 from firescape.sim.simulation import Simulation
 
 
-def _play(sim: Simulation, greedy: GreedyStrategy, until_s: float = np.inf) -> None:
+def _play(sim: Simulation, greedy: PlannerStrategy, until_s: float = np.inf) -> None:
     while not sim.done and sim.t_s < until_s:
         greedy.act(sim)
         sim.advance(max_ticks=greedy.ticks_to_next_act(sim))
@@ -33,10 +33,10 @@ def _state(sim: Simulation) -> tuple:
 def test_a_fork_mid_episode_ends_as_the_unforked_episode_does(fire: str) -> None:
     building = default_building()
 
-    def fresh() -> tuple[Simulation, GreedyStrategy]:
+    def fresh() -> tuple[Simulation, PlannerStrategy]:
         sim = Simulation(building, fire=FireScenario.from_name(fire), robots=True)
         sim.reset(3)
-        greedy = GreedyStrategy()
+        greedy = PlannerStrategy()
         greedy.reset(sim)
         return sim, greedy
 

@@ -41,7 +41,7 @@ Observations
     same world) and, with ``route_features="door_deadlines"`` (ours), two values per stair door: how
     long a team there may still take it and get out ahead of the fire, and its onward route under
     today's flames (``firescape.env.route_features``); ``route_features="greedy_plan"`` (ours) adds,
-    after those, what the scripted greedy robots (``firescape.sim.greedy``, planning alongside but
+    after those, what the scripted greedy robots (``firescape.sim.planner``, planning alongside but
     moving nothing) would tell this robot now: its target (x, y) and a one-hot of its command (exit,
     downstairs, upstairs), so that a learner can start from the scripted plan and learn where to depart
     from it. Positions map the floor's extent to [-1, 1],
@@ -120,7 +120,7 @@ from firescape.env.observation import fill_flame_grid, fill_world_vector
 from firescape.env.route_features import DoorDeadlines
 from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
-from firescape.sim.greedy import GreedySettings, GreedyStrategy
+from firescape.sim.planner import PlannerSettings, PlannerStrategy
 from firescape.sim.simulation import EventTally, Simulation
 from firescape.sim.state import Command, PersonStatus
 
@@ -194,7 +194,7 @@ class FirescapeEnv(ParallelEnv):
         routed = cfg.route_features in (RouteFeatures.DOOR_DEADLINES, RouteFeatures.GREEDY_PLAN)
         self._door_deadlines = DoorDeadlines(b) if routed else None
         planned = cfg.route_features == RouteFeatures.GREEDY_PLAN
-        self._greedy = GreedyStrategy(GreedySettings(act_every_ticks=1)) if planned else None
+        self._greedy = PlannerStrategy(PlannerSettings(act_every_ticks=1)) if planned else None
         robot_extra = self.n_floors + (self._door_deadlines.size if self._door_deadlines is not None else 0)
         robot_extra += GREEDY_PLAN_SIZE if planned else 0
         grid_shape = (self.n_floors, 3, cfg.grid_size, cfg.grid_size)

@@ -43,7 +43,7 @@ from firescape.sim.routes import (
 
 @dataclass(frozen=True)
 class DoorDeadlineSettings:
-    """The pricing of the door deadlines: the greedy robots' values (``GreedySettings``)."""
+    """The pricing of the door deadlines: the greedy robots' values (``PlannerSettings``)."""
 
     fire_margin_m: float = 4.0
     fire_penalty_per_m: float = 3.0

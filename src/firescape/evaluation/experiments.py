@@ -51,7 +51,7 @@ def strategy_label(name: str) -> str:
     (``ID step-N``) or its file's stem, never by a path of the machine that ran it."""
     from firescape.policies.shipped import is_shipped_name
 
-    if name in ("none", "greedy") or is_shipped_name(name):
+    if name in ("none", "greedy", "planner") or is_shipped_name(name):
         return name
     path = Path(name)
     if path.parent.name == "checkpoints" and path.parent.parent.name:
@@ -98,7 +98,7 @@ class ExperimentConfigError(ValueError):
 class Exp2Config:
     """Experiment 2's settings (``configs/experiments/exp2.yaml``)."""
 
-    strategies: tuple[str, ...] = ("none", "greedy")
+    strategies: tuple[str, ...] = ("none", "greedy", "planner")
     levels: tuple[str, ...] = ("L1", "L2", "L3", "L4", "L5")
     episodes: int = 200
     seed: int = 0

@@ -472,7 +472,7 @@ class EpisodeRun:
                     "building": f"the building '{self.building.name}'",
                     "level": f"the level {episode.label}",
                     "strategy": f"the strategy {episode.strategy}"
-                    + (" (its policy file)" if episode.strategy not in ("none", "greedy") else ""),
+                    + (" (its policy file)" if episode.strategy not in ("none", "greedy", "planner") else ""),
                     "config": "the settings (simulator config, population or reward)",
                 }
                 raise ResultsFileError(

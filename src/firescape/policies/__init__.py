@@ -1,19 +1,22 @@
-"""Robot strategies: ``none`` (no robots in the building), ``greedy`` (scripted, full map knowledge),
-``lookahead`` / ``lookahead-oracle`` (greedy with decision-time rollouts on sampled / true futures)
-and learned policies (a path: ``results/ID/policy.pt``, a checkpoint, a run folder or an ``.onnx``
-export). A scripted strategy drives a ``Simulation`` through ``act(sim)`` before each tick; a learned
+"""Robot strategies: ``none`` (no robots in the building), ``greedy`` (the paper's: scripted, map
+knowledge, no forecast of the fire), ``planner`` (ours: greedy's robots with routes timed against a
+forecast fire), ``lookahead`` / ``lookahead-oracle`` (the planner with decision-time rollouts on
+sampled / true futures) and learned policies (a path: ``results/ID/policy.pt``, a checkpoint, a run
+folder or an ``.onnx`` export). A scripted strategy drives a ``Simulation`` through ``act(sim)`` before each tick; a learned
 one plays its episodes through ``FirescapeEnv`` (:mod:`firescape.policies.learned`)."""
 
 from __future__ import annotations
 
 from firescape.policies.base import Strategy
-from firescape.policies.greedy import GreedyStrategy
+from firescape.policies.greedy import PaperGreedyStrategy
 from firescape.policies.lookahead import Lookahead, LookaheadOracle
 from firescape.policies.none import NoRobots
+from firescape.policies.planner import PlannerStrategy
 
 SCRIPTED = {
     "none": NoRobots,
-    "greedy": GreedyStrategy,
+    "greedy": PaperGreedyStrategy,
+    "planner": PlannerStrategy,
     "lookahead": Lookahead,
     "lookahead-oracle": LookaheadOracle,
 }
@@ -27,7 +30,7 @@ def is_learned(name: str) -> bool:
 
 
 def make_strategy(name: str) -> Strategy:
-    """A fresh strategy by name: 'none', 'greedy', or the path of a policy file, checkpoint, run folder
+    """A fresh strategy by name: 'none', 'greedy', 'planner', 'lookahead', 'lookahead-oracle', or the path of a policy file, checkpoint, run folder
     or .onnx export (a :class:`~firescape.policies.learned.LearnedStrategy`)."""
     if name in SCRIPTED:
         return SCRIPTED[name]()
@@ -41,4 +44,12 @@ def make_strategy(name: str) -> Strategy:
     )
 
 
-__all__ = ["GreedyStrategy", "NoRobots", "Strategy", "is_learned", "make_strategy", "SCRIPTED"]
+__all__ = [
+    "PaperGreedyStrategy",
+    "PlannerStrategy",
+    "NoRobots",
+    "Strategy",
+    "is_learned",
+    "make_strategy",
+    "SCRIPTED",
+]

@@ -1,6 +1,6 @@
-"""The Greedy baseline (§V-B-1) as a strategy: the scripted robots live in :mod:`firescape.sim.greedy`,
-below the env, so that the env can show a learner what they would do (``route_features="greedy_plan"``)."""
+"""The paper's Greedy baseline (§V-B-1) as a strategy: the robots live in
+:mod:`firescape.sim.paper_greedy` (the planner's machinery without its forecast of the fire)."""
 
-from firescape.sim.greedy import GreedySettings, GreedyStrategy, Phase
+from firescape.sim.paper_greedy import PaperGreedyStrategy, paper_greedy_settings
 
-__all__ = ["GreedySettings", "GreedyStrategy", "Phase"]
+__all__ = ["PaperGreedyStrategy", "paper_greedy_settings"]

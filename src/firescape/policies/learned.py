@@ -78,7 +78,7 @@ def is_learned_name(name: str) -> bool:
     tried as a policy and refused), optionally followed by ``:deterministic``."""
     from firescape.policies.shipped import is_shipped_name
 
-    if not isinstance(name, str) or name in ("none", "greedy"):
+    if not isinstance(name, str) or name in ("none", "greedy", "planner"):
         return False
     if is_shipped_name(name):
         return True

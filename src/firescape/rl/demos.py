@@ -3,7 +3,7 @@ greedy robots through the learning env, so that the clone sees exactly what a tr
 
 :func:`record_demos` (``firescape record-demos``) plays ``episodes`` episodes of
 :class:`~firescape.env.firescape_env.FirescapeEnv` with the scripted greedy robots deciding at the
-env's decision points (``GreedySettings(act_every_ticks=1)``: greedy acts whenever the env asks),
+env's decision points (``PlannerSettings(act_every_ticks=1)``: greedy acts whenever the env asks),
 and writes one ``.npz`` file (atomically; read back with ``allow_pickle=False``):
 
 ==============  ===============================================================================
@@ -138,7 +138,7 @@ def record_demos(
     sampled futures, :mod:`firescape.sim.lookahead`; about 100x slower to record)."""
     from firescape.env.config import EnvConfig
     from firescape.env.firescape_env import FirescapeEnv
-    from firescape.policies.greedy import GreedySettings, GreedyStrategy
+    from firescape.policies.planner import PlannerSettings, PlannerStrategy
     from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
 
     if teacher not in ("greedy", "lookahead"):
@@ -169,11 +169,11 @@ def record_demos(
         if teacher == "lookahead":
             labeller = LookaheadStrategy(
                 LookaheadSettings(futures=3),
-                greedy=GreedySettings(act_every_ticks=1),
-                rollout_greedy=GreedySettings(),
+                greedy=PlannerSettings(act_every_ticks=1),
+                rollout_greedy=PlannerSettings(),
             )
         else:
-            labeller = GreedyStrategy(GreedySettings(act_every_ticks=1))
+            labeller = PlannerStrategy(PlannerSettings(act_every_ticks=1))
         labeller.reset(e.sim)
         first = True
         episode = None

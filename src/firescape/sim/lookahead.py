@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from firescape.sim.greedy import GreedySettings, GreedyStrategy
+from firescape.sim.planner import PlannerSettings, PlannerStrategy
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import PersonStatus
 
@@ -54,15 +54,15 @@ class LookaheadStrategy:
     def __init__(
         self,
         settings: LookaheadSettings | None = None,
-        greedy: GreedySettings | None = None,
-        rollout_greedy: GreedySettings | None = None,
+        greedy: PlannerSettings | None = None,
+        rollout_greedy: PlannerSettings | None = None,
     ) -> None:
         self.settings = settings or LookaheadSettings()
         if self.settings.window_s <= 0 or self.settings.futures < 0 or self.settings.fetch_candidates < 0:
             raise ValueError(
                 f"LookaheadSettings: window_s must be > 0 and the counts >= 0, got {self.settings}"
             )
-        self.greedy = GreedyStrategy(greedy)
+        self.greedy = PlannerStrategy(greedy)
         # the greedy robots of the rollouts (default: the same as the robots' own); e.g. the demo
         # recorder's greedy acts at every env decision, its rollouts' every act_every_ticks
         self._rollout_greedy = rollout_greedy
@@ -145,7 +145,7 @@ class LookaheadStrategy:
         return total / max(1, len(futures))
 
 
-def _act(sim: Simulation, greedy: GreedyStrategy, chosen: dict[int, _Target]) -> None:
+def _act(sim: Simulation, greedy: PlannerStrategy, chosen: dict[int, _Target]) -> None:
     greedy.act(sim)
     for robot, (x_m, y_m, command) in chosen.items():
         if sim.robot_alive[robot]:

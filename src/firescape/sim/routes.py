@@ -1,6 +1,6 @@
 """People's routes to the way out: fire-aware walking costs through the whole building (floors
 joined by their stair doors) and the Dijkstra searches over them. The scripted robots plan with
-them (``firescape.sim.greedy``), and the env's route features (``firescape.env.route_features``)
+them (``firescape.sim.planner``), and the env's route features (``firescape.env.route_features``)
 show learned robots the same timing.
 
 A cell's cost is the metres a person pays to step onto it: the cell size, times

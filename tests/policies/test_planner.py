@@ -8,7 +8,7 @@ import pytest
 
 from firescape.building import default_building
 from firescape.building.model import Building, Rect
-from firescape.policies.greedy import GreedySettings, GreedyStrategy, Phase
+from firescape.policies.planner import PlannerSettings, PlannerStrategy, Phase
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireMode, FireScenario, FireSource, Level
 from firescape.sim.routes import fire_costs, route_costs, stair_partner_flat
@@ -56,7 +56,7 @@ def cut_at(time_s: float) -> FireScenario:
     return FireScenario(FireMode.LEVEL, level=Level("cut", "two wells", 0.0, 0, sources))
 
 
-def step_for(sim: Simulation, greedy: GreedyStrategy, seconds: float) -> None:
+def step_for(sim: Simulation, greedy: PlannerStrategy, seconds: float) -> None:
     """Step ``seconds`` of simulated time (an empty building is ``done`` but still steps)."""
     end = sim.t_s + seconds - 1e-9
     while sim.t_s < end:
@@ -97,7 +97,7 @@ def test_route_costs_join_floors_by_their_stairs_and_close_at_flames() -> None:
 def test_without_fire_the_upper_robot_leads_to_the_nearer_stairwell() -> None:
     sim = Simulation(two_wells((0, 0)), fire=FireScenario(FireMode.NONE))
     sim.reset(0)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     step_for(sim, greedy, 3.0)
     assert well_of_target(sim, 1) == "west"
@@ -107,7 +107,7 @@ def test_without_fire_the_upper_robot_leads_to_the_nearer_stairwell() -> None:
 def test_the_upper_robot_avoids_the_stairwell_whose_foot_fire_cuts_from_the_exit() -> None:
     sim = Simulation(two_wells((0, 0)), fire=cut_at(0.0))
     sim.reset(0)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     step_for(sim, greedy, 3.0)
     assert well_of_target(sim, 1) == "east"
@@ -117,7 +117,7 @@ def test_the_upper_robot_avoids_the_stairwell_whose_foot_fire_cuts_from_the_exit
 def test_a_route_that_fire_closes_mid_episode_makes_the_robot_switch() -> None:
     sim = Simulation(two_wells((0, 0)), fire=cut_at(12.0))
     sim.reset(0)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     step_for(sim, greedy, 11.0)
     assert well_of_target(sim, 1) == "west"
@@ -134,7 +134,7 @@ def test_the_upper_robot_leaves_a_stairwell_whose_foot_a_spreading_fire_will_rea
     fire = FireScenario(FireMode.LEVEL, level=Level("spreading", "two wells", 0.05, 0, (source,)))
     sim = Simulation(two_wells((0, 0)), fire=fire)
     sim.reset(0)
-    greedy = GreedyStrategy(GreedySettings(timed_routes=timed))
+    greedy = PlannerStrategy(PlannerSettings(timed_routes=timed))
     greedy.reset(sim)
     step_for(sim, greedy, 3.0)
     assert well_of_target(sim, 1) == ("east" if timed else "west")
@@ -146,7 +146,7 @@ def test_people_making_for_a_cut_off_stairwell_are_fetched(seed: int) -> None:
     b = two_wells((0, 2), spawn=[None, [Rect(3, 2, 4, 6)]])
     sim = Simulation(b, fire=cut_at(0.0))
     sim.reset(seed)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     heading_west = set()
     fetched = set()
@@ -176,7 +176,7 @@ def test_people_making_for_a_stairwell_the_fire_will_cut_before_they_arrive_are_
     # team before it acts (a longer call would take them into the team the test wants them out of)
     sim = Simulation(b, fire=fire, config=SimConfig(follow_radius_m=6.0))
     sim.reset(0)
-    greedy = GreedyStrategy(GreedySettings(timed_fetch=timed_fetch))
+    greedy = PlannerStrategy(PlannerSettings(timed_fetch=timed_fetch))
     greedy.reset(sim)
     while sim.t_s < 3.5:
         sim.step()  # the robots stand still: nobody joins a team
@@ -215,7 +215,7 @@ def test_a_robot_gathers_two_people_on_one_trip_when_both_are_near() -> None:
     )
     sim = Simulation(b, fire=FireScenario(FireMode.NONE))
     sim.reset(0)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     most = 0
     while not sim.done and sim.t_s < 120.0:
@@ -230,7 +230,7 @@ def test_the_robot_holds_at_its_landing_until_its_team_has_left() -> None:
     b = two_wells((0, 3), spawn=[None, [Rect(3, 12, 4, 16)]])
     sim = Simulation(b, fire=FireScenario(FireMode.NONE))
     sim.reset(0)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     left_hold_with_team = False
     while not sim.done and sim.t_s < 60.0:
@@ -248,7 +248,7 @@ def test_greedy_episodes_are_repeatable_on_the_default_building() -> None:
     for _ in range(2):
         sim = Simulation(b, fire=FireScenario.from_name("L3"))
         sim.reset(7)
-        greedy = GreedyStrategy()
+        greedy = PlannerStrategy()
         greedy.reset(sim)
         rows.append((sim.run(greedy).as_row(), np.array(sim.people_health), np.array(sim.robot_pos)))
     assert rows[0][0] == rows[1][0]
@@ -259,7 +259,7 @@ def test_greedy_episodes_are_repeatable_on_the_default_building() -> None:
 def test_the_no_fetch_zone_near_flames_grows_with_the_fire_through_an_episode() -> None:
     sim = Simulation(default_building(), fire=FireScenario.from_name("L3"))
     sim.reset(3)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     checked = grown = 0
     before = [0] * sim.n_robots
@@ -280,7 +280,7 @@ def test_greedy_planning_without_applying_moves_no_robot_and_plans_what_acting_w
     def play(apply: bool) -> tuple[list, list]:
         sim = Simulation(default_building(), fire=FireScenario.from_name("L3"), population=30)
         sim.reset(5)
-        greedy = GreedyStrategy()
+        greedy = PlannerStrategy()
         greedy.reset(sim)
         plans, targets = [], []
         for _ in range(150):

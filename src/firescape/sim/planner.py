@@ -1,5 +1,6 @@
-"""The Greedy baseline (§V-B-1): scripted robots with full knowledge of the map, the people and
-the fire.
+"""The planner (ours): scripted robots with full knowledge of the map, the people and the fire, a
+stronger reference than the paper's Greedy baseline (§V-B-1; :mod:`firescape.sim.paper_greedy`,
+the same robots without the forecast).
 
 Every few seconds (and whenever the fire has grown) the strategy prices every way out of each
 robot's floor by the *people's* route to the building's exit (:mod:`firescape.sim.routes`):
@@ -28,7 +29,8 @@ it and still get out, and a person making for a door they would reach (at ``plan
 that time is fetched as if their door were cut.
 
 ``act(sim, apply=False)`` plans without moving the robots: ``plan_xy`` and ``plan_command`` then hold
-what each robot would be told, which the env shows a learner with ``route_features="greedy_plan"``.
+what each robot would be told, which the env shows a learner with ``route_features="greedy_plan"``
+(the planner's plan; the name predates the planner's).
 """
 
 from __future__ import annotations
@@ -62,8 +64,8 @@ class Phase(Enum):
 
 
 @dataclass
-class GreedySettings:
-    """Knobs of the scripted robots (ours)."""
+class PlannerSettings:
+    """Knobs of the planner's robots (ours)."""
 
     act_every_ticks: int = 10
     team_size_to_lead: int = 5
@@ -83,7 +85,12 @@ class GreedySettings:
     reprice_every_s: float = 5.0  # routes are repriced when the fire has grown, at most this often
     switch_margin_m: float = 10.0  # a robot changes its way out for one this much cheaper
     bad_target_margin_m: float = 20.0  # a person's door is bad when its onward route costs this
-    # much more than the best route from where the person stands (or is cut)
+    # much more than the best route from where the person stands (or is cut); -inf: every door is
+    # bad, so every explorer not in a team is fetched
+    # a way out is scored by the team's route to it plus the route onward from its door to an exit;
+    # without price_onward_route by the team's route to it alone (the nearest way out), among the
+    # ways whose onward route is open
+    price_onward_route: bool = True
     # timing against the fire: a way out counts as cut when the team, walking from the robot to it
     # and on to an exit, would reach some cell of its route less than fire_safety_s before the fire
     timed_routes: bool = True
@@ -105,14 +112,14 @@ class _WayOut:
     up: bool  # a stair-up door: used only when nothing else has a route
 
 
-class GreedyStrategy:
+class PlannerStrategy:
     """Scripted robots that fetch people and lead them out by the safest route."""
 
-    name = "greedy"
+    name = "planner"
     robots_present = True
 
-    def __init__(self, settings: GreedySettings | None = None) -> None:
-        self.settings = settings or GreedySettings()
+    def __init__(self, settings: PlannerSettings | None = None) -> None:
+        self.settings = settings or PlannerSettings()
         self._building_id: int | None = None
 
     # ------------------------------------------------------------------ set-up
@@ -133,6 +140,7 @@ class GreedyStrategy:
         self._priced_burning = -1
         self._out_m = np.full((b.n_floors, b.rows, b.cols), np.inf)
         self._cost = np.full((b.n_floors, b.rows, b.cols), np.inf)
+        self._door_open_m = np.full(self._out_m.size, np.inf)  # 0 where the route onward is open
         self._robot_m = np.full((1, b.rows, b.cols), np.inf)
         self._robot_cost = np.empty((1, b.rows, b.cols))
         self._near_cache: list[tuple[int, np.ndarray] | None] = [None] * n
@@ -247,6 +255,8 @@ class GreedyStrategy:
             out=self._cost,
         )
         route_costs_with(self._cost, self._partner, self._exit_flat, s.stair_m, self._out_m, *self._heap)
+        if not s.price_onward_route:
+            self._door_open_m = np.where(np.isfinite(self._out_m), 0.0, np.inf).reshape(-1)
         if s.timed_routes:
             fire_walk_m(
                 sim.building, sim.burning, out=self._fire_m, heap=self._heap, walk_cost=self._walk_cost
@@ -333,7 +343,7 @@ class GreedyStrategy:
         current_k = self._ways[robot].index(current) if current is not None else -1
         best_k, best_m, current_m = _best_way(
             field,
-            self._out_m.reshape(-1),
+            self._out_m.reshape(-1) if self.settings.price_onward_route else self._door_open_m,
             goals,
             doors,
             ups,
@@ -596,7 +606,7 @@ def _best_way(
     field, out_m, goals, doors, ups, current, timed, walk_mps, is_exit, partner, stair_s, latest_start_s
 ):
     """The cheapest way (index into the floor's ways, -1 if none) by the team's route from the robot
-    (``field`` metres) plus the route onward from its door (``out_m``); stair-up ways only when no
+    (``field`` metres) plus what its door adds (``out_m``: the route onward, or 0 / inf); stair-up ways only when no
     other has a route; with ``timed``, ways the fire would cut ahead of the team only when no way is
     in time. Returns (best, its metres, the metres of way ``current`` in the round that chose)."""
     cols = field.shape[1]
