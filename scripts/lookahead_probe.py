@@ -1,4 +1,4 @@
-"""How much can the robots' decisions add over greedy? Greedy and the lookahead robots
+"""How much can the robots' decisions add over the planner? The planner and the lookahead robots
 (:mod:`firescape.sim.lookahead`) on the same episodes, paired by seed.
 
     python scripts/lookahead_probe.py --level L4 L5 --episodes 10 --futures 0      # the oracle
@@ -27,21 +27,23 @@ FIELDS = [
     "resample_sources",
     "margin",
     "window_s",
-    "greedy_survival",
-    "greedy_global_health",
+    "planner_survival",
+    "planner_global_health",
     "lookahead_survival",
     "lookahead_global_health",
     "decisions",
     "overrides",
     "wall_s",
 ]
+# the columns' names in files written before the planner had its own name (it was called greedy)
+LEGACY_FIELDS = {"greedy_survival": "planner_survival", "greedy_global_health": "planner_global_health"}
 
 
 def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]:
     from firescape.building import default_building
     from firescape.sim.fire import FireScenario
-    from firescape.sim.planner import PlannerStrategy
     from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
+    from firescape.sim.planner import PlannerStrategy
     from firescape.sim.simulation import Simulation
 
     level, seed, futures, resample_sources, margin, window_s = job
@@ -58,7 +60,7 @@ def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]
     settings = LookaheadSettings(
         window_s=window_s, futures=futures, margin=margin, resample_sources=resample_sources
     )
-    for name, strategy in (("greedy", PlannerStrategy()), ("lookahead", LookaheadStrategy(settings))):
+    for name, strategy in (("planner", PlannerStrategy()), ("lookahead", LookaheadStrategy(settings))):
         sim.reset(seed)
         strategy.reset(sim)
         while not sim.done:
@@ -82,24 +84,24 @@ def _mean_sem(values: list[float]) -> tuple[float, float]:
 
 def summarise(rows: list[dict[str, object]]) -> str:
     lines = [
-        f"{'level':6} {'n':>3}  {'greedy surv.':>12}  {'lookahead':>9}  {'gain':>12}  "
-        f"{'greedy GH':>9}  {'lookahead':>9}  {'gain':>12}  overrides"
+        f"{'level':6} {'n':>3}  {'planner surv.':>13}  {'lookahead':>9}  {'gain':>12}  "
+        f"{'planner GH':>10}  {'lookahead':>9}  {'gain':>12}  overrides"
     ]
     levels = sorted({str(r["level"]) for r in rows})
     for level in [*levels, "all"]:
         mine = [r for r in rows if level in ("all", r["level"])]
         if not mine:
             continue
-        gs = [float(r["greedy_survival"]) for r in mine]
+        gs = [float(r["planner_survival"]) for r in mine]
         ls = [float(r["lookahead_survival"]) for r in mine]
-        gh = [float(r["greedy_global_health"]) for r in mine]
+        gh = [float(r["planner_global_health"]) for r in mine]
         lh = [float(r["lookahead_global_health"]) for r in mine]
         ds, ss = _mean_sem([b - a for a, b in zip(gs, ls, strict=True)])
         dh, sh = _mean_sem([b - a for a, b in zip(gh, lh, strict=True)])
         share = sum(int(r["overrides"]) for r in mine) / max(1, sum(int(r["decisions"]) for r in mine))
         lines.append(
-            f"{level:6} {len(mine):>3}  {_mean_sem(gs)[0]:>12.1f}  {_mean_sem(ls)[0]:>9.1f}  "
-            f"{ds:>+6.1f} ± {ss:<4.1f}  {_mean_sem(gh)[0]:>9.2f}  {_mean_sem(lh)[0]:>9.2f}  "
+            f"{level:6} {len(mine):>3}  {_mean_sem(gs)[0]:>13.1f}  {_mean_sem(ls)[0]:>9.1f}  "
+            f"{ds:>+6.1f} ± {ss:<4.1f}  {_mean_sem(gh)[0]:>10.2f}  {_mean_sem(lh)[0]:>9.2f}  "
             f"{dh:>+6.2f} ± {sh:<4.2f}  {100 * share:.0f} %"
         )
     return "\n".join(lines)
@@ -125,7 +127,8 @@ def main(argv: list[str] | None = None) -> int:
     done: dict[tuple, dict[str, object]] = {}
     if args.out is not None and args.out.exists():
         with args.out.open(newline="") as fh:
-            for raw in csv.DictReader(fh):
+            for read in csv.DictReader(fh):
+                raw = {LEGACY_FIELDS.get(k, k): v for k, v in read.items()}
                 if None in raw.values() or not raw.get("wall_s"):
                     continue  # a row cut short by an interruption
                 k = (raw["level"], int(raw["seed"]), int(raw["futures"]), int(raw["resample_sources"]))
@@ -158,7 +161,7 @@ def main(argv: list[str] | None = None) -> int:
                     writer.writerow(row)
                     sink.flush()
                 print(
-                    f"{row['level']} seed {row['seed']}: greedy {row['greedy_survival']:.1f} %, "
+                    f"{row['level']} seed {row['seed']}: planner {row['planner_survival']:.1f} %, "
                     f"lookahead {row['lookahead_survival']:.1f} % ({row['wall_s']} s)",
                     file=sys.stderr,
                     flush=True,

@@ -29,7 +29,7 @@ def test_deaths_by_stairwell_accounts_for_every_person_of_every_episode() -> Non
     assert any(r[0] != "none" and r[1] in ("2", "3") for r in rows)  # people came down the stairs
 
 
-def test_the_lookahead_probe_pairs_the_oracle_with_greedy_and_resumes_its_csv(tmp_path: Path) -> None:
+def test_the_lookahead_probe_pairs_the_oracle_with_the_planner_and_resumes_its_csv(tmp_path: Path) -> None:
     env = {**os.environ, "NUMBA_NUM_THREADS": "1"}
     out = tmp_path / "probe.csv"
     cmd = [sys.executable, str(ROOT / "scripts" / "lookahead_probe.py"), "--level", "L3", "--episodes", "1"]
@@ -41,7 +41,7 @@ def test_the_lookahead_probe_pairs_the_oracle_with_greedy_and_resumes_its_csv(tm
     row = {k: float(v) for k, v in rows[0].items() if k != "level"}
     # the oracle's bound is on the score it maximises: 100 x survival rate + global health
     assert row["lookahead_survival"] + row["lookahead_global_health"] >= (
-        row["greedy_survival"] + row["greedy_global_health"]
+        row["planner_survival"] + row["planner_global_health"]
     )
     again = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True, timeout=600)
     with out.open() as fh:

@@ -2,7 +2,7 @@
 # metrics, one-way ANOVA per level on randomly drawn episodes. Flags of `firescape experiment exp2`
 # override these values.
 experiment: exp2
-strategies: [none, greedy]
+strategies: [none, greedy, planner]
 levels: [L1, L2, L3, L4, L5]
 episodes: 200          # per strategy and level (the paper: at least 200)
 seed: 0                # seeds seed .. seed + episodes - 1

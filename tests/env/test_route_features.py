@@ -1,4 +1,4 @@
-"""The robots' route features (``route_features="door_deadlines"``): the greedy robots' timing of
+"""The robots' route features (``route_features="door_deadlines"``): the planner's robots' timing of
 each stair door, as observation values."""
 
 from __future__ import annotations
@@ -91,8 +91,8 @@ def test_a_door_deadline_is_when_the_forward_search_stops_getting_a_team_out():
     assert checked >= 3
 
 
-def test_the_door_deadlines_are_priced_as_the_greedy_robots_price_routes():
-    greedy = PlannerSettings()
+def test_the_door_deadlines_are_priced_as_the_planners_robots_price_routes():
+    planner = PlannerSettings()
     s = DoorDeadlineSettings()
     pairs = {
         "fire_margin_m": "fire_margin_m",
@@ -106,7 +106,7 @@ def test_the_door_deadlines_are_priced_as_the_greedy_robots_price_routes():
     }
     assert {f.name for f in dataclasses.fields(s)} - set(pairs) == {"horizon_s", "route_scale_m"}
     for ours, theirs in pairs.items():
-        assert getattr(s, ours) == getattr(greedy, theirs), ours
+        assert getattr(s, ours) == getattr(planner, theirs), ours
 
 
 def test_an_unknown_route_features_value_is_refused_naming_the_key():
@@ -114,7 +114,7 @@ def test_an_unknown_route_features_value_is_refused_naming_the_key():
         FirescapeEnv(route_features="doors")
 
 
-def test_the_greedy_plan_adds_the_door_deadlines_then_five_plan_values_and_changes_nothing_else():
+def test_the_plan_block_adds_the_door_deadlines_then_five_plan_values_and_changes_nothing_else():
     routed, planned = _random_play("door_deadlines", 4), _random_play("greedy_plan", 4)
     assert len(routed) == len(planned) > 3
     for (r0, v0, t0), (r1, v1, t1) in zip(routed, planned, strict=True):
@@ -127,28 +127,28 @@ def test_the_greedy_plan_adds_the_door_deadlines_then_five_plan_values_and_chang
             assert sorted(plan[2:].tolist()) == [0.0, 0.0, 1.0]  # one command
 
 
-def test_the_greedy_plan_is_what_the_greedy_robots_then_do():
+def test_the_plan_block_is_what_the_planners_robots_then_do():
     from firescape.policies.planner import PlannerStrategy
 
     env = FirescapeEnv(fire="level", level="L3", route_features="greedy_plan")
     b = env.sim.building
     obs, _ = env.reset(seed=2)
-    greedy = PlannerStrategy(PlannerSettings(act_every_ticks=1))
-    greedy.reset(env.sim)
+    planner = PlannerStrategy(PlannerSettings(act_every_ticks=1))
+    planner.reset(env.sim)
     compared = commands = 0
     while env.agents:
-        greedy.act(env.sim)
+        planner.act(env.sim)
         actions = {}
         for k, agent in enumerate(env.robot_agents):
             if agent not in env.agents:
                 continue
-            x, y = greedy.plan_xy[k]
+            x, y = planner.plan_xy[k]
             target = np.array([2 * x / b.width_m - 1, 2 * y / b.depth_m - 1], dtype=np.float32)
             plan = obs[agent]["vector"][-5:]
             assert np.allclose(plan[:2], target, atol=1e-6)
-            assert int(np.argmax(plan[2:])) == greedy.plan_command[k]
-            commands += int(greedy.plan_command[k] != 0)
+            assert int(np.argmax(plan[2:])) == planner.plan_command[k]
+            commands += int(planner.plan_command[k] != 0)
             compared += 1
-            actions[agent] = {"target": target, "command": int(greedy.plan_command[k])}
+            actions[agent] = {"target": target, "command": int(planner.plan_command[k])}
         obs, *_ = env.step(actions)
     assert compared > 20 and commands > 0

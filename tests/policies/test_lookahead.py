@@ -1,11 +1,11 @@
-"""Greedy robots with decision-time rollouts: the oracle never ends below greedy and ends where it
-planned to, sampled futures keep the present, and episodes are repeatable."""
+"""The planner's robots with decision-time rollouts: the oracle never ends below the planner and
+ends where it planned to, sampled futures keep the present, and episodes are repeatable."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_greedy import cut_at, two_wells
+from test_planner import cut_at, two_wells
 
 from firescape.building import default_building
 from firescape.policies import make_strategy
@@ -30,13 +30,13 @@ def _play(sim: Simulation, strategy, seed: int) -> float:
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
-def test_the_oracle_lookahead_never_ends_below_greedy_and_ends_as_it_planned(seed: int) -> None:
+def test_the_oracle_lookahead_never_ends_below_the_planner_and_ends_as_it_planned(seed: int) -> None:
     sim = Simulation(two_wells((6, 6)), fire=cut_at(15.0), robots=True)
-    greedy = _play(sim, PlannerStrategy(), seed)
+    planner = _play(sim, PlannerStrategy(), seed)
     oracle = LookaheadStrategy(LookaheadSettings(futures=0, window_s=5.0))
     score = _play(sim, oracle, seed)
     assert oracle.decisions > 0
-    assert score >= greedy
+    assert score >= planner
     assert score == oracle.expected_score  # the true future is the one it scored
 
 
@@ -49,12 +49,12 @@ def test_lookahead_on_sampled_futures_is_repeatable() -> None:
 def test_a_resampled_future_keeps_the_present_and_redraws_the_sources_to_come() -> None:
     sim = Simulation(default_building(), fire=FireScenario.from_name("L5"), robots=True)
     sim.reset(0)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
+    planner = PlannerStrategy()
+    planner.reset(sim)
     while sim.t_s < 25.0:
-        greedy.act(sim)
-        sim.advance(max_ticks=greedy.ticks_to_next_act(sim))
-    fork, _ = sim.fork(greedy)
+        planner.act(sim)
+        sim.advance(max_ticks=planner.ticks_to_next_act(sim))
+    fork, _ = sim.fork(planner)
     fork.resample_future(7)
     assert np.array_equal(fork.people_pos, sim.people_pos) and np.array_equal(fork.burning, sim.burning)
     done = sim._slots_done
@@ -65,7 +65,7 @@ def test_a_resampled_future_keeps_the_present_and_redraws_the_sources_to_come() 
     while not fork.done and fork.t_s < 60.0:
         fork.step()
     assert fork.t_s > sim.t_s  # the fork runs on its own
-    known, _ = sim.fork(greedy)
+    known, _ = sim.fork(planner)
     known.resample_future(7, sources=False)
     assert known.fire.level.sources == past
 

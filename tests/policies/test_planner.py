@@ -1,4 +1,4 @@
-"""The scripted greedy robots on small hand-drawn buildings: which way out they choose as fire
+"""The planner's scripted robots on small hand-drawn buildings: which way out they choose as fire
 closes routes, whom they fetch, how many they gather, and that an episode is repeatable."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import pytest
 
 from firescape.building import default_building
 from firescape.building.model import Building, Rect
-from firescape.policies.planner import PlannerSettings, PlannerStrategy, Phase
+from firescape.policies.planner import Phase, PlannerSettings, PlannerStrategy
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireMode, FireScenario, FireSource, Level
 from firescape.sim.routes import fire_costs, route_costs, stair_partner_flat
@@ -56,11 +56,11 @@ def cut_at(time_s: float) -> FireScenario:
     return FireScenario(FireMode.LEVEL, level=Level("cut", "two wells", 0.0, 0, sources))
 
 
-def step_for(sim: Simulation, greedy: PlannerStrategy, seconds: float) -> None:
+def step_for(sim: Simulation, planner: PlannerStrategy, seconds: float) -> None:
     """Step ``seconds`` of simulated time (an empty building is ``done`` but still steps)."""
     end = sim.t_s + seconds - 1e-9
     while sim.t_s < end:
-        greedy.act(sim)
+        planner.act(sim)
         sim.step()
 
 
@@ -97,9 +97,9 @@ def test_route_costs_join_floors_by_their_stairs_and_close_at_flames() -> None:
 def test_without_fire_the_upper_robot_leads_to_the_nearer_stairwell() -> None:
     sim = Simulation(two_wells((0, 0)), fire=FireScenario(FireMode.NONE))
     sim.reset(0)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
-    step_for(sim, greedy, 3.0)
+    planner = PlannerStrategy()
+    planner.reset(sim)
+    step_for(sim, planner, 3.0)
     assert well_of_target(sim, 1) == "west"
     assert sim.robot_command[1] == Command.DOWNSTAIRS
 
@@ -107,9 +107,9 @@ def test_without_fire_the_upper_robot_leads_to_the_nearer_stairwell() -> None:
 def test_the_upper_robot_avoids_the_stairwell_whose_foot_fire_cuts_from_the_exit() -> None:
     sim = Simulation(two_wells((0, 0)), fire=cut_at(0.0))
     sim.reset(0)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
-    step_for(sim, greedy, 3.0)
+    planner = PlannerStrategy()
+    planner.reset(sim)
+    step_for(sim, planner, 3.0)
     assert well_of_target(sim, 1) == "east"
     assert sim.robot_command[1] == Command.DOWNSTAIRS
 
@@ -117,11 +117,11 @@ def test_the_upper_robot_avoids_the_stairwell_whose_foot_fire_cuts_from_the_exit
 def test_a_route_that_fire_closes_mid_episode_makes_the_robot_switch() -> None:
     sim = Simulation(two_wells((0, 0)), fire=cut_at(12.0))
     sim.reset(0)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
-    step_for(sim, greedy, 11.0)
+    planner = PlannerStrategy()
+    planner.reset(sim)
+    step_for(sim, planner, 11.0)
     assert well_of_target(sim, 1) == "west"
-    step_for(sim, greedy, 4.0)
+    step_for(sim, planner, 4.0)
     assert sim.burning[0][CUT[0]]
     assert well_of_target(sim, 1) == "east"
 
@@ -134,9 +134,9 @@ def test_the_upper_robot_leaves_a_stairwell_whose_foot_a_spreading_fire_will_rea
     fire = FireScenario(FireMode.LEVEL, level=Level("spreading", "two wells", 0.05, 0, (source,)))
     sim = Simulation(two_wells((0, 0)), fire=fire)
     sim.reset(0)
-    greedy = PlannerStrategy(PlannerSettings(timed_routes=timed))
-    greedy.reset(sim)
-    step_for(sim, greedy, 3.0)
+    planner = PlannerStrategy(PlannerSettings(timed_routes=timed))
+    planner.reset(sim)
+    step_for(sim, planner, 3.0)
     assert well_of_target(sim, 1) == ("east" if timed else "west")
 
 
@@ -146,18 +146,18 @@ def test_people_making_for_a_cut_off_stairwell_are_fetched(seed: int) -> None:
     b = two_wells((0, 2), spawn=[None, [Rect(3, 2, 4, 6)]])
     sim = Simulation(b, fire=cut_at(0.0))
     sim.reset(seed)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
+    planner = PlannerStrategy()
+    planner.reset(sim)
     heading_west = set()
     fetched = set()
     while sim.t_s < 30.0 and not sim.done:
-        greedy.act(sim)
+        planner.act(sim)
         sim.step()
         for i in range(sim.n_people):
             if sim.people_target_kind[i] == TargetKind.STAIR_DOWN and sim.people_target[i, 0] < 10.0:
                 heading_west.add(i)
-        if greedy._chasing[1] >= 0:
-            fetched.add(greedy._chasing[1])
+        if planner._chasing[1] >= 0:
+            fetched.add(planner._chasing[1])
     assert heading_west, "the set-up needs someone making for the west stairwell"
     assert heading_west & fetched
 
@@ -176,8 +176,8 @@ def test_people_making_for_a_stairwell_the_fire_will_cut_before_they_arrive_are_
     # team before it acts (a longer call would take them into the team the test wants them out of)
     sim = Simulation(b, fire=fire, config=SimConfig(follow_radius_m=6.0))
     sim.reset(0)
-    greedy = PlannerStrategy(PlannerSettings(timed_fetch=timed_fetch))
-    greedy.reset(sim)
+    planner = PlannerStrategy(PlannerSettings(timed_fetch=timed_fetch))
+    planner.reset(sim)
     while sim.t_s < 3.5:
         sim.step()  # the robots stand still: nobody joins a team
     heading_west = [
@@ -188,8 +188,8 @@ def test_people_making_for_a_stairwell_the_fire_will_cut_before_they_arrive_are_
         and sim.people_target[i, 0] < 10.0
     ]
     assert heading_west, "the set-up needs someone making for the west stairwell"
-    greedy.act(sim)
-    person, _ = greedy._nearest_to_fetch(sim, 1, greedy._robot_field(sim, 1), np.inf)
+    planner.act(sim)
+    person, _ = planner._nearest_to_fetch(sim, 1, planner._robot_field(sim, 1), np.inf)
     assert (person in heading_west) == timed_fetch
 
 
@@ -215,11 +215,11 @@ def test_a_robot_gathers_two_people_on_one_trip_when_both_are_near() -> None:
     )
     sim = Simulation(b, fire=FireScenario(FireMode.NONE))
     sim.reset(0)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
+    planner = PlannerStrategy()
+    planner.reset(sim)
     most = 0
     while not sim.done and sim.t_s < 120.0:
-        greedy.act(sim)
+        planner.act(sim)
         sim.step()
         most = max(most, int(sim.team_sizes()[0]))
     assert most >= 2
@@ -230,27 +230,27 @@ def test_the_robot_holds_at_its_landing_until_its_team_has_left() -> None:
     b = two_wells((0, 3), spawn=[None, [Rect(3, 12, 4, 16)]])
     sim = Simulation(b, fire=FireScenario(FireMode.NONE))
     sim.reset(0)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
+    planner = PlannerStrategy()
+    planner.reset(sim)
     left_hold_with_team = False
     while not sim.done and sim.t_s < 60.0:
-        was_holding = greedy._phase[1] == Phase.HOLD
-        greedy.act(sim)
-        if was_holding and greedy._phase[1] == Phase.GATHER and sim.team_sizes()[1] > 0:
-            left_hold_with_team = sim.t_s - greedy._since[1] < greedy.settings.max_hold_s
+        was_holding = planner._phase[1] == Phase.HOLD
+        planner.act(sim)
+        if was_holding and planner._phase[1] == Phase.GATHER and sim.team_sizes()[1] > 0:
+            left_hold_with_team = sim.t_s - planner._since[1] < planner.settings.max_hold_s
         sim.step()
     assert not left_hold_with_team
 
 
-def test_greedy_episodes_are_repeatable_on_the_default_building() -> None:
+def test_planner_episodes_are_repeatable_on_the_default_building() -> None:
     b = default_building()
     rows = []
     for _ in range(2):
         sim = Simulation(b, fire=FireScenario.from_name("L3"))
         sim.reset(7)
-        greedy = PlannerStrategy()
-        greedy.reset(sim)
-        rows.append((sim.run(greedy).as_row(), np.array(sim.people_health), np.array(sim.robot_pos)))
+        planner = PlannerStrategy()
+        planner.reset(sim)
+        rows.append((sim.run(planner).as_row(), np.array(sim.people_health), np.array(sim.robot_pos)))
     assert rows[0][0] == rows[1][0]
     np.testing.assert_array_equal(rows[0][1], rows[1][1])
     np.testing.assert_array_equal(rows[0][2], rows[1][2])
@@ -259,16 +259,16 @@ def test_greedy_episodes_are_repeatable_on_the_default_building() -> None:
 def test_the_no_fetch_zone_near_flames_grows_with_the_fire_through_an_episode() -> None:
     sim = Simulation(default_building(), fire=FireScenario.from_name("L3"))
     sim.reset(3)
-    greedy = PlannerStrategy()
-    greedy.reset(sim)
+    planner = PlannerStrategy()
+    planner.reset(sim)
     checked = grown = 0
     before = [0] * sim.n_robots
     while not sim.done and sim.t_s < 120.0:
-        greedy.act(sim)
-        sim.advance(max_ticks=greedy.ticks_to_next_act(sim))
+        planner.act(sim)
+        sim.advance(max_ticks=planner.ticks_to_next_act(sim))
         for robot in range(sim.n_robots):
-            zone = greedy._near_fire(sim, robot)  # kept from an earlier act while the flames are the same
-            np.testing.assert_array_equal(zone, greedy._grown(sim.burning[robot]))
+            zone = planner._near_fire(sim, robot)  # kept from an earlier act while the flames are the same
+            np.testing.assert_array_equal(zone, planner._grown(sim.burning[robot]))
             assert not (sim.burning[robot] & ~zone).any()
             grown += int(zone.sum()) > before[robot]
             before[robot] = int(zone.sum())
@@ -276,16 +276,16 @@ def test_the_no_fetch_zone_near_flames_grows_with_the_fire_through_an_episode() 
     assert checked > 100 and grown >= 3  # the fire spread on several floors while it was checked
 
 
-def test_greedy_planning_without_applying_moves_no_robot_and_plans_what_acting_would_do():
+def test_planner_planning_without_applying_moves_no_robot_and_plans_what_acting_would_do():
     def play(apply: bool) -> tuple[list, list]:
         sim = Simulation(default_building(), fire=FireScenario.from_name("L3"), population=30)
         sim.reset(5)
-        greedy = PlannerStrategy()
-        greedy.reset(sim)
+        planner = PlannerStrategy()
+        planner.reset(sim)
         plans, targets = [], []
         for _ in range(150):
-            greedy.act(sim, apply=apply)
-            plans.append((greedy.plan_xy.copy(), greedy.plan_command.copy()))
+            planner.act(sim, apply=apply)
+            plans.append((planner.plan_xy.copy(), planner.plan_command.copy()))
             targets.append(np.array(sim.robot_target))
             sim.step()
         return plans, targets

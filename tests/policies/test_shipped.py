@@ -27,6 +27,7 @@ from firescape.policies.shipped import (  # noqa: E402
     shipped_policy_dir,
     shipped_policy_path,
 )
+from firescape.seeds import SELECTION_SEEDS  # noqa: E402
 from firescape.viz.record import record_episode  # noqa: E402
 
 TRAINED_AT = "0123456789abcdef0123456789abcdef01234567"
@@ -48,6 +49,7 @@ def test_the_aliases_name_the_optimized_reward_policies_and_keep_the_determinist
     assert canonical_name("rlr-b:deterministic") == "rlr-b"
     assert canonical_name("arlr:deterministic") == "arlr-o"
     assert canonical_name("greedy") is None and canonical_name("rlr-x") is None
+    assert canonical_name("planner") is None
 
 
 def test_the_policy_folder_is_the_package_data_unless_the_environment_names_another(monkeypatch, tmp_path):
@@ -89,6 +91,7 @@ def test_shipping_copies_the_runs_final_policy_byte_for_byte_with_its_card(shipp
     assert [(r["strategy"], r["level"], r["n"]) for r in rows] == [
         ("none", "L1", 1),
         ("greedy", "L1", 1),
+        ("planner", "L1", 1),
         ("rlr-b", "L1", 1),
     ]
     assert all(0 <= r["survival_pct"] <= 100 and r["survival_pct_sem"] is None for r in rows)
@@ -97,7 +100,9 @@ def test_shipping_copies_the_runs_final_policy_byte_for_byte_with_its_card(shipp
 
 
 def test_the_cards_evaluation_is_the_runners_rows_of_the_shipped_name(shipped):
-    rows = run_episodes(default_building(), ["greedy", "rlr-b"], "L1", [0], progress=False)
+    first = load_card("rlr-b")["evaluation"]["seed"]
+    assert first == SELECTION_SEEDS.start  # ship-policy evaluates on the selection seeds by default
+    rows = run_episodes(default_building(), ["greedy", "planner", "rlr-b"], "L1", [first], progress=False)
     card = {r["strategy"]: r for r in load_card("rlr-b")["evaluation"]["rows"]}
     for row in rows:
         assert card[row["strategy"]]["survival_pct"] == pytest.approx(100 * row["survival_rate"], abs=1e-3)
@@ -146,4 +151,5 @@ def test_the_policies_shipped_in_the_package_match_their_cards_and_load(monkeypa
         assert card["name"] == name and card["policy"]["sha256"] == hashlib.sha256(data).hexdigest()
         policy = load_torch_policy(shipped_policy_path(name))
         assert policy.step == card["policy"]["step"] == card["training"]["env_steps"]
-        assert {r["strategy"] for r in card["evaluation"]["rows"]} == {"none", "greedy", name}
+        # cards shipped before the planner had its name list it as planner; newer ones greedy too
+        assert {"none", "planner", name} <= {r["strategy"] for r in card["evaluation"]["rows"]}

@@ -9,10 +9,10 @@ from firescape.sim.planner import PlannerStrategy
 from firescape.sim.simulation import Simulation
 
 
-def _play(sim: Simulation, greedy: PlannerStrategy, until_s: float = np.inf) -> None:
+def _play(sim: Simulation, planner: PlannerStrategy, until_s: float = np.inf) -> None:
     while not sim.done and sim.t_s < until_s:
-        greedy.act(sim)
-        sim.advance(max_ticks=greedy.ticks_to_next_act(sim))
+        planner.act(sim)
+        sim.advance(max_ticks=planner.ticks_to_next_act(sim))
 
 
 def _state(sim: Simulation) -> tuple:
@@ -36,20 +36,20 @@ def test_a_fork_mid_episode_ends_as_the_unforked_episode_does(fire: str) -> None
     def fresh() -> tuple[Simulation, PlannerStrategy]:
         sim = Simulation(building, fire=FireScenario.from_name(fire), robots=True)
         sim.reset(3)
-        greedy = PlannerStrategy()
-        greedy.reset(sim)
-        return sim, greedy
+        planner = PlannerStrategy()
+        planner.reset(sim)
+        return sim, planner
 
-    reference, ref_greedy = fresh()
-    _play(reference, ref_greedy)
+    reference, ref_planner = fresh()
+    _play(reference, ref_planner)
 
-    sim, greedy = fresh()
-    _play(sim, greedy, until_s=40.0)
-    fork, fork_greedy = sim.fork(greedy)
+    sim, planner = fresh()
+    _play(sim, planner, until_s=40.0)
+    fork, fork_planner = sim.fork(planner)
     assert fork is not sim and fork.building is sim.building
-    _play(fork, fork_greedy)  # the fork runs first: the original must not feel it
+    _play(fork, fork_planner)  # the fork runs first: the original must not feel it
     assert _state(fork) == _state(reference)
-    _play(sim, greedy)
+    _play(sim, planner)
     assert _state(sim) == _state(reference)
 
 

@@ -1,5 +1,5 @@
 # The shipped arlr-b policy's training (firescape/data/policies/arlr-b/): configs/train/arlr_basic.yaml with
-# behavioural cloning from the greedy robots and a run length that fits this 2-core machine. First:
+# behavioural cloning from the planner's robots and a run length that fits this 2-core machine. First:
 #   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_basic.yaml --out results/demos/greedy_routes_600.npz
 # then: firescape train configs/train/shipped/arlr_basic.yaml --run-id arlr-b   (Ctrl-C and --resume are fine)
 # ARLR-B (paper §V-A): robots trained with MA-POCA, against the PPO fire adversary (ARL), reward "basic".
@@ -13,13 +13,13 @@ env:
   navigation_credit: once_toward_exit  # (ours) "paper" pays every hand-off, repeatable, upstairs too
   route_features: door_deadlines  # (ours) per stair door, how long it stays worth taking (firescape.env.route_features)
 robots:                     # MA-POCA
-  behavioral_cloning:       # (ours) ML-Agents' BC from demonstrations of the greedy robots
+  behavioral_cloning:       # (ours) ML-Agents' BC from demonstrations of the planner's robots
     demo_path: results/demos/greedy_routes_600.npz
     strength: 0.5
     steps: 100000            # the BC loss fades linearly to 0 over these env steps
     samples_per_update: 0    # the whole file at every update
     batch_size: 512
-    warm_start_epochs: 20    # pure cloning before the first rollout (the study: a clone near greedy)
+    warm_start_epochs: 20    # pure cloning before the first rollout (the study: a clone near the planner)
   batch_size: 512           # (ours, measured: docs/learning.md) Table II: 1024
   buffer_size: 5120         # (ours, measured: docs/learning.md) Table II: 20480
   learning_rate: 3.0e-4     # (ours: ML-Agents' default) Table II: 1e-4

@@ -1,5 +1,5 @@
 # The shipped rlr-o policy's training (firescape/data/policies/rlr-o/): configs/train/rlr_optimized.yaml with
-# behavioural cloning from the greedy robots and a run length that fits this 2-core machine. First:
+# behavioural cloning from the planner's robots and a run length that fits this 2-core machine. First:
 #   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_plan_600.npz
 # then: firescape train configs/train/shipped/rlr_optimized.yaml --run-id rlr-o   (Ctrl-C and --resume are fine)
 # RLR-O (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "optimized".
@@ -11,15 +11,15 @@ env:
   building: null            # the shipped default building
   training: true            # invalid fire placements are penalised
   navigation_credit: once_toward_exit  # (ours) "paper" pays every hand-off, repeatable, upstairs too
-  route_features: greedy_plan  # (ours) door deadlines, then what the greedy robots would do now (firescape.env.route_features)
+  route_features: greedy_plan  # (ours) door deadlines, then what the planner's robots would do now (firescape.env.route_features)
 robots:                     # MA-POCA
-  behavioral_cloning:       # (ours) ML-Agents' BC from demonstrations of the greedy robots
+  behavioral_cloning:       # (ours) ML-Agents' BC from demonstrations of the planner's robots
     demo_path: results/demos/greedy_plan_600.npz
     strength: 0.5
     steps: 100000            # the BC loss fades linearly to 0 over these env steps
     samples_per_update: 0    # the whole file at every update
     batch_size: 512
-    warm_start_epochs: 20    # pure cloning before the first rollout (the study: a clone near greedy)
+    warm_start_epochs: 20    # pure cloning before the first rollout (the study: a clone near the planner)
   batch_size: 512           # (ours, measured: docs/learning.md) Table II: 1024
   buffer_size: 5120         # (ours, measured: docs/learning.md) Table II: 20480
   learning_rate: 3.0e-4     # (ours: ML-Agents' default) Table II: 1e-4

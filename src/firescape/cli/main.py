@@ -23,6 +23,8 @@ from importlib import metadata
 from pathlib import Path
 from typing import NoReturn
 
+from firescape.seeds import SELECTION_SEEDS
+
 PROG = "firescape"
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130
@@ -93,8 +95,9 @@ def _add_episode_args(parser: argparse.ArgumentParser) -> None:
         default="greedy",
         metavar="NAME",
         help=(
-            "the strategy: none, greedy, lookahead, lookahead-oracle, a shipped policy (rlr, arlr, rlr-b, "
-            "rlr-o, arlr-b, arlr-o) or a policy path (default: greedy)"
+            "the strategy: none, greedy (the paper's), planner (ours: greedy with a forecast of the fire), "
+            "lookahead, lookahead-oracle, a shipped policy (rlr, arlr, rlr-b, rlr-o, arlr-b, arlr-o) or a "
+            "policy path (default: greedy)"
         ),
     )
     parser.add_argument(
@@ -141,9 +144,11 @@ def build_parser() -> argparse.ArgumentParser:
         default=["greedy"],
         metavar="NAME",
         help=(
-            "one or more strategies: none, greedy, lookahead (greedy with rollouts on sampled futures; "
-            "slow), lookahead-oracle (rollouts on the true future: a bound), a shipped policy (rlr = "
-            "rlr-o, arlr = arlr-o, rlr-b, arlr-b), or a learned policy (results/ID/policy.pt, a "
+            "one or more strategies: none, greedy (the paper's: nearest people, nearest way out, no "
+            "forecast of the fire), planner (ours: greedy with routes timed against a forecast fire), "
+            "lookahead (the planner with rollouts on sampled futures; slow), lookahead-oracle "
+            "(rollouts on the true future: a bound), a shipped policy (rlr = rlr-o, arlr = arlr-o, "
+            "rlr-b, arlr-b), or a learned policy (results/ID/policy.pt, a "
             "checkpoint, a run folder, or an .onnx export); a learned policy's actions are sampled, "
             "seeded by the episode's seed; NAME:deterministic plays the mean action (default: greedy)"
         ),
@@ -221,9 +226,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     demos = sub.add_parser(
         "record-demos",
-        help="record the greedy robots' decisions as demonstrations for behavioural cloning",
+        help="record scripted robots' decisions (the planner's by default) as demonstrations for cloning",
         description=(
-            "Play N episodes of the training env with the greedy robots deciding at its decision points "
+            "Play N episodes of the training env with the teacher's robots deciding at its decision points "
             "and write them to --out (.npz), for robots.behavioral_cloning.demo_path in a training config."
         ),
     )
@@ -238,14 +243,18 @@ def build_parser() -> argparse.ArgumentParser:
         "--building", metavar="FILE", help="a building file (default: the config's or shipped)"
     )
     demos.add_argument(
-        "--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)"
+        "--seed",
+        type=_non_negative_int,
+        default=0,
+        metavar="S",
+        help="plays the training seeds 10^9 + S, 10^9 + S + 1, ... (default: 0)",
     )
     demos.add_argument(
         "--driver",
         metavar="POLICY",
         help=(
-            "a learned policy (policy.pt, checkpoint or run folder) that moves the robots while greedy "
-            "labels every step (DAgger; default: greedy moves them)"
+            "a learned policy (policy.pt, checkpoint or run folder) that moves the robots while the "
+            "teacher labels every step (DAgger; default: the teacher moves them)"
         ),
     )
     demos.add_argument(
@@ -253,11 +262,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     demos.add_argument(
         "--teacher",
-        choices=("greedy", "lookahead"),
-        default="greedy",
+        choices=("planner", "greedy", "lookahead"),  # firescape.rl.demos.TEACHERS (no torch import here)
+        default="planner",
         help=(
-            "who labels the steps (and moves the robots without --driver): greedy (default), or "
-            "lookahead (greedy with rollouts on sampled futures; about 100x slower)"
+            "who labels the steps (and moves the robots without --driver): planner (default), greedy "
+            "(the paper's), or lookahead (the planner with rollouts on sampled futures; about 100x slower)"
         ),
     )
     demos.set_defaults(handler=_cmd_record_demos)
@@ -266,7 +275,7 @@ def build_parser() -> argparse.ArgumentParser:
         "ship-policy",
         help="ship a training run's final robot policy in the package as rlr-b, rlr-o, arlr-b or arlr-o",
         description=(
-            "Evaluate the run's final policy beside none and greedy (survival and global health per "
+            "Evaluate the run's final policy beside none, greedy and planner (survival and global health per "
             "level) and copy it with its card (config, seed, steps, updates, wall time, commit, machine, "
             "evaluation) into the package's shipped policies (FIRESCAPE_POLICY_DIR overrides where)."
         ),
@@ -284,7 +293,14 @@ def build_parser() -> argparse.ArgumentParser:
         "--levels", nargs="+", default=["L1", "L2", "L3", "L4", "L5"], metavar="L", help="(default: L1..L5)"
     )
     ship.add_argument(
-        "--seed", type=_non_negative_int, default=0, metavar="S", help="first seed (default: 0)"
+        "--seed",
+        type=_non_negative_int,
+        default=SELECTION_SEEDS.start,
+        metavar="S",
+        help=(
+            f"first seed of the evaluation (default: {SELECTION_SEEDS.start}, the selection seeds "
+            f"{SELECTION_SEEDS.start}-{SELECTION_SEEDS.stop - 1}: a policy is chosen off the table seeds)"
+        ),
     )
     ship.add_argument("--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)")
     ship.add_argument(
@@ -382,7 +398,9 @@ def build_parser() -> argparse.ArgumentParser:
             "was obtained and save them as YAML."
         ),
     )
-    cal.add_argument("--strategy", default="greedy", metavar="NAME", help="none, greedy (default: greedy)")
+    cal.add_argument(
+        "--strategy", default="greedy", metavar="NAME", help="none, greedy, planner (default: greedy)"
+    )
     cal.add_argument(
         "--level", default="random", metavar="LEVEL", help="fire of the k/beta episodes (default: random)"
     )

@@ -46,7 +46,9 @@ class RouteFeatures(Enum):
 
     NONE = "none"  # the paper's observations
     DOOR_DEADLINES = "door_deadlines"  # per stair door, how long it stays worth taking
-    GREEDY_PLAN = "greedy_plan"  # the door deadlines, then what the greedy robots would tell this robot
+    # the door deadlines, then what the planner's robots would tell this robot (the name is older
+    # than the planner's; shipped policies' env settings use it)
+    GREEDY_PLAN = "greedy_plan"
 
 
 @dataclass(frozen=True)

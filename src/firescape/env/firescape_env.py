@@ -41,7 +41,7 @@ Observations
     same world) and, with ``route_features="door_deadlines"`` (ours), two values per stair door: how
     long a team there may still take it and get out ahead of the fire, and its onward route under
     today's flames (``firescape.env.route_features``); ``route_features="greedy_plan"`` (ours) adds,
-    after those, what the scripted greedy robots (``firescape.sim.planner``, planning alongside but
+    after those, what the planner's scripted robots (``firescape.sim.planner``, planning alongside but
     moving nothing) would tell this robot now: its target (x, y) and a one-hot of its command (exit,
     downstairs, upstairs), so that a learner can start from the scripted plan and learn where to depart
     from it. Positions map the floor's extent to [-1, 1],
@@ -194,7 +194,7 @@ class FirescapeEnv(ParallelEnv):
         routed = cfg.route_features in (RouteFeatures.DOOR_DEADLINES, RouteFeatures.GREEDY_PLAN)
         self._door_deadlines = DoorDeadlines(b) if routed else None
         planned = cfg.route_features == RouteFeatures.GREEDY_PLAN
-        self._greedy = PlannerStrategy(PlannerSettings(act_every_ticks=1)) if planned else None
+        self._planner = PlannerStrategy(PlannerSettings(act_every_ticks=1)) if planned else None
         robot_extra = self.n_floors + (self._door_deadlines.size if self._door_deadlines is not None else 0)
         robot_extra += GREEDY_PLAN_SIZE if planned else 0
         grid_shape = (self.n_floors, 3, cfg.grid_size, cfg.grid_size)
@@ -288,8 +288,8 @@ class FirescapeEnv(ParallelEnv):
             self._door_deadlines.reset(
                 level.spread_rate_per_s if level is not None else self.sim.config.spread_rate_per_s
             )
-        if self._greedy is not None:
-            self._greedy.reset(self.sim)
+        if self._planner is not None:
+            self._planner.reset(self.sim)
         if self.config.robot_command == RobotCommandMode.AUTO:
             for r in range(self.sim.n_robots):
                 self.sim.set_robot_command(r, Command.EXIT if r == 0 else Command.DOWNSTAIRS)
@@ -455,7 +455,7 @@ class FirescapeEnv(ParallelEnv):
         if self._door_deadlines is not None:
             routes = np.empty(self._door_deadlines.size, dtype=np.float32)
             self._door_deadlines.fill(routes, self.sim.burning, self.sim.t_s)
-        plans = self._greedy_plans() if self._greedy is not None else None
+        plans = self._planner_plans() if self._planner is not None else None
         obs = {}
         for agent in self.agents:
             if agent == "fire":
@@ -471,10 +471,10 @@ class FirescapeEnv(ParallelEnv):
             obs[agent] = {"grid": grid, "vector": vector}
         return obs
 
-    def _greedy_plans(self) -> np.ndarray:
-        """Each robot's row of the greedy plan block: target (x, y) scaled to [-1, 1] over the floor
-        and a one-hot of the command, as the greedy robots would set them now."""
-        g = self._greedy
+    def _planner_plans(self) -> np.ndarray:
+        """Each robot's row of the plan block (``greedy_plan``): target (x, y) scaled to [-1, 1] over
+        the floor and a one-hot of the command, as the planner's robots would set them now."""
+        g = self._planner
         g.act(self.sim, apply=False)
         plans = np.zeros((self.sim.n_robots, GREEDY_PLAN_SIZE), dtype=np.float32)
         plans[:, 0] = np.clip(2.0 * g.plan_xy[:, 0] / self._scale[0] - 1.0, -1.0, 1.0)

@@ -4,22 +4,22 @@ With ``EnvConfig.route_features = "door_deadlines"`` every robot's vector ends w
 stair door of the building (in ``Building.stair_doors`` order). First, for every door, the time left
 (from now) in which a team standing at that door may take it and still reach an exit ahead of the
 fire front, by the
-rules the greedy robots plan with (``firescape.sim.routes.latest_starts``: routes priced as
+rules the planner's robots plan with (``firescape.sim.routes.latest_starts``: routes priced as
 ``fire_costs`` prices them, the front advancing from today's flames at ``front_factor`` x the spread
 rate cells per second, every cell passed ``safety_s`` ahead of it, a team walking ``walk_mps``, a
 flight costing ``stair_m`` at that pace). The value is ``min(1, left / horizon_s)`` while the door
 is still worth taking and -1 once it is not (its onward route is cut, or will be before a team gets
 through). Then, for every door, its onward route under today's flames alone (``route_costs``, what
-the greedy robots price a way out by): ``1 - min(1, metres / route_scale_m)``, -1 where no route is
+the planner's robots price a way out by): ``1 - min(1, metres / route_scale_m)``, -1 where no route is
 left, so that a policy can still rank the doors once the front has outrun every team.
 
 Why (ours): the paper's robots learn which stairwell the fire will cut from the flame grid over
 many GPU hours; on two cores that lesson is the gap between the learned and the scripted robots
-(docs/learning.md). These values are what the greedy robots see of the same flames, so a policy
+(docs/learning.md). These values are what the planner's robots see of the same flames, so a policy
 cloned from them can see why they chose a stairwell.
 
 The routes are repriced when the number of burning cells has changed and ``reprice_every_s`` has
-passed since the last pricing (as the greedy robots do); between pricings the deadlines stand and
+passed since the last pricing (as the planner's robots do); between pricings the deadlines stand and
 only the clock moves.
 """
 
@@ -43,7 +43,7 @@ from firescape.sim.routes import (
 
 @dataclass(frozen=True)
 class DoorDeadlineSettings:
-    """The pricing of the door deadlines: the greedy robots' values (``PlannerSettings``)."""
+    """The pricing of the door deadlines: the planner's robots' values (``PlannerSettings``)."""
 
     fire_margin_m: float = 4.0
     fire_penalty_per_m: float = 3.0

@@ -33,8 +33,10 @@ Auto-reset
 
 Seeds
     Env i's k-th episode (k = 0, 1, ...) uses seed ``seed + i * 1_000_003 + k``; ``reset(seed=s)``
-    makes s the base seed and restarts every counter at k = 0. Same seed, same config and same
-    actions give identical arrays, however many worker processes share the envs.
+    makes s the base seed and restarts every counter at k = 0. An env that would start its
+    1,000,003rd episode since a reset (its seeds running into the next env's) is an error. Same
+    seed, same config and same actions give identical arrays, however many worker processes share
+    the envs. Training resets with seeds of ``firescape.seeds.TRAINING_SEEDS`` (10^9 and above).
 
 Infos (a dict of arrays)
     ``needs_action``, ``alive`` bool (N, n_agents); ``group_reward``, ``individual_reward``
@@ -64,8 +66,9 @@ import numpy as np
 
 from firescape.env.config import EnvConfig
 from firescape.env.firescape_env import FirescapeEnv, episode_metrics
+from firescape.seeds import ENV_SEED_STRIDE, SeedRangeError
 
-SEED_STRIDE = 1_000_003  # seeds of env i start at seed + i * SEED_STRIDE
+SEED_STRIDE = ENV_SEED_STRIDE  # seeds of env i start at seed + i * SEED_STRIDE
 _RANGE_TOLERANCE = 1e-6  # as the single env: |a| <= 1 + 1e-6 is in range
 
 
@@ -156,6 +159,11 @@ class _Batch:
 
     # ------------------------------------------------------------------ helpers
     def _seed_of(self, j: int) -> int:
+        if self.episodes[j] >= SEED_STRIDE:
+            raise SeedRangeError(
+                f"vector env {self.indices[j]}: {SEED_STRIDE} episodes since the last reset; the next "
+                "would replay the next env's first seed: reset with a new seed sooner"
+            )
         return episode_seed(self.base_seed, self.indices[j], self.episodes[j])
 
     def _empty(self) -> dict[str, Any]:

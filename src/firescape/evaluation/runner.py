@@ -606,7 +606,7 @@ def run_episodes(
 
     Args:
         building: the building to simulate.
-        strategy_name: a strategy name ('none', 'greedy', or the path of a learned policy: a
+        strategy_name: a strategy name ('none', 'greedy', 'planner', ..., or the path of a learned policy: a
             policy.pt, a checkpoint, a run folder or an .onnx export) or a list of them.
         level_name: a level ('L1'..'L5', 'random', 'none' or a level-file path) or a list of them.
         seeds: episode seeds; each (strategy, level) pair runs every seed.

@@ -1,8 +1,9 @@
 """``firescape ship-policy``: put a training run's final robot policy in the package, with its card.
 
 :func:`ship_policy` takes a run folder (``results/ID``: its ``policy.pt``, else the policy held in its
-newest checkpoint), plays it beside ``none`` and ``greedy`` on the chosen levels with the evaluation
-runner (:class:`~firescape.evaluation.runner.EpisodeRun`, ``workers`` processes), and writes
+newest checkpoint), plays it beside ``none``, ``greedy`` and ``planner`` on the chosen levels
+(by default on the selection seeds, ``firescape.seeds.SELECTION_SEEDS``: shipping is choosing) with
+the evaluation runner (:class:`~firescape.evaluation.runner.EpisodeRun`, ``workers`` processes), and writes
 ``<shipped_policy_dir()>/<name>/`` (:mod:`firescape.policies.shipped`): ``card.yaml``, ``card.md``
 and, last, ``policy.pt``, each file atomically, so that a reader sees either the old or the new file.
 
@@ -61,6 +62,7 @@ from firescape.policies.shipped import (
     SHIPPED_NAMES,
     shipped_policy_dir,
 )
+from firescape.seeds import SELECTION_SEEDS
 
 CARD_FORMAT = "firescape-policy-card v1"
 DEFAULT_LEVELS: tuple[str, ...] = ("L1", "L2", "L3", "L4", "L5")
@@ -189,14 +191,14 @@ def _evaluate(
     workers: int,
     progress: bool,
 ) -> list[dict[str, Any]]:
-    """none, greedy and the policy on ``levels`` (``episodes`` each) on the policy's own building."""
+    """none, greedy, planner and the policy on ``levels`` (``episodes`` each) on the policy's own building."""
     from firescape.building import default_building, load_building
     from firescape.evaluation.runner import EpisodeRun, summarise
 
     building = load_building(env["building"]) if env.get("building") else default_building()
     plan = EpisodeRun(
         building,
-        ["none", "greedy", str(policy_file)],
+        ["none", "greedy", "planner", str(policy_file)],
         list(levels),
         range(seed, seed + episodes),
         population=env.get("population"),
@@ -272,7 +274,7 @@ def ship_policy(
     *,
     episodes: int = 20,
     levels: Sequence[str] = DEFAULT_LEVELS,
-    seed: int = 0,
+    seed: int = SELECTION_SEEDS.start,
     workers: int = 1,
     progress: bool = True,
     commit: str | None = None,

@@ -2,8 +2,9 @@
 knowledge, no forecast of the fire), ``planner`` (ours: greedy's robots with routes timed against a
 forecast fire), ``lookahead`` / ``lookahead-oracle`` (the planner with decision-time rollouts on
 sampled / true futures) and learned policies (a path: ``results/ID/policy.pt``, a checkpoint, a run
-folder or an ``.onnx`` export). A scripted strategy drives a ``Simulation`` through ``act(sim)`` before each tick; a learned
-one plays its episodes through ``FirescapeEnv`` (:mod:`firescape.policies.learned`)."""
+folder or an ``.onnx`` export). A scripted strategy drives a ``Simulation`` through ``act(sim)``
+before each tick; a learned one plays its episodes through ``FirescapeEnv``
+(:mod:`firescape.policies.learned`)."""
 
 from __future__ import annotations
 
@@ -30,8 +31,9 @@ def is_learned(name: str) -> bool:
 
 
 def make_strategy(name: str) -> Strategy:
-    """A fresh strategy by name: 'none', 'greedy', 'planner', 'lookahead', 'lookahead-oracle', or the path of a policy file, checkpoint, run folder
-    or .onnx export (a :class:`~firescape.policies.learned.LearnedStrategy`)."""
+    """A fresh strategy by name: 'none', 'greedy', 'planner', 'lookahead', 'lookahead-oracle', or the
+    path of a policy file, checkpoint, run folder or .onnx export
+    (a :class:`~firescape.policies.learned.LearnedStrategy`)."""
     if name in SCRIPTED:
         return SCRIPTED[name]()
     if is_learned(name):

@@ -1,7 +1,7 @@
-"""Greedy robots with decision-time rollouts (:mod:`firescape.sim.lookahead`) as strategies:
+"""The planner's robots with decision-time rollouts (:mod:`firescape.sim.lookahead`) as strategies:
 ``lookahead`` scores each alternative on sampled futures (it knows the present, not the future);
 ``lookahead-oracle`` on the episode's true future (an upper bound on what robot decisions can add
-over greedy, not a strategy a robot could follow). Both are slow: every window each robot plays
+over the planner, not a strategy a robot could follow). Both are slow: every window each robot plays
 its alternatives out to the end of the episode."""
 
 from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy

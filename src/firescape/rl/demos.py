@@ -1,19 +1,20 @@
-"""Demonstrations for behavioural cloning (ML-Agents' ``behavioral_cloning``): recorded from the
-greedy robots through the learning env, so that the clone sees exactly what a trained policy sees.
+"""Demonstrations for behavioural cloning (ML-Agents' ``behavioral_cloning``): recorded from
+scripted robots (by default the planner's) through the learning env, so that the clone sees exactly
+what a trained policy sees.
 
 :func:`record_demos` (``firescape record-demos``) plays ``episodes`` episodes of
-:class:`~firescape.env.firescape_env.FirescapeEnv` with the scripted greedy robots deciding at the
-env's decision points (``PlannerSettings(act_every_ticks=1)``: greedy acts whenever the env asks),
-and writes one ``.npz`` file (atomically; read back with ``allow_pickle=False``):
+:class:`~firescape.env.firescape_env.FirescapeEnv` with the teacher's robots deciding at the env's
+decision points (``act_every_ticks=1``: the teacher acts whenever the env asks), and writes one
+``.npz`` file (atomically; read back with ``allow_pickle=False``):
 
 ==============  ===============================================================================
 ``grid``        (S, F, C, G, G) uint8: the robots' shared grids at each decision step
 ``vector``      (S, A, D) float32: each robot's vector observation
 ``alive``       (S, A) bool: the robots that acted at that step
-``target``      (S, A, 2) float32: greedy's target in env space ([-1, 1] over the floor)
-``command``     (S, A) int64: greedy's command
+``target``      (S, A, 2) float32: the teacher's target in env space ([-1, 1] over the floor)
+``command``     (S, A) int64: the teacher's command
 ``starts``      (S,) bool: the first step of an episode
-``meta``        a JSON string: format, env settings, episodes, seeds, greedy's survival
+``meta``        a JSON string: format, env settings, episodes, seeds, the teacher's survival
 ==============  ===============================================================================
 
 :class:`BehavioralCloning` is the BC step the trainer runs after every MA-POCA update, as ML-Agents
@@ -41,11 +42,13 @@ from firescape.env import episode_metrics
 from firescape.rl.config import TrainerSettings
 from firescape.rl.models import RobotActor
 from firescape.rl.ppo_loss import LinearSchedule, masked_mean
+from firescape.seeds import training_seed
 from firescape.sim.config import ConfigError
 
 __all__ = ["DEMO_FORMAT", "DemoError", "Demos", "record_demos", "load_demos", "BehavioralCloning"]
 
 DEMO_FORMAT = "firescape-demos v1"
+TEACHERS = ("planner", "greedy", "lookahead")  # who may label the steps (record_demos' teacher)
 _ARRAYS = ("grid", "vector", "alive", "target", "command", "starts")
 
 
@@ -123,26 +126,31 @@ def record_demos(
     progress: Callable[[int], None] | None = None,
     driver: str | Path | None = None,
     merge: str | Path | None = None,
-    teacher: str = "greedy",
+    teacher: str = "planner",
 ) -> tuple[Demos, float]:
-    """Record ``episodes`` greedy episodes (seeds ``seed``, ``seed + 1``, ...) through the env built
+    """Record ``episodes`` teacher episodes (training seeds ``10^9 + seed``, ``10^9 + seed + 1``, ...,
+    :data:`firescape.seeds.TRAINING_SEEDS`: demonstrations are training data) through the env built
     from ``env`` (``firescape.parallel_env`` keywords; ``training`` defaults to True, as in training)
     and write them to ``out``; returns the demonstrations and the wall time in seconds.
 
     With ``driver`` (a learned policy: policy.pt, checkpoint or run folder) that policy moves the
     robots, its actions sampled and seeded by the episode's seed, while every step is labelled with
-    what greedy would do there (DAgger's aggregation step, ours): the clone then learns to recover
+    what the teacher would do there (DAgger's aggregation step, ours): the clone then learns to recover
     from the states its own mistakes lead to. ``merge`` prepends the steps of an earlier
     demonstrations file recorded on the same env. ``teacher`` is who labels (and, without a driver,
-    moves) the robots: ``greedy``, or ``lookahead`` (greedy with decision-time rollouts on three
-    sampled futures, :mod:`firescape.sim.lookahead`; about 100x slower to record)."""
+    moves) the robots: ``planner`` (:mod:`firescape.sim.planner`), ``greedy`` (the paper's,
+    :mod:`firescape.sim.paper_greedy`) or ``lookahead`` (the planner with decision-time rollouts on
+    three sampled futures, :mod:`firescape.sim.lookahead`; about 100x slower to record)."""
     from firescape.env.config import EnvConfig
     from firescape.env.firescape_env import FirescapeEnv
+    from firescape.policies.greedy import PaperGreedyStrategy, paper_greedy_settings
     from firescape.policies.planner import PlannerSettings, PlannerStrategy
     from firescape.sim.lookahead import LookaheadSettings, LookaheadStrategy
 
-    if teacher not in ("greedy", "lookahead"):
-        raise ConfigError(f"record-demos: unknown teacher '{teacher}': expected greedy or lookahead")
+    first_seed = training_seed(seed)
+    training_seed(seed + episodes - 1)  # the last one is in range too
+    if teacher not in TEACHERS:
+        raise ConfigError(f"record-demos: unknown teacher '{teacher}': expected {', '.join(TEACHERS)}")
     kwargs = {"training": True, **(env or {})}
     config = EnvConfig.from_kwargs(**kwargs)
     if config.fire.value == "adversary":
@@ -165,20 +173,22 @@ def record_demos(
     rows: dict[str, list[np.ndarray]] = {k: [] for k in _ARRAYS}
     survival = []
     for k in range(episodes):
-        obs, infos = e.reset(seed=seed + k)
+        obs, infos = e.reset(seed=first_seed + k)
         if teacher == "lookahead":
             labeller = LookaheadStrategy(
                 LookaheadSettings(futures=3),
-                greedy=PlannerSettings(act_every_ticks=1),
-                rollout_greedy=PlannerSettings(),
+                planner=PlannerSettings(act_every_ticks=1),
+                rollout_planner=PlannerSettings(),
             )
+        elif teacher == "greedy":
+            labeller = PaperGreedyStrategy(paper_greedy_settings(act_every_ticks=1))
         else:
             labeller = PlannerStrategy(PlannerSettings(act_every_ticks=1))
         labeller.reset(e.sim)
         first = True
         episode = None
         if drive is not None:
-            drive.reset(seed + k)
+            drive.reset(first_seed + k)
         while e.agents:
             labeller.act(e.sim)
             sim = e.sim
@@ -212,7 +222,7 @@ def record_demos(
     arrays = {k: np.stack(v) for k, v in rows.items()}
     part = {
         "episodes": int(episodes),
-        "seeds": [int(seed), int(seed + episodes - 1)],
+        "seeds": [first_seed, first_seed + episodes - 1],
         "survival": float(np.nanmean(survival)) if survival else float("nan"),
         "driver": str(driver) if driver is not None else teacher,
         "teacher": teacher,
@@ -229,8 +239,8 @@ def record_demos(
         "format": DEMO_FORMAT,
         "env": env_meta,
         "episodes": int(sum(p["episodes"] for p in parts)),
-        "seeds": [int(seed), int(seed + episodes - 1)] if earlier is None else earlier.meta["seeds"],
-        "greedy_survival": _greedy_survival(parts),
+        "seeds": [first_seed, first_seed + episodes - 1] if earlier is None else earlier.meta["seeds"],
+        "teacher_survival": _teacher_survival(parts),
         "strategy": f"{teacher} (at the env's decision points)",
         "parts": parts,
     }
@@ -245,13 +255,13 @@ def _legacy_part(meta: dict[str, Any]) -> dict[str, Any]:
         "episodes": int(meta.get("episodes", 0)),
         "seeds": meta.get("seeds"),
         "survival": meta.get("greedy_survival"),
-        "driver": "greedy",
+        "driver": "planner",  # what was called greedy then
     }
 
 
-def _greedy_survival(parts: list[dict[str, Any]]) -> float:
-    """Survival over the episodes greedy itself drove (NaN if none)."""
-    own = [p for p in parts if p["driver"] == "greedy" and p["episodes"]]
+def _teacher_survival(parts: list[dict[str, Any]]) -> float:
+    """Survival over the episodes a teacher itself drove, no learned driver (NaN if none)."""
+    own = [p for p in parts if p["driver"] in TEACHERS and p["episodes"]]
     if not own:
         return float("nan")
     return float(sum(p["survival"] * p["episodes"] for p in own) / sum(p["episodes"] for p in own))

@@ -16,7 +16,9 @@ run folder holds:
 Checkpoints are taken at update boundaries (every robot update; against the adversary, every generator
 update): at the first boundary (so that even a short run can be continued), then every
 ``checkpoint_interval`` steps; right after one, every env is reset with a seed
-derived from (seed, checkpoint count), in an uninterrupted run just as in a resumed one, so
+derived from (seed, checkpoint count) (:func:`epoch_seed`: always a training seed,
+``firescape.seeds.TRAINING_SEEDS``, never a table's or a selection's), in an uninterrupted run
+just as in a resumed one, so
 ``--resume`` continues exactly where the checkpoint left off: the next update is the same, bit for
 bit. Ctrl-C (KeyboardInterrupt) saves a checkpoint of the state as it is (the experiences of the
 unfinished buffer are dropped) and the policy, so ``--resume`` goes on from there. The update
@@ -59,11 +61,19 @@ from firescape.rl.poca import POCAOptimizer, UpdateStats
 from firescape.rl.policy_io import CHECKPOINT_FORMAT, policy_dict, save_torch
 from firescape.rl.ppo import PPOOptimizer
 from firescape.rl.returns import ReturnScaler
+from firescape.seeds import EPOCH_SEED_MODULUS, check_training_envs, training_seed
 from firescape.sim.config import ConfigError
 
-__all__ = ["Trainer", "train", "RunFolderError", "run_report"]
+__all__ = ["Trainer", "train", "RunFolderError", "run_report", "epoch_seed"]
 
 _EPOCH_SEED_STRIDE = 104_729
+
+
+def epoch_seed(run_seed: int, env_epoch: int) -> int:
+    """The base seed of a run's envs in env epoch ``env_epoch`` (env i's k-th episode then plays
+    ``epoch_seed + i * SEED_STRIDE + k``): the run's seed moved by the epoch, modulo
+    ``EPOCH_SEED_MODULUS``, into ``TRAINING_SEEDS``."""
+    return training_seed((int(run_seed) + _EPOCH_SEED_STRIDE * int(env_epoch)) % EPOCH_SEED_MODULUS)
 
 
 class RunFolderError(ValueError):
@@ -99,8 +109,11 @@ class Trainer:
         self.on_update = on_update
         torch.set_num_threads(cfg.torch_threads)
         torch.manual_seed(cfg.seed)
+        check_training_envs(cfg.num_envs)
         env_kwargs = cfg.env.to_dict()
-        self.venv: VectorEnv = vector_env(cfg.num_envs, workers=cfg.workers, seed=cfg.seed, **env_kwargs)
+        self.venv: VectorEnv = vector_env(
+            cfg.num_envs, workers=cfg.workers, seed=epoch_seed(cfg.seed, 0), **env_kwargs
+        )
         agents = self.venv.possible_agents
         self.robots = [a for a in agents if a != "fire"]
         self.n_robots = len(self.robots)
@@ -155,8 +168,7 @@ class Trainer:
 
     # ------------------------------------------------------------------ env handling
     def _reset_envs(self) -> None:
-        seed = (self.cfg.seed + _EPOCH_SEED_STRIDE * self.env_epoch) % (2**31 - 1)
-        self.obs, self.infos = self.venv.reset(seed=seed)
+        self.obs, self.infos = self.venv.reset(seed=epoch_seed(self.cfg.seed, self.env_epoch))
         n, a = self.cfg.num_envs, self.n_robots
         self.starts = np.ones(n, dtype=bool)
         m = self.cfg.robots.network.memory_size

@@ -1,13 +1,14 @@
-"""Greedy robots with decision-time lookahead (the rollout algorithm over the greedy baseline).
+"""The planner's robots with decision-time lookahead (the rollout algorithm over the planner,
+:mod:`firescape.sim.planner`).
 
-Every ``window_s`` seconds each live robot, in turn, tries a few alternatives to what greedy would
+Every ``window_s`` seconds each live robot, in turn, tries a few alternatives to what the planner would
 tell it for the next window: drive to each way out of its floor (exits, stair doors) with that way's
 command, or to one of the ``fetch_candidates`` nearest people on its floor who are in no team. Each
 alternative (with the choices already made for the robots before it) is scored by forking the
 simulation (:meth:`Simulation.fork`), playing the window with it and the rest of the episode with
-greedy, and taking ``100 * survival + global health`` at the end; the robot keeps greedy's own
-decision unless an alternative scores higher. Greedy is always among the candidates, so on the futures
-it scores, the chosen plan is never worse than greedy's (Bertsekas' cost-improvement property).
+the planner, and taking ``100 * survival + global health`` at the end; the robot keeps the planner's own
+decision unless an alternative scores higher. The planner is always among the candidates, so on the futures
+it scores, the chosen plan is never worse than the planner's (Bertsekas' cost-improvement property).
 
 ``futures`` says which futures the rollouts see. With ``futures = 0`` they see the true one (the
 fork goes on exactly as the episode will: the fire's spread, the sources still to come and every
@@ -46,7 +47,7 @@ class LookaheadSettings:
 
 
 class LookaheadStrategy:
-    """Greedy robots that, every window, try alternatives by rollouts and keep the best."""
+    """The planner's robots that, every window, try alternatives by rollouts and keep the best."""
 
     name = "lookahead"
     robots_present = True
@@ -54,24 +55,24 @@ class LookaheadStrategy:
     def __init__(
         self,
         settings: LookaheadSettings | None = None,
-        greedy: PlannerSettings | None = None,
-        rollout_greedy: PlannerSettings | None = None,
+        planner: PlannerSettings | None = None,
+        rollout_planner: PlannerSettings | None = None,
     ) -> None:
         self.settings = settings or LookaheadSettings()
         if self.settings.window_s <= 0 or self.settings.futures < 0 or self.settings.fetch_candidates < 0:
             raise ValueError(
                 f"LookaheadSettings: window_s must be > 0 and the counts >= 0, got {self.settings}"
             )
-        self.greedy = PlannerStrategy(greedy)
-        # the greedy robots of the rollouts (default: the same as the robots' own); e.g. the demo
-        # recorder's greedy acts at every env decision, its rollouts' every act_every_ticks
-        self._rollout_greedy = rollout_greedy
-        self.overrides_chosen = 0  # alternatives chosen over greedy's decision, this episode
+        self.planner = PlannerStrategy(planner)
+        # the planner's robots of the rollouts (default: the same as the robots' own); e.g. the demo
+        # recorder's planner acts at every env decision, its rollouts' every act_every_ticks
+        self._rollout_planner = rollout_planner
+        self.overrides_chosen = 0  # alternatives chosen over the planner's decision, this episode
         self.decisions = 0  # robot decisions made, this episode
         self.expected_score = float("nan")  # the chosen plan's score at the last decision
 
     def reset(self, sim: Simulation) -> None:
-        self.greedy.reset(sim)
+        self.planner.reset(sim)
         self._chosen: dict[int, _Target] = {}
         self._plan_tick = 0
         self._window_ticks = max(1, int(round(self.settings.window_s / sim.config.dt_s)))
@@ -83,10 +84,10 @@ class LookaheadStrategy:
         if sim.tick >= self._plan_tick:
             self._chosen = self._plan(sim, sim.tick + self._window_ticks)
             self._plan_tick = sim.tick + self._window_ticks
-        _act(sim, self.greedy, self._chosen)
+        _act(sim, self.planner, self._chosen)
 
     def ticks_to_next_act(self, sim: Simulation) -> int:
-        return max(1, min(self.greedy.ticks_to_next_act(sim), self._plan_tick - sim.tick))
+        return max(1, min(self.planner.ticks_to_next_act(sim), self._plan_tick - sim.tick))
 
     # ------------------------------------------------------------------ planning
     def _plan(self, sim: Simulation, until_tick: int) -> dict[int, _Target]:
@@ -113,7 +114,7 @@ class LookaheadStrategy:
         return int(np.random.SeedSequence([sim._seed, sim.tick, k, 0x100C]).generate_state(1)[0])
 
     def _candidates(self, sim: Simulation, robot: int) -> list[_Target]:
-        out: list[_Target] = list(self.greedy.way_targets(sim, robot))
+        out: list[_Target] = list(self.planner.way_targets(sim, robot))
         free = np.flatnonzero(
             (sim.people_status == PersonStatus.ACTIVE) & (sim.people_floor == robot) & (sim.people_team < 0)
         )
@@ -129,24 +130,24 @@ class LookaheadStrategy:
     ) -> float:
         total = 0.0
         for seed in futures or [None]:
-            fork, greedy = sim.fork(self.greedy)
-            if self._rollout_greedy is not None:
-                greedy.settings = self._rollout_greedy
+            fork, planner = sim.fork(self.planner)
+            if self._rollout_planner is not None:
+                planner.settings = self._rollout_planner
             if seed is not None:
                 fork.resample_future(seed, sources=self.settings.resample_sources)
             while not fork.done and fork.tick < until_tick:
-                _act(fork, greedy, chosen)
-                fork.advance(max_ticks=min(greedy.ticks_to_next_act(fork), until_tick - fork.tick))
+                _act(fork, planner, chosen)
+                fork.advance(max_ticks=min(planner.ticks_to_next_act(fork), until_tick - fork.tick))
             while not fork.done:
-                greedy.act(fork)
-                fork.advance(max_ticks=greedy.ticks_to_next_act(fork))
+                planner.act(fork)
+                fork.advance(max_ticks=planner.ticks_to_next_act(fork))
             result = fork.result()
             total += 100.0 * result.survival_rate + result.global_health
         return total / max(1, len(futures))
 
 
-def _act(sim: Simulation, greedy: PlannerStrategy, chosen: dict[int, _Target]) -> None:
-    greedy.act(sim)
+def _act(sim: Simulation, planner: PlannerStrategy, chosen: dict[int, _Target]) -> None:
+    planner.act(sim)
     for robot, (x_m, y_m, command) in chosen.items():
         if sim.robot_alive[robot]:
             sim.set_robot_target(robot, x_m, y_m)

@@ -606,9 +606,10 @@ def _best_way(
     field, out_m, goals, doors, ups, current, timed, walk_mps, is_exit, partner, stair_s, latest_start_s
 ):
     """The cheapest way (index into the floor's ways, -1 if none) by the team's route from the robot
-    (``field`` metres) plus what its door adds (``out_m``: the route onward, or 0 / inf); stair-up ways only when no
-    other has a route; with ``timed``, ways the fire would cut ahead of the team only when no way is
-    in time. Returns (best, its metres, the metres of way ``current`` in the round that chose)."""
+    (``field`` metres) plus what its door adds (``out_m``: the route onward, or 0 / inf); stair-up
+    ways only when no other has a route; with ``timed``, ways the fire would cut ahead of the team
+    only when no way is in time. Returns (best, its metres, the metres of way ``current`` in the
+    round that chose)."""
     cols = field.shape[1]
     best, best_m, current_m = -1, np.inf, np.inf
     for check_time in (True, False):

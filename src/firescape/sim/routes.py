@@ -426,7 +426,7 @@ def timed_arrival_s(
     a stair door (``partner >= 0``) is taken at once and costs ``stair_s``. With ``front_mps`` 0
     the fire does not spread and only the closures already in ``cost`` count.
 
-    The plain forward search from one start: the reference that ``latest_starts`` (what the greedy
+    The plain forward search from one start: the reference that ``latest_starts`` (what the planner's
     robots use, for every start at once) is tested against.
     """
     n_floors, rows, cols = cost.shape

@@ -215,35 +215,35 @@ evaluation:
     survival_pct_sem: 3.877
     global_health: 31.31
     global_health_sem: 2.277
-  - strategy: greedy
+  - strategy: planner
     level: L1
     n: 10
     survival_pct: 97.333
     survival_pct_sem: 0.667
     global_health: 58.158
     global_health_sem: 0.67
-  - strategy: greedy
+  - strategy: planner
     level: L2
     n: 10
     survival_pct: 96.167
     survival_pct_sem: 0.931
     global_health: 56.49
     global_health_sem: 0.961
-  - strategy: greedy
+  - strategy: planner
     level: L3
     n: 10
     survival_pct: 73.167
     survival_pct_sem: 1.747
     global_health: 40.055
     global_health_sem: 0.865
-  - strategy: greedy
+  - strategy: planner
     level: L4
     n: 10
     survival_pct: 62.5
     survival_pct_sem: 1.389
     global_health: 42.209
     global_health_sem: 0.849
-  - strategy: greedy
+  - strategy: planner
     level: L5
     n: 10
     survival_pct: 55.333

@@ -215,35 +215,35 @@ evaluation:
     survival_pct_sem: 2.384
     global_health: 31.31
     global_health_sem: 1.464
-  - strategy: greedy
+  - strategy: planner
     level: L1
     n: 20
     survival_pct: 96.667
     survival_pct_sem: 0.605
     global_health: 57.614
     global_health_sem: 0.604
-  - strategy: greedy
+  - strategy: planner
     level: L2
     n: 20
     survival_pct: 95.25
     survival_pct_sem: 0.891
     global_health: 55.783
     global_health_sem: 0.755
-  - strategy: greedy
+  - strategy: planner
     level: L3
     n: 20
     survival_pct: 71.833
     survival_pct_sem: 1.367
     global_health: 39.205
     global_health_sem: 0.619
-  - strategy: greedy
+  - strategy: planner
     level: L4
     n: 20
     survival_pct: 64.167
     survival_pct_sem: 1.365
     global_health: 42.687
     global_health_sem: 0.829
-  - strategy: greedy
+  - strategy: planner
     level: L5
     n: 20
     survival_pct: 55.75
