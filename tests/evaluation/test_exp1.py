@@ -23,6 +23,9 @@ def _config(building: str, episodes: int, **extra):
     return exp1_config_from_dict(
         {
             "episodes": episodes,
+            # the planner: on this building 12 calibration episodes of the paper's greedy hold no pair
+            # of episodes that k can be fitted on (a higher reward and a lower difficulty than its partner)
+            "strategy": "planner",
             "workers": 1,
             "candidates": 2,
             "calibration_episodes": 12,

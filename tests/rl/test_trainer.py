@@ -94,7 +94,9 @@ def test_same_config_and_seed_train_the_same_policy(tmp_path):
 
 
 def test_a_run_folder_holds_config_checkpoints_logs_and_policy(tmp_path):
-    cfg = tiny(fire="adversary", keep_checkpoints=2)
+    # 60 s episodes: every env ends some within the run, whatever its training seeds
+    env = {"fire": "adversary", "population": 12, "sim": {"max_duration_s": 60.0}}
+    cfg = tiny(fire="adversary", keep_checkpoints=2, env=env)
     run = train(cfg, tmp_path / "run", progress=False)
     saved = load_train_config(run / "config.yaml")
     assert saved == cfg

@@ -32,6 +32,7 @@ from typing import Any
 from firescape._yaml import read_yaml
 from firescape.env.config import EnvConfig, FireControl
 from firescape.rl.models import NetworkSettings
+from firescape.seeds import MAX_TRAINING_ENVS
 from firescape.sim.config import ConfigError
 
 __all__ = [
@@ -224,6 +225,11 @@ class TrainConfig:
             raise ConfigError(
                 f"{where}: adversarial.solver_updates_per_generator_update: "
                 f"expected a positive integer, got {k!r}"
+            )
+        if self.num_envs > MAX_TRAINING_ENVS:
+            raise ConfigError(
+                f"{where}: num_envs: at most {MAX_TRAINING_ENVS} envs keep every training seed in range "
+                f"(firescape.seeds), got {self.num_envs}"
             )
         if self.workers > self.num_envs:
             raise ConfigError(f"{where}: workers ({self.workers}) exceeds num_envs ({self.num_envs})")
