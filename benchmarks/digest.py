@@ -3,19 +3,19 @@ result as it is (a refactor, a speed-up) must leave unchanged.
 
     python benchmarks/digest.py [--only sim|env|csv ...]
 
-- sim: one ``Simulation`` episode on the default building (greedy robots, fire level L3, seed 0),
+- sim: one ``Simulation`` episode on the default building (the planner's robots, fire level L3, seed 0),
   stepped tick by tick; positions, floors, status, health, modes, targets, robots and the burning
   cells every 50 ticks, and the episode's result at the end;
 - env: ``vector_env(6, fire="adversary")`` for 150 batched steps of seeded random actions; every
   observation array, reward, termination, truncation and info in order (auto-resets included);
-- csv: ``firescape run --strategy none greedy --level L1 L3 L5 --episodes 6`` (the CSV it writes,
+- csv: ``firescape run --strategy none planner --level L1 L3 L5 --episodes 6`` (the CSV it writes,
   which holds no wall-clock column);
 - learned: ``firescape run --strategy rlr arlr --level L3 --episodes 2`` (the shipped learned robots,
   sampled actions: policy loading, observations and the episode runner);
 - train: a short ``firescape train`` of ``configs/train/arlr_basic.yaml`` shrunk to two envs, one
   worker and small buffers, so that both the robots (MA-POCA) and the fire adversary (PPO) update
   twice; every tensor of the final ``policy.pt`` and of the newest checkpoint (its wall time left out);
-- exp: ``firescape experiment exp2 --strategies none greedy --levels L1 L4 --episodes 3`` (its
+- exp: ``firescape experiment exp2 --strategies none planner --levels L1 L4 --episodes 3`` (its
   episode rows, aggregates and ANOVA files; the report, which holds wall time, is left out).
 """
 
@@ -48,9 +48,9 @@ from firescape.sim.simulation import Simulation  # noqa: E402
 SIM_SAMPLE_EVERY = 50
 ENV_COUNT = 6
 ENV_STEPS = 150
-CSV_ARGS = ["--strategy", "none", "greedy", "--level", "L1", "L3", "L5", "--episodes", "6"]
+CSV_ARGS = ["--strategy", "none", "planner", "--level", "L1", "L3", "L5", "--episodes", "6"]
 LEARNED_ARGS = ["--strategy", "rlr", "arlr", "--level", "L3", "--episodes", "2"]
-EXP_ARGS = ["--strategies", "none", "greedy", "--levels", "L1", "L4", "--episodes", "3", "--workers", "1"]
+EXP_ARGS = ["--strategies", "none", "planner", "--levels", "L1", "L4", "--episodes", "3", "--workers", "1"]
 EXP_FILES = ("episodes.csv", "aggregates.csv", "anova.csv")
 TRAIN_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "train" / "arlr_basic.yaml"
 TRAIN_SHRINK = {
@@ -88,7 +88,7 @@ def _feed(h, obj) -> None:
 
 def sim_digest() -> str:
     sim = Simulation(default_building(), fire=FireScenario.from_name("L3"))
-    strategy = make_strategy("greedy")
+    strategy = make_strategy("planner")
     sim.reset(0)
     strategy.reset(sim)
     h = hashlib.md5()

@@ -1,5 +1,5 @@
 """The package's layers import one way: building → sim → strategies → env → rl → policies →
-evaluation / viz → cli, with the helpers (``_atomic``, ``_yaml``, ``_version``) below everything;
+evaluation / viz → cli, with the helpers (``_atomic``, ``_yaml``, ``_version``, ``seeds``) below everything;
 the module import graph has no cycle, nothing imports the root package, and the simulator imports no
 torch, PettingZoo or Gymnasium.
 
@@ -26,6 +26,7 @@ LAYERS: dict[str, int] = {
     "_atomic": 0,
     "_yaml": 0,
     "_version": 0,
+    "seeds": 0,  # which episode seeds are for what: constants and range checks, no imports
     "levels": 1,
     "building": 1,
     "sim": 2,

@@ -378,7 +378,7 @@ class EpisodeRun:
                     "building": f"the building '{self.building.name}'",
                     "level": f"the level {episode.label}",
                     "strategy": f"the strategy {episode.strategy}"
-                    + (" (its policy file)" if episode.strategy not in ("none", "greedy") else ""),
+                    + (" (its policy file)" if episode.strategy not in ("none", "greedy", "planner") else ""),
                     "config": "the settings (simulator config, population or reward)",
                 }
                 raise ResultsFileError(
@@ -515,7 +515,7 @@ def run_episodes(
 
     Args:
         building: the building to simulate.
-        strategy_name: a strategy name ('none', 'greedy', or the path of a learned policy: a
+        strategy_name: a strategy name ('none', 'greedy', 'planner', ..., or the path of a learned policy: a
             policy.pt, a checkpoint, a run folder or an .onnx export) or a list of them.
         level_name: a level ('L1'..'L5', 'random', 'none' or a level-file path) or a list of them.
         seeds: episode seeds; each (strategy, level) pair runs every seed.

@@ -77,7 +77,7 @@ def is_learned_name(name: str) -> bool:
     (``rlr``, ``arlr``, ``rlr-b``, ..., :mod:`firescape.policies.shipped`, shipped in this release or
     not) or an existing path (a ``.pt`` or ``.onnx`` file, or a run folder; any other existing file is
     tried as a policy and refused), optionally followed by ``:deterministic``."""
-    if not isinstance(name, str) or name in ("none", "greedy"):
+    if not isinstance(name, str) or name in ("none", "greedy", "planner"):
         return False
     if is_shipped_name(name):
         return True
