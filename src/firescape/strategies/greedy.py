@@ -5,8 +5,8 @@ Robots with knowledge of the map and of today's flames (the cells burning now) a
 the fire: each robot drives to the nearest person on its floor who is not yet in a team (by its own
 route, which never enters a burning cell), gathers followers, and leads them by the shortest route
 that avoids the burning cells to the nearest way out of its floor: the exit on floor 1, the
-stair-down doors above (a stair-up door only when no such way has a route left, SPEC §1.2's "up and
-over"); its team takes the matching command. It is the planner's machinery
+stair-down doors above (a stair-up door only when no such way has a route left, the "up and over"
+of docs/design.md §1.2); its team takes the matching command. It is the planner's machinery
 (:mod:`firescape.strategies.planner`) with the planner's knowledge of the fire taken out:
 
 - no timed routes and no door deadlines (``timed_routes`` / ``timed_fetch`` off): nothing is timed

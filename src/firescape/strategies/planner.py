@@ -7,7 +7,7 @@ robot's floor by the *people's* route to the building's exit (:mod:`firescape.si
 walking metres through the building, floors joined by their stairs, closed near flames and charged
 extra for every metre that passes close to one. A robot's candidates are the exits (floor 1) and the
 stair-down doors of its floor, scored by the team's route from the robot to the door plus the
-route onward from it; stair-up doors ("up and over", SPEC §1.2) count only when no exit or
+route onward from it; stair-up doors ("up and over", docs/design.md §1.2) count only when no exit or
 stair-down door has a route left. A robot keeps its chosen way out until fire closes it or another
 is cheaper by ``switch_margin_m``.
 
