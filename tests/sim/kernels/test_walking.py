@@ -239,7 +239,15 @@ def reference_step(b: Building, sim: Simulation, cfg: SimConfig) -> np.ndarray:
         if norm < 1e-9:
             continue
         ex, ey = ex / norm, ey / norm
-        gaps = [d - l2 for (dx, dy, d) in near if dx * ex + dy * ey >= 0 and abs(dx * ey - dy * ex) <= l2]
+        def in_way(dx: float, dy: float) -> bool:
+            # right of way: only a neighbour nearer to the goal than the walker stops it
+            return not want or math.hypot(gx - x - dx, gy - y - dy) < dist
+
+        gaps = [
+            d - l2
+            for (dx, dy, d) in near
+            if dx * ex + dy * ey >= 0 and abs(dx * ey - dy * ex) <= l2 and in_way(dx, dy)
+        ]
         v = min(v0, max(0.0, min(gaps, default=math.inf) / cfg.time_gap_s))
         step = v * cfg.dt_s
         if want and tk != TargetKind.EXIT:
@@ -250,7 +258,7 @@ def reference_step(b: Building, sim: Simulation, cfg: SimConfig) -> np.ndarray:
         if b.cells[0, int(ny // cs), int(nx // cs)] == CellType.WALL:
             continue
         mx, my = nx - x, ny - y
-        if any(math.hypot(dx - mx, dy - my) < min(l2, d) for (dx, dy, d) in near):
+        if any(math.hypot(dx - mx, dy - my) < min(l2, d) and in_way(dx, dy) for (dx, dy, d) in near):
             continue
         new[i] = nx, ny
     disp = np.zeros_like(new)

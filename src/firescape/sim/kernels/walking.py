@@ -192,6 +192,13 @@ def touching(i, x, y, f, pr, pc, pos, cells, near_solid, cell_head, cell_next, l
 
 
 @njit(cache=True, error_model="numpy")
+def nearer_goal(rel_x, rel_y, x, y, gx, gy, dist):
+    """Whether the neighbour at (x + rel_x, y + rel_y) is nearer to the goal (gx, gy) than the
+    walker at (x, y), ``dist`` from it: only such a neighbour is in the walker's way."""
+    return math.hypot(gx - x - rel_x, gy - y - rel_y) < dist
+
+
+@njit(cache=True, error_model="numpy")
 def walk_people(
     dt,
     t_s,
@@ -250,6 +257,8 @@ def walk_people(
         uy = 0.0
         dist = 0.0
         stop_at = 0.0
+        gx = x
+        gy = y
         if tk != T_NONE:
             gx = target[i, 0]
             gy = target[i, 1]
@@ -412,6 +421,8 @@ def walk_people(
             along = nbr[q, 0] * ex + nbr[q, 1] * ey
             if along < 0.0:
                 continue
+            if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
+                continue  # right of way: one farther from the goal gives way (see ``nearer_goal``)
             side = nbr[q, 0] * ey - nbr[q, 1] * ex
             if abs(side) > l2:
                 continue
@@ -440,6 +451,8 @@ def walk_people(
             ddy = nbr[q, 1] - my
             d2 = ddx * ddx + ddy * ddy
             if d2 < l2 * l2 and d2 < nbr[q, 2] * nbr[q, 2]:
+                if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
+                    continue
                 blocked = True
                 break
         if blocked:
