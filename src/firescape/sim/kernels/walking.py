@@ -20,6 +20,16 @@ a step that ends closer than l to a body it was not already closer to; two peopl
 one another in the same tick and end closer than l are pushed apart once (``separate_overlaps``).
 Walls stay hard (``push_out_of_walls``).
 
+Right of way: only a neighbour nearer to the walker's goal than the walker itself is in its way
+(counts for the gap ahead and the no-step-into-a-body test; ``nearer_goal``). Without it two people
+converging on one gap each found the other in their corridor and each waited for the other; in a
+crowd pressed against a narrow exit such waits closed into arches from wall to wall across the
+opening, every member waiting on a neighbour that waited on it, and the crowd behind froze for good
+(600 people, 30 x 20 m, two 1 m exits: 90-400 out). With it, in a ring of waits among people
+making for one goal the member nearest to it waits on no one: it steps, the one it presses is
+pushed aside (``separate_overlaps``), and the arch gives. Walking behind someone is unchanged: the
+one ahead is nearer the goal.
+
 Neighbours are the people within l + v0_i T (beyond that a neighbour neither changes the speed nor,
 to any measurable extent, the direction). People with no goal, or at their goal, stand still unless
 a body or wall overlaps theirs; then they step out along the repulsion.
