@@ -42,7 +42,7 @@ def room(width_m: int, depth_m: int, openings: list[Opening], population: int) -
             grid[r][c] = "."
     for o in openings:
         span = width_m if o.wall in "NS" else depth_m
-        if not (0 <= o.at_m and o.at_m + o.width_m <= span):
+        if not (o.at_m >= 0 and o.at_m + o.width_m <= span):
             raise ValueError(f"opening {o} does not fit a {span} m wall")
         for k in range(o.at_m + 1, o.at_m + o.width_m + 1):
             r, c = {"N": (0, k), "S": (depth_m + 1, k), "W": (k, 0), "E": (k, width_m + 1)}[o.wall]
@@ -127,7 +127,9 @@ def watch_egress(b: Building, seed: int, max_s: float, population: int | None = 
 
 
 def assert_no_gridlock(w: Watch) -> None:
-    assert w.evacuated == w.population, f"{w.evacuated} of {w.population} got out (last at {w.last_out_s:.1f} s)"
+    assert w.evacuated == w.population, (
+        f"{w.evacuated} of {w.population} got out (last at {w.last_out_s:.1f} s)"
+    )
     assert w.longest_idle_exit_s <= MAX_IDLE_EXIT_S, (
         f"an exit went {w.longest_idle_exit_s:.1f} s with someone waiting at it and no one leaving"
     )
@@ -140,7 +142,10 @@ FAST = [
     ("300 people, 20 x 15 m, one 1 m exit mid long wall, seed 0", (20, 15, [Opening("N", 9, 1)], 300, 0)),
     ("300 people, 20 x 15 m, one 1 m exit mid long wall, seed 1", (20, 15, [Opening("N", 9, 1)], 300, 1)),
     ("200 people, 15 x 15 m, one 1 m exit in a corner", (15, 15, [Opening("N", 0, 1)], 200, 1)),
-    ("250 people, 20 x 15 m, 1 m exits in both short walls", (20, 15, [Opening("W", 7, 1), Opening("E", 3, 1)], 250, 0)),
+    (
+        "250 people, 20 x 15 m, 1 m exits in both short walls",
+        (20, 15, [Opening("W", 7, 1), Opening("E", 3, 1)], 250, 0),
+    ),
 ]
 
 

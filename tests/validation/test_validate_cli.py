@@ -18,12 +18,13 @@ def test_validate_prints_the_table_saves_it_and_exits_0_while_criteria_fail(tmp_
     text = capsys.readouterr().out
     lines = text.splitlines()
     assert lines[0].split() == ["case", "measured", "criterion", "verdict"]
-    for case in ("RiMEA 1", "RiMEA 2", "RiMEA 3", "RiMEA 6", "IMO 4", "Door widths", "IMO 9 style"):
+    cases = ("RiMEA 1", "RiMEA 2", "RiMEA 3", "RiMEA 6", "IMO 4", "Door widths", "IMO 9 style")
+    for case in (*cases, "IMO 4 with a passage"):
         assert any(line.startswith(case) for line in lines), case
     assert "criteria pass (1 seeds)" in text
     saved = out.read_text()
     assert saved.startswith("| case | measured | criterion | verdict |")
-    assert saved.count("\n") == 2 + 8  # header, rule, 8 criteria
+    assert saved.count("\n") == 2 + 11  # header, rule, 11 criteria
 
 
 def _fake(verdicts):
@@ -87,6 +88,14 @@ def test_firescape_updates_at_least_3_times_as_many_agents_a_second_as_jupedsim(
 def test_firescape_room_egress_takes_0_8_to_1_25_times_jupedsims_time(comparison):
     times = [r for r in comparison if "room egress" in r.case]
     assert [r.verdict for r in times] == [V.Verdict.PASS] * len(times), [r.figure for r in times]
+
+
+def test_a_2_m_door_into_a_2_m_passage_passes_0_8_to_1_25_times_jupedsims_flow():
+    pytest.importorskip("jupedsim", reason="the optional extra firescape[validation] is not installed")
+    results = V.passages(V.passage_runs([0], jupedsim=True, cases=((2, 2),)))
+    (vs,) = [r for r in results if r.case.startswith("vs JuPedSim")]
+    assert math.isfinite(vs.details["jupedsim_flow_per_s"]) and vs.details["jupedsim_flow_per_s"] > 0
+    assert vs.verdict == V.Verdict.PASS, vs.figure
 
 
 def test_jupedsim_gets_the_same_people_with_the_same_speeds():

@@ -16,6 +16,10 @@ from firescape.evaluation import validation as V
 
 NOT_YET = pytest.mark.xfail(strict=True, reason="issue 11: movement not yet validated")
 CASES = [
+    "hall_1000_four_exits",
+    "hall_1000_two_exits",
+    "hall_600_four_exits",
+    "hall_600_two_exits",
     "hall_four_exits",
     "hall_two_exits",
     "rimea1_corridor",
@@ -25,6 +29,10 @@ CASES = [
     "room_door_1m",
     "room_door_2m",
     "room_door_3m",
+    "room_passage_door_1m_passage_2m",
+    "room_passage_door_1m_passage_5m",
+    "room_passage_door_2m_passage_2m",
+    "room_passage_door_2m_passage_5m",
 ]
 
 
@@ -158,3 +166,43 @@ def test_the_same_seed_gives_the_same_figures(room_runs):
     again = V.room_runs([0], (1,))
     np.testing.assert_array_equal(again[1][0].exit_times_s, room_runs[1][0].exit_times_s)
     assert again[1][0].agent_updates == room_runs[1][0].agent_updates
+
+
+def test_the_passage_cases_have_the_door_and_passage_their_names_give():
+    for door, passage in V.PASSAGE_CASES:
+        cells = V.load_case(V.passage_case(door, passage)).cells[0]
+        assert int((cells[:, 11] == CellType.FLOOR).sum()) == door  # the door in the room's east wall
+        assert int((cells[:, 12] == CellType.FLOOR).sum()) == passage  # the passage behind it
+        assert int((cells == CellType.EXIT).sum()) == passage  # across the passage's far end
+        assert int((cells[:, 1:11] == CellType.FLOOR).sum()) == 100  # the 10 x 10 m room
+
+
+@pytest.fixture(scope="module")
+def passage_results():
+    return V.passages(V.passage_runs([0], cases=((1, 2),)))
+
+
+def test_every_one_of_the_100_gets_through_the_1_m_door_and_the_passage(passage_results):
+    (r,) = passage_results
+    assert math.isfinite(r.details["evacuation_time_s"]) and math.isfinite(r.value)
+
+
+@NOT_YET
+def test_imo4_with_a_passage_the_1_m_door_passes_0_9_to_1_33_people_a_second(passage_results):
+    (r,) = passage_results
+    assert r.verdict == V.Verdict.PASS, r.figure
+
+
+def test_the_large_halls_hold_their_crowds_at_1_25_per_square_metre():
+    for n in V.LARGE_HALLS:
+        for kind, exits in (("four", 4), ("two", 2)):
+            cells = V.load_case(f"hall_{n}_{kind}_exits").cells[0]
+            assert int((cells == CellType.EXIT).sum()) == exits
+            assert int((cells == CellType.FLOOR).sum()) == n / 1.25
+
+
+@pytest.mark.slow
+def test_imo9_style_at_600_and_1000_people_two_exits_take_1_6_to_2_4_times_as_long_as_four():
+    for r in V.large_halls([0]):
+        assert math.isfinite(r.details["four_exits_s"]) and math.isfinite(r.details["two_exits_s"])
+        assert r.verdict == V.Verdict.PASS, r.figure

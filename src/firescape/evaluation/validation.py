@@ -2,7 +2,8 @@
 
 Every case is a building file under ``firescape/data/buildings/validation/`` run with no fire and no
 guidance (except RiMEA 2, where floor 1's robot commands UPSTAIRS because people take stairs up
-only on a robot's word). Each result row carries the measured figure, the criterion and a verdict;
+only on a robot's word); IMO 9 style also at 600 and 1,000 people, and doors of 1 and 2 m into
+passages of 2 and 5 m (issue 29), counted out at the passage's end. Each result row carries the measured figure, the criterion and a verdict;
 ``run_validation`` returns them all and ``format_table`` prints them. With the optional extra
 ``firescape[validation]`` (JuPedSim and shapely) ``compare_jupedsim`` runs the same room egress in
 JuPedSim's collision-free speed model beside firescape: same geometry, start positions, speeds,
@@ -48,6 +49,11 @@ JUPEDSIM_DOORS_M = (1, 2)
 JUPEDSIM_DT_S = 0.01  # JuPedSim's own default step
 JUPEDSIM_STALL_S = 60.0  # no one out for this long: a deadlock, stop
 MAX_DURATION_S = 600.0
+PASSAGE_CASES = ((1, 2), (1, 5), (2, 2), (2, 5))  # (door, passage) widths in metres
+PASSAGE_PEOPLE = 100
+PASSAGE_ROOM_M = ((1.0, 11.0), (1.0, 11.0))  # the 10 x 10 m room's x and y ranges in the passage cases
+LARGE_HALLS = (600, 1000)  # IMO 9 style at these head counts (halls scaled to 1.25 p/m2)
+LARGE_HALL_DURATION_S = 1500.0
 FLOW_FROM, FLOW_TO = 0.1, 0.9  # the steady part: from the 10th to the 90th percent through
 SEED_STRIDE = 1000  # start positions of seed s come from positions seed s * SEED_STRIDE + case
 
@@ -382,22 +388,29 @@ def rooms(runs: dict[int, list[EgressRun]]) -> list[CaseResult]:
     return out
 
 
-def hall(seeds: Sequence[int], tick: Callable[[], None] = _nothing) -> list[CaseResult]:
-    cfg = egress_config()
+def hall(
+    seeds: Sequence[int],
+    tick: Callable[[], None] = _nothing,
+    people: int = HALL_PEOPLE,
+    names: tuple[str, str] = ("hall_four_exits", "hall_two_exits"),
+    label: str = "20 x 12 m hall",
+    config: SimConfig | None = None,
+) -> list[CaseResult]:
+    """IMO 9 style: the hall with four exits, then two; the same start positions for both."""
+    cfg = egress_config() if config is None else config
+    four_b, two_b = load_case(names[0]), load_case(names[1])
     four, two = [], []
     for s in seeds:
-        start = room_positions(
-            load_case("hall_four_exits"), HALL_PEOPLE, s * SEED_STRIDE + 9, cfg.body_radius_m
-        )
-        four.append(run_egress(load_case("hall_four_exits"), cfg, start, s).evacuation_time_s)
+        start = room_positions(four_b, people, s * SEED_STRIDE + 9, cfg.body_radius_m)
+        four.append(run_egress(four_b, cfg, start, s).evacuation_time_s)
         tick()
-        two.append(run_egress(load_case("hall_two_exits"), cfg, start, s).evacuation_time_s)
+        two.append(run_egress(two_b, cfg, start, s).evacuation_time_s)
         tick()
     t4, t2 = float(np.mean(four)), float(np.mean(two))
     ratio = t2 / t4
     return [
         CaseResult(
-            f"IMO 9 style: {HALL_PEOPLE} people, 20 x 12 m hall, 4 exits then 2",
+            f"IMO 9 style: {people} people, {label}, 4 exits then 2",
             f"{t4:.1f} s with four, {t2:.1f} s with two: x{ratio:.2f}",
             "ratio 1.6-2.4",
             within(ratio, 1.6, 2.4),
@@ -405,6 +418,90 @@ def hall(seeds: Sequence[int], tick: Callable[[], None] = _nothing) -> list[Case
             {"four_exits_s": t4, "two_exits_s": t2},
         )
     ]
+
+
+def large_halls(seeds: Sequence[int], tick: Callable[[], None] = _nothing) -> list[CaseResult]:
+    """IMO 9 style at 600 and 1,000 people: halls of 30 x 16 and 40 x 20 m (1.25 p/m2, as the
+    300-person hall), four 1 m exits in the short walls, then two. Smoke off and a longer limit: two
+    1 m exits take longer than the 200 s the default smoke leaves a person."""
+    cfg = replace(egress_config(), max_duration_s=LARGE_HALL_DURATION_S, smoke_damage_per_s=0.0)
+    out = []
+    for n, (w, d) in zip(LARGE_HALLS, ((30, 16), (40, 20)), strict=True):
+        out += hall(seeds, tick, n, (f"hall_{n}_four_exits", f"hall_{n}_two_exits"), f"{w} x {d} m hall", cfg)
+    return out
+
+
+def passage_case(door_m: int, passage_m: int) -> str:
+    return f"room_passage_door_{door_m}m_passage_{passage_m}m"
+
+
+def passage_positions(n: int, seed: int, radius_m: float) -> np.ndarray:
+    """``n`` start positions in the 10 x 10 m room of the passage cases (not in the passage)."""
+    (x0, x1), (y0, y1) = PASSAGE_ROOM_M
+    x, y = (x0 + radius_m, x1 - radius_m), (y0 + radius_m, y1 - radius_m)
+    return positions_in_rect(n, x, y, min_distance_m=2 * radius_m, seed=seed)
+
+
+def passage_runs(
+    seeds: Sequence[int],
+    tick: Callable[[], None] = _nothing,
+    jupedsim: bool = False,
+    cases: Sequence[tuple[int, int]] = PASSAGE_CASES,
+) -> dict[tuple[int, int], tuple[list[EgressRun], list[EgressRun]]]:
+    """Per (door, passage) case: the firescape runs and (with ``jupedsim``) JuPedSim's at its own
+    step, from the same start positions and speeds; the same positions for every case."""
+    cfg = egress_config()
+    out: dict[tuple[int, int], tuple[list[EgressRun], list[EgressRun]]] = {c: ([], []) for c in cases}
+    for s in seeds:
+        start = passage_positions(PASSAGE_PEOPLE, s * SEED_STRIDE + 13, cfg.body_radius_m)
+        for case, (fs, js) in out.items():
+            b = load_case(passage_case(*case))
+            fs.append(run_egress(b, cfg, start, s))
+            if jupedsim:
+                sim = _simulation(b, cfg, start)
+                sim.reset(s)
+                speeds = np.array(sim.people_speed)
+                js.append(run_jupedsim(b, start, speeds, cfg.body_radius_m, JUPEDSIM_DT_S))
+            tick()
+    return out
+
+
+def passages(runs: dict[tuple[int, int], tuple[list[EgressRun], list[EgressRun]]]) -> list[CaseResult]:
+    """IMO 4's criterion with a 2 m passage behind the 1 m door, and (where JuPedSim ran) the flow
+    of every case against JuPedSim's."""
+    out = []
+    fs = runs[(1, 2)][0] if (1, 2) in runs else []
+    one = _mean_flow(fs)
+    t, stuck = _mean_complete(fs)
+    out.append(
+        CaseResult(
+            "IMO 4 with a passage: 100 people, 10 x 10 m room, 1 m door into a 2 m passage",
+            f"{one:.2f} p/s (10th-90th person out at the passage's end; all out at {t:.1f} s{stuck})",
+            "0.9-1.33 p/s",
+            within(one, 0.9, 1.33),
+            one,
+            {"flow_per_s": one, "evacuation_time_s": t},
+        )
+    )
+    for (door, passage), (fs, js) in runs.items():
+        if not js:
+            continue
+        ff, fj = _mean_flow(fs), _mean_flow(js)
+        tf, stuck_f = _mean_complete(fs)
+        tj, stuck_j = _mean_complete(js)
+        ratio = ff / fj
+        out.append(
+            CaseResult(
+                f"vs JuPedSim: {door} m door into a {passage} m passage, 100 people",
+                f"firescape {ff:.2f} p/s / {tf:.1f} s{stuck_f}; JuPedSim (dt {JUPEDSIM_DT_S:g} s) "
+                f"{fj:.2f} p/s / {tj:.1f} s{stuck_j}: flow x{ratio:.2f}",
+                "flow 0.8-1.25 x JuPedSim's",
+                within(ratio, 0.8, 1.25),
+                ratio,
+                {"firescape_flow_per_s": ff, "jupedsim_flow_per_s": fj, "firescape_s": tf, "jupedsim_s": tj},
+            )
+        )
+    return out
 
 
 def _span(values: Sequence[float], unit: str) -> str:
@@ -617,7 +714,10 @@ def run_validation(seeds: int = 3, *, jupedsim: bool = False, progress: bool = T
         import_jupedsim()
     radius = SimConfig().body_radius_m
     ss = list(range(seeds))
-    units = seeds * (1 + 2 + 1 + len(DOOR_WIDTHS_M) + 2 + (len(JUPEDSIM_DOORS_M) if jupedsim else 0))
+    units = seeds * (
+        1 + 2 + 1 + len(DOOR_WIDTHS_M) + 2 + 2 * len(LARGE_HALLS) + len(PASSAGE_CASES)
+        + (len(JUPEDSIM_DOORS_M) if jupedsim else 0)
+    )  # fmt: skip
     with tqdm(total=units, desc="validate", unit="run", disable=not progress, leave=False) as bar:
 
         def tick() -> None:
@@ -629,6 +729,8 @@ def run_validation(seeds: int = 3, *, jupedsim: bool = False, progress: bool = T
         results += corner(ss, tick, radius)
         results += rooms(room_runs(ss, DOOR_WIDTHS_M, tick))
         results += hall(ss, tick)
+        results += large_halls(ss, tick)
+        results += passages(passage_runs(ss, tick, jupedsim))
         if jupedsim:
             results += compare_jupedsim(ss, tick)
     return results

@@ -239,7 +239,8 @@ def reference_step(b: Building, sim: Simulation, cfg: SimConfig) -> np.ndarray:
         if norm < 1e-9:
             continue
         ex, ey = ex / norm, ey / norm
-        def in_way(dx: float, dy: float) -> bool:
+
+        def in_way(dx: float, dy: float, x=x, y=y, gx=gx, gy=gy, dist=dist, want=want) -> bool:
             # right of way: only a neighbour nearer to the goal than the walker stops it
             return not want or math.hypot(gx - x - dx, gy - y - dy) < dist
 
