@@ -459,7 +459,67 @@ def build_parser() -> argparse.ArgumentParser:
     )
     render.set_defaults(handler=_cmd_render)
     _add_validate_parser(sub)
+    _add_generate_building_parser(sub)
     return parser
+
+
+def _add_generate_building_parser(sub) -> None:
+    gen = sub.add_parser(
+        "generate-building",
+        help="write a seeded, procedurally generated building file",
+        description=(
+            "Lay out a random building (corridors, rooms, doors, two stairwells, exits on floor 1) from "
+            "a seed and write it as a building file for --building. The same arguments give the same file."
+        ),
+    )
+    gen.add_argument("--out", required=True, metavar="FILE.yaml", help="the building file to write")
+    gen.add_argument("--seed", type=int, default=0, help="layout seed (default: 0)")
+    gen.add_argument("--floors", type=_positive_int, default=3, metavar="N", help="floors (default: 3)")
+    gen.add_argument(
+        "--rows",
+        type=_positive_int,
+        default=40,
+        metavar="R",
+        help="main structure rows, walls included (default: 40)",
+    )
+    gen.add_argument(
+        "--cols", type=_positive_int, default=60, metavar="C", help="main structure columns (default: 60)"
+    )
+    gen.add_argument(
+        "--population-per-floor", type=int, default=20, metavar="P", help="people per floor (default: 20)"
+    )
+    gen.add_argument("--name", help="the building's name (default: one naming the seed and size)")
+    gen.add_argument("--force", action="store_true", help="overwrite an existing file")
+    gen.set_defaults(handler=_cmd_generate_building)
+
+
+def _cmd_generate_building(args: argparse.Namespace) -> int:
+    from firescape.building import generate_building
+    from firescape.building.loader import save_building
+
+    _check_suffix(args.out, (".yaml", ".yml"), "--out")
+    if Path(args.out).exists() and not args.force:
+        raise UsageError(f"--out {args.out}: the file exists; pass --force to overwrite it")
+    try:
+        building = generate_building(
+            args.seed,
+            n_floors=args.floors,
+            rows=args.rows,
+            cols=args.cols,
+            population_per_floor=args.population_per_floor,
+            name=args.name,
+        )
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    try:
+        save_building(building, args.out)
+    except OSError as exc:
+        raise UsageError(f"--out {args.out}: {exc}") from None
+    print(
+        f"{args.out}: {building.n_floors} floors, {building.rows} x {building.cols} cells, "
+        f"{sum(building.population_per_floor)} people"
+    )
+    return 0
 
 
 def _add_validate_parser(sub) -> None:
@@ -467,7 +527,8 @@ def _add_validate_parser(sub) -> None:
         "validate",
         help="run the movement validation suite (RiMEA, IMO; optionally beside JuPedSim)",
         description=(
-            "Build the standard movement test cases (RiMEA 1, 2, 3, 6, IMO 4, door widths, IMO 9 style) "
+            "Build the standard movement test cases (RiMEA 1, 2, 3, 6, IMO 4, door widths, IMO 9 style, "
+            "doors into passages) "
             "as building files, run them and print each measured figure, its criterion and a verdict. "
             "Exits 0 whatever the verdicts unless --strict."
         ),
