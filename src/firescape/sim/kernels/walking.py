@@ -20,6 +20,16 @@ a step that ends closer than l to a body it was not already closer to; two peopl
 one another in the same tick and end closer than l are pushed apart once (``separate_overlaps``).
 Walls stay hard (``push_out_of_walls``).
 
+Right of way: only a neighbour nearer to the walker's goal than the walker itself is in its way
+(counts for the gap ahead and the no-step-into-a-body test; ``nearer_goal``). Without it two people
+converging on one gap each found the other in their corridor and each waited for the other; in a
+crowd pressed against a narrow exit such waits closed into arches from wall to wall across the
+opening, every member waiting on a neighbour that waited on it, and the crowd behind froze for good
+(600 people, 30 x 20 m, two 1 m exits: 90-400 out). With it, in a ring of waits among people
+making for one goal the member nearest to it waits on no one: it steps, the one it presses is
+pushed aside (``separate_overlaps``), and the arch gives. Walking behind someone is unchanged: the
+one ahead is nearer the goal.
+
 Neighbours are the people within l + v0_i T (beyond that a neighbour neither changes the speed nor,
 to any measurable extent, the direction). People with no goal, or at their goal, stand still unless
 a body or wall overlaps theirs; then they step out along the repulsion.
@@ -192,6 +202,13 @@ def touching(i, x, y, f, pr, pc, pos, cells, near_solid, cell_head, cell_next, l
 
 
 @njit(cache=True, error_model="numpy")
+def nearer_goal(rel_x, rel_y, x, y, gx, gy, dist):
+    """Whether the neighbour at (x + rel_x, y + rel_y) is nearer to the goal (gx, gy) than the
+    walker at (x, y), ``dist`` from it: only such a neighbour is in the walker's way."""
+    return math.hypot(gx - x - rel_x, gy - y - rel_y) < dist
+
+
+@njit(cache=True, error_model="numpy")
 def walk_people(
     dt,
     t_s,
@@ -250,6 +267,8 @@ def walk_people(
         uy = 0.0
         dist = 0.0
         stop_at = 0.0
+        gx = x
+        gy = y
         if tk != T_NONE:
             gx = target[i, 0]
             gy = target[i, 1]
@@ -412,6 +431,8 @@ def walk_people(
             along = nbr[q, 0] * ex + nbr[q, 1] * ey
             if along < 0.0:
                 continue
+            if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
+                continue  # right of way: one farther from the goal gives way (see ``nearer_goal``)
             side = nbr[q, 0] * ey - nbr[q, 1] * ex
             if abs(side) > l2:
                 continue
@@ -440,6 +461,8 @@ def walk_people(
             ddy = nbr[q, 1] - my
             d2 = ddx * ddx + ddy * ddy
             if d2 < l2 * l2 and d2 < nbr[q, 2] * nbr[q, 2]:
+                if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
+                    continue
                 blocked = True
                 break
         if blocked:
