@@ -58,7 +58,7 @@ def test_the_csv_has_the_exact_header_and_one_row_per_episode(small_building, tm
     assert lines[0] == HEADER
     assert HEADER == (
         "seed,strategy,level,smoke_deaths,fire_deaths,survival_rate,evacuation_time_s,remaining_health,"
-        "global_health,duration_s,spread_fires,difficulty,evacuated,population,building,group_return,inputs"
+        "global_health,duration_s,spread_fires,difficulty,spread_at_120_s,difficulty_h_120,evacuated,population,building,group_return,inputs"
     )
     assert len(lines) == 1 + 3
     assert [list(r) for r in rows] == [list(COLUMNS)] * 3

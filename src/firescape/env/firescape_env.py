@@ -75,7 +75,8 @@ build fixed info specs from the first reset, such as TorchRL's ``PettingZooWrapp
     ``episode_over``: True at the agent's last step (the episode's end, or its robot destroyed),
     when ``episode_<metric>`` hold that episode's metrics as they stand then (``smoke_deaths``,
     ``fire_deaths``, ``survival_rate``, ``evacuation_time_s``, ``remaining_health``,
-    ``global_health``, ``duration_s``, ``spread_fires``, ``difficulty``, ``evacuated``,
+    ``global_health``, ``duration_s``, ``spread_fires``, ``difficulty``, ``spread_at_120_s``,
+    ``difficulty_h_120``, ``evacuated``,
     ``population``, and the group return R as ``episode_group_return``); before that they are 0.0.
     ``episode_metrics(info)`` gives them as one dict (None before the end). A mean over nobody
     (``evacuation_time_s`` when no one got out) is NaN, as in ``EpisodeResult``.
@@ -138,6 +139,8 @@ EPISODE_KEYS = (
     "duration_s",
     "spread_fires",
     "difficulty",
+    "spread_at_120_s",
+    "difficulty_h_120",
     "evacuated",
     "population",
     "group_return",

@@ -91,6 +91,8 @@ class EpisodeResult:
     duration_s: float
     spread_fires: int
     difficulty: float
+    spread_at_120_s: int = 0  # C of the fire alone at DIFFICULTY_HORIZON_S (see fire_alone_spread)
+    difficulty_h_120: float = 0.0  # eq. 11 with that C: a property of the fire, not of the strategy
     source_floors: tuple[int, ...] = field(default=())
     invalid_placements: int = 0
 
@@ -105,9 +107,55 @@ class EpisodeResult:
             "duration_s": self.duration_s,
             "spread_fires": self.spread_fires,
             "difficulty": self.difficulty,
+            "spread_at_120_s": self.spread_at_120_s,
+            "difficulty_h_120": self.difficulty_h_120,
             "evacuated": self.evacuated,
             "population": self.population,
         }
+
+
+# The fixed horizon of the fire-alone difficulty (ours): eq. 11's C counts spread until the episode
+# ends, so a strategy that empties the building sooner lowers its own h; C at this horizon does not.
+DIFFICULTY_HORIZON_S = 120.0
+
+
+def fire_alone_spread(
+    cells: np.ndarray,
+    sources: list[tuple[float, int, float, float]],
+    fire_seed: int,
+    p_ignite: float,
+    dt_s: float,
+    horizon_s: float = DIFFICULTY_HORIZON_S,
+    cell_size_m: float = 1.0,
+) -> int:
+    """The spread fire count C after ``horizon_s`` of the fire alone, in the empty building.
+
+    ``sources``: (time_s, floor 0-based, x_m, y_m). Fire does not depend on people, so this plays
+    the episode's fire tick for tick as ``Simulation`` does (sources placed before the tick they
+    are due at, the same counter RNG keyed by ``fire_seed`` and tick): a source whose cell is not
+    FLOOR or already burns makes no fire (the simulation would relocate it at random).
+    """
+    n_floors, rows, cols = cells.shape
+    burning = np.zeros(cells.shape, dtype=np.bool_)
+    new_burning = np.zeros_like(burning)
+    floor_on_fire = np.zeros(n_floors, dtype=np.bool_)
+    exposure = np.zeros(cells.shape, dtype=np.int8)
+    spread = np.zeros(n_floors, dtype=np.int64)
+    pending = sorted(sources, key=lambda s: s[0])
+    n_ticks = int(round(horizon_s / dt_s))
+    for tick in range(n_ticks):
+        t_s = tick * dt_s
+        while pending and t_s + 1e-9 >= pending[0][0]:
+            _, f, x_m, y_m = pending.pop(0)
+            r, c = int(math.floor(y_m / cell_size_m)), int(math.floor(x_m / cell_size_m))
+            if 0 <= f < n_floors and 0 <= r < rows and 0 <= c < cols:
+                if cells[f, r, c] == CellType.FLOOR and not burning[f, r, c]:
+                    burning[f, r, c] = True
+                    floor_on_fire[f] = True
+        if floor_on_fire.any():
+            K.spread_fire(cells, burning, floor_on_fire, fire_seed, tick, p_ignite, new_burning, spread, exposure)
+            burning, new_burning = new_burning, burning
+    return int(spread.sum())
 
 
 def _ro(a: np.ndarray) -> np.ndarray:
@@ -278,6 +326,9 @@ class Simulation:
         self._floor_on_fire = np.zeros(nf, dtype=np.bool_)
         self._flame_dist = np.full((nf, rows, cols), K.INF)  # the radiant-heat zone (see kernels.fire)
         self.sources: list[Placement] = []
+        self._source_times: list[float] = []  # when each of ``sources`` was placed
+        # C at 120 s by the fire it was played for (kept across episodes: a level's fire is the same)
+        self._spread_120_memo: dict[tuple, int] = getattr(self, "_spread_120_memo", {})
         self._placements: list[Placement] = []
         self._last_placements: list[Placement] = []
         self._slots_done = 0
@@ -726,6 +777,7 @@ class Simulation:
             self._fire_changed[floor] = max(int(self._fire_changed[floor]), 2 if touched else 1)
             self._floor_on_fire[floor] = True
             self.sources.append(placement)
+            self._source_times.append(self.t_s)
         else:
             self._invalid_placements += 1
         self._placements.append(placement)
@@ -922,6 +974,39 @@ class Simulation:
     def spread_fires(self) -> int:
         return int(self._spread.sum())
 
+    def spread_at_horizon(self) -> int:
+        """C at ``DIFFICULTY_HORIZON_S`` of this episode's fire alone (``fire_alone_spread``).
+
+        A level's fire is its own sources at their times, placed or not yet (so an episode that
+        ends early still has it, and every strategy the same one); random and external fire, the
+        sources this episode placed, when it placed them (slots after its end are not drawn).
+        """
+        level = self.fire.level if self.fire.mode == FireMode.LEVEL else None
+        if level is not None:
+            sources = [(s.time_s, s.floor, s.x_m, s.y_m) for s in level.sources]
+        else:
+            sources = [(t, p.floor, p.x_m, p.y_m) for t, p in zip(self._source_times, self.sources)]
+        key = (tuple(sources), self._fire_seed, self._p_ignite)
+        if key not in self._spread_120_memo:
+            if len(self._spread_120_memo) >= 64:
+                self._spread_120_memo.clear()
+            self._spread_120_memo[key] = fire_alone_spread(
+                self.building.cells,
+                sources,
+                self._fire_seed,
+                self._p_ignite,
+                self.config.dt_s,
+                DIFFICULTY_HORIZON_S,
+                self.building.cell_size_m,
+            )
+        return self._spread_120_memo[key]
+
+    def _horizon_floors(self) -> list[int]:
+        """The source floors of ``spread_at_horizon``'s fire (0-based)."""
+        if self.fire.mode == FireMode.LEVEL:
+            return [s.floor for s in self.fire.level.sources]
+        return [p.floor for p in self.sources]
+
     def result(self) -> EpisodeResult:
         """The episode's metrics so far (final once ``done``)."""
         st = self._status
@@ -941,6 +1026,8 @@ class Simulation:
             duration_s=float(self.t_s),
             spread_fires=self.spread_fires,
             difficulty=difficulty(floors, self.spread_fires),
+            spread_at_120_s=(c_120 := self.spread_at_horizon()),
+            difficulty_h_120=difficulty(self._horizon_floors(), c_120),
             source_floors=tuple(floors),
             invalid_placements=self._invalid_placements,
         )
