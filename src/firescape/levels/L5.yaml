@@ -13,4 +13,4 @@ sources:
   - {time_s: 40, floor: 2, x: 43.5, y: 32.5}
   - {time_s: 50, floor: 1, x: 27.5, y: 6.5}
   - {time_s: 60, floor: 2, x: 39.5, y: 17.5}
-  - {time_s: 70, floor: 1, x: 57.5, y: 41.5}
+  - {time_s: 70, floor: 1, x: 54.5, y: 42.5}  # the nearest cell the fire has not reached by 70 s
