@@ -50,7 +50,9 @@ def test_an_episode_that_ends_before_120_s_still_has_its_fires_count_at_120_s() 
     full = Simulation(building, fire=FireScenario.from_name("L4"), robots=False)
     full.reset(1_000_002)
     full_result = full.run()
-    short = Simulation(building, config=SimConfig(max_duration_s=50.0), fire=FireScenario.from_name("L4"), robots=False)
+    short = Simulation(
+        building, config=SimConfig(max_duration_s=50.0), fire=FireScenario.from_name("L4"), robots=False
+    )
     short.reset(1_000_002)
     short_result = short.run()
     assert short_result.duration_s < DIFFICULTY_HORIZON_S
@@ -71,6 +73,8 @@ def test_the_fixed_horizon_spread_rises_with_the_spread_rate() -> None:
     sim = Simulation(building, fire=FireScenario.from_name("L3"), robots=False)
     sim.reset(5)
     slow_h = sim.result().difficulty_h_120
-    sim = Simulation(building, fire=dataclasses.replace(FireScenario.from_name("L3"), level=faster), robots=False)
+    sim = Simulation(
+        building, fire=dataclasses.replace(FireScenario.from_name("L3"), level=faster), robots=False
+    )
     sim.reset(5)
     assert sim.result().difficulty_h_120 > slow_h

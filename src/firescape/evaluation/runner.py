@@ -62,7 +62,9 @@ COLUMNS: tuple[str, ...] = (
     "group_return",
     "inputs",
 )
-_INT_COLUMNS = frozenset({"seed", "smoke_deaths", "fire_deaths", "spread_fires", "spread_at_120_s", "evacuated", "population"})
+_INT_COLUMNS = frozenset(
+    {"seed", "smoke_deaths", "fire_deaths", "spread_fires", "spread_at_120_s", "evacuated", "population"}
+)
 _STR_COLUMNS = frozenset({"strategy", "level", "building", "inputs"})
 
 # The six metrics of SPEC §5 that the summary reports, with their table headings.

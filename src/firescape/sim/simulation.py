@@ -148,12 +148,14 @@ def fire_alone_spread(
         while pending and t_s + 1e-9 >= pending[0][0]:
             _, f, x_m, y_m = pending.pop(0)
             r, c = int(math.floor(y_m / cell_size_m)), int(math.floor(x_m / cell_size_m))
-            if 0 <= f < n_floors and 0 <= r < rows and 0 <= c < cols:
-                if cells[f, r, c] == CellType.FLOOR and not burning[f, r, c]:
-                    burning[f, r, c] = True
-                    floor_on_fire[f] = True
+            inside = 0 <= f < n_floors and 0 <= r < rows and 0 <= c < cols
+            if inside and cells[f, r, c] == CellType.FLOOR and not burning[f, r, c]:
+                burning[f, r, c] = True
+                floor_on_fire[f] = True
         if floor_on_fire.any():
-            K.spread_fire(cells, burning, floor_on_fire, fire_seed, tick, p_ignite, new_burning, spread, exposure)
+            K.spread_fire(
+                cells, burning, floor_on_fire, fire_seed, tick, p_ignite, new_burning, spread, exposure
+            )
             burning, new_burning = new_burning, burning
     return int(spread.sum())
 
@@ -985,7 +987,9 @@ class Simulation:
         if level is not None:
             sources = [(s.time_s, s.floor, s.x_m, s.y_m) for s in level.sources]
         else:
-            sources = [(t, p.floor, p.x_m, p.y_m) for t, p in zip(self._source_times, self.sources)]
+            sources = [
+                (t, p.floor, p.x_m, p.y_m) for t, p in zip(self._source_times, self.sources, strict=True)
+            ]
         key = (tuple(sources), self._fire_seed, self._p_ignite)
         if key not in self._spread_120_memo:
             if len(self._spread_120_memo) >= 64:
