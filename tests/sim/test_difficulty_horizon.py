@@ -8,13 +8,13 @@ import pytest
 from firescape.building import default_building
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireScenario, difficulty, shipped_level
-from firescape.sim.greedy import GreedyStrategy
 from firescape.sim.simulation import DIFFICULTY_HORIZON_S, Simulation, fire_alone_spread
+from firescape.strategies.planner import PlannerStrategy
 
 
 def _greedy_episode(sim: Simulation, seed: int) -> None:
     sim.reset(seed)
-    greedy = GreedyStrategy()
+    greedy = PlannerStrategy()
     greedy.reset(sim)
     while not sim.done:
         greedy.act(sim)

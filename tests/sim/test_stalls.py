@@ -1,4 +1,4 @@
-"""Finding stalls and the pinned (``evaluation.stalls``) on scripted positions."""
+"""Finding stalls and the pinned (``sim.stalls``) on scripted positions."""
 
 from __future__ import annotations
 

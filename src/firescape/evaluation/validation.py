@@ -3,9 +3,10 @@
 Every case is a building file under ``firescape/data/buildings/validation/`` run with no fire and no
 guidance (except RiMEA 2, where floor 1's robot commands UPSTAIRS because people take stairs up
 only on a robot's word); IMO 9 style also at 600 and 1,000 people, and doors of 1 and 2 m into
-passages of 2 and 5 m (issue 29), counted out at the passage's end. Each result row carries the measured figure, the criterion and a verdict;
-``run_validation`` returns them all and ``format_table`` prints them. With the optional extra
-``firescape[validation]`` (JuPedSim and shapely) ``compare_jupedsim`` runs the same room egress in
+passages of 2 and 5 m (issue 29), counted out at the passage's end. Each result row carries the
+measured figure, the criterion and a verdict; ``run_validation`` returns them all and
+``format_table`` prints them. With the optional extra ``firescape[validation]`` (JuPedSim and
+shapely) ``compare_jupedsim`` runs the same room egress in
 JuPedSim's collision-free speed model beside firescape: same geometry, start positions, speeds,
 body radius and time step.
 
