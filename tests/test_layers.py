@@ -1,7 +1,7 @@
 """The package's layers import one way: building → sim → strategies → env → rl → policies →
-evaluation / viz → cli, with the helpers (``_atomic``, ``_yaml``, ``_version``) below everything;
-the module import graph has no cycle, nothing imports the root package, and the simulator imports no
-torch, PettingZoo or Gymnasium.
+evaluation / viz → cli, with the helpers (``_atomic``, ``_yaml``, ``_strict``, ``_version``) below
+everything; the module import graph has no cycle, nothing imports the root package, and the simulator
+imports no torch, PettingZoo or Gymnasium.
 
 Every ``import`` and ``from ... import`` of every module under ``src/firescape`` is read with
 ``ast``, those inside functions and ``if TYPE_CHECKING:`` blocks included (an import run late is
@@ -25,6 +25,7 @@ ROOT = "firescape"
 LAYERS: dict[str, int] = {
     "_atomic": 0,
     "_yaml": 0,
+    "_strict": 0,
     "_version": 0,
     "levels": 1,
     "building": 1,

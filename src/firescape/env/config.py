@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
 
+from firescape._strict import load_dataclass
 from firescape.sim.config import ConfigError, SimConfig
 
 
@@ -100,40 +101,9 @@ class EnvConfig:
 
     @classmethod
     def from_kwargs(cls, **kwargs: Any) -> EnvConfig:
-        """Build from keyword arguments, converting strings to enums; strict about keys and values."""
-        known = {f.name for f in dataclasses.fields(cls)}
-        for key in kwargs:
-            if key not in known:
-                raise ConfigError(
-                    f"env config: unknown key '{key}'; allowed keys: {', '.join(sorted(known))}"
-                )
-        data = dict(kwargs)
-        for key, enum in (
-            ("fire", FireControl),
-            ("reward", RewardVariant),
-            ("robot_command", RobotCommandMode),
-            ("navigation_credit", NavigationCredit),
-            ("route_features", RouteFeatures),
-        ):
-            if key in data and not isinstance(data[key], enum):
-                try:
-                    data[key] = enum(data[key])
-                except ValueError:
-                    allowed = ", ".join(repr(e.value) for e in enum)
-                    raise ConfigError(
-                        f"env config key '{key}': got {data[key]!r}, expected one of {allowed}"
-                    ) from None
-        if "rewards" in data and isinstance(data["rewards"], dict):
-            names = {f.name for f in dataclasses.fields(RewardWeights)}
-            for k in data["rewards"]:
-                if k not in names:
-                    raise ConfigError(
-                        f"env config key 'rewards': unknown weight '{k}'; allowed: {', '.join(sorted(names))}"
-                    )
-            data["rewards"] = RewardWeights(**data["rewards"])
-        if "sim" in data and isinstance(data["sim"], dict):
-            data["sim"] = SimConfig.from_dict(data["sim"], where="env config key 'sim'")
-        cfg = cls(**data)
+        """Build from keyword arguments, converting strings to enums and mappings to the ``rewards`` and
+        ``sim`` sections; strict about keys, types and values."""
+        cfg = load_dataclass(cls, kwargs, where="env config", error=ConfigError)
         cfg.validate()
         return cfg
 

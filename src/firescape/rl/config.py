@@ -29,6 +29,7 @@ import os
 from dataclasses import dataclass, field
 from typing import Any
 
+from firescape._strict import load_dataclass
 from firescape._yaml import read_yaml
 from firescape.env.config import EnvConfig, FireControl
 from firescape.rl.models import NetworkSettings
@@ -262,31 +263,19 @@ class TrainConfig:
             data = {}
         if not isinstance(data, dict):
             raise ConfigError(f"{where}: expected a mapping at the top level, got {type(data).__name__}")
-        _check_keys(data, {f.name for f in dataclasses.fields(cls)}, where, "")
-        kwargs: dict[str, Any] = {}
-        for key, value in data.items():
-            if key == "env":
-                if not isinstance(value, dict):
-                    raise ConfigError(f"{where}: env: expected a mapping")
-                try:
-                    kwargs["env"] = EnvConfig.from_kwargs(**value)
-                except ConfigError as exc:
-                    raise ConfigError(f"{where}: {exc}") from None
-                except TypeError as exc:
-                    raise ConfigError(f"{where}: env: {exc}") from None
-            elif key in ("robots", "fire"):
-                base = ROBOT_DEFAULTS if key == "robots" else FIRE_DEFAULTS
-                kwargs[key] = _settings_from(value, base, where, key)
-            elif key == "adversarial":
-                if not isinstance(value, dict):
-                    raise ConfigError(f"{where}: adversarial: expected a mapping")
-                _check_keys(
-                    value, {f.name for f in dataclasses.fields(AdversarialSettings)}, where, "adversarial."
-                )
-                kwargs[key] = AdversarialSettings(**value)
-            else:
-                kwargs[key] = value
-        cfg = cls(**kwargs)
+
+        def env(value: Any) -> EnvConfig:
+            if not isinstance(value, dict):
+                raise ConfigError(f"{where}: env: expected a mapping")
+            try:
+                return EnvConfig.from_kwargs(**value)
+            except ConfigError as exc:
+                raise ConfigError(f"{where}: {exc}") from None
+            except TypeError as exc:
+                raise ConfigError(f"{where}: env: {exc}") from None
+
+        # base: the defaults, so that a robots or fire section changes ROBOT_DEFAULTS or FIRE_DEFAULTS
+        cfg = load_dataclass(cls, data, where=where, error=ConfigError, base=cls(), convert={"env": env})
         cfg.validate(where)
         return cfg
 
@@ -297,55 +286,6 @@ def _settings_dict(s: TrainerSettings) -> dict[str, Any]:
     if s.behavioral_cloning is None:
         out.pop("behavioral_cloning")
     return out
-
-
-def _settings_from(value: Any, base: TrainerSettings, where: str, section: str) -> TrainerSettings:
-    if not isinstance(value, dict):
-        raise ConfigError(f"{where}: {section}: expected a mapping")
-    _check_keys(value, {f.name for f in dataclasses.fields(TrainerSettings)}, where, f"{section}.")
-    changes = dict(value)
-    if "network" in changes:
-        net = changes["network"]
-        if not isinstance(net, dict):
-            raise ConfigError(f"{where}: {section}.network: expected a mapping")
-        _check_keys(net, {f.name for f in dataclasses.fields(NetworkSettings)}, where, f"{section}.network.")
-        changes["network"] = dataclasses.replace(base.network, **net)
-    if "behavioral_cloning" in changes:
-        bc = changes["behavioral_cloning"]
-        if bc is not None:
-            if not isinstance(bc, dict):
-                raise ConfigError(f"{where}: {section}.behavioral_cloning: expected a mapping")
-            _check_keys(
-                bc,
-                {f.name for f in dataclasses.fields(BehavioralCloningSettings)},
-                where,
-                f"{section}.behavioral_cloning.",
-            )
-            bc = dict(bc)
-            if _int(bc.get("strength")):
-                bc["strength"] = float(bc["strength"])
-            changes["behavioral_cloning"] = BehavioralCloningSettings(**bc)
-    for key in (
-        "learning_rate",
-        "learning_rate_floor",
-        "beta",
-        "epsilon",
-        "lambd",
-        "gamma",
-        "strength",
-        "max_grad_norm",
-    ):
-        if _int(changes.get(key)):
-            changes[key] = float(changes[key])
-    return dataclasses.replace(base, **changes)
-
-
-def _check_keys(data: dict, allowed: set[str], where: str, prefix: str) -> None:
-    for key in data:
-        if key not in allowed:
-            raise ConfigError(
-                f"{where}: unknown key '{prefix}{key}'; allowed keys: {', '.join(sorted(allowed))}"
-            )
 
 
 def load_train_config(path: str | os.PathLike[str]) -> TrainConfig:

@@ -7,6 +7,8 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from firescape._strict import load_dataclass
+
 
 class ConfigError(ValueError):
     """A bad configuration value; the message names the key."""
@@ -128,17 +130,8 @@ class SimConfig:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], *, where: str = "sim config") -> SimConfig:
-        """Strict construction: an unknown key is an error that names it."""
-        if not isinstance(data, dict):
-            raise ConfigError(f"{where}: expected a mapping of keys to values, got {type(data).__name__}")
-        known = {f.name for f in dataclasses.fields(cls)}
-        for key in data:
-            if key not in known:
-                raise ConfigError(f"{where}: unknown key '{key}'; allowed keys: {', '.join(sorted(known))}")
-        try:
-            return cls(**data)
-        except ConfigError as e:
-            raise ConfigError(f"{where}: {e}") from None
+        """Strict construction: an unknown key or a value of the wrong type is an error that names it."""
+        return load_dataclass(cls, data, where=where, error=ConfigError)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)

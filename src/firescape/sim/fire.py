@@ -11,6 +11,7 @@ from typing import Any
 
 import yaml
 
+from firescape._strict import check_keys
 from firescape._yaml import read_yaml
 from firescape.building.model import Building
 
@@ -143,9 +144,7 @@ def parse_level(data: Any, source: str) -> Level:
 
     if not isinstance(data, dict):
         raise fail("expected a mapping at the top level")
-    for key in data:
-        if key not in _LEVEL_KEYS:
-            raise fail(f"unknown key '{key}'; allowed keys: {', '.join(sorted(_LEVEL_KEYS))}")
+    check_keys(data, _LEVEL_KEYS, source, LevelError)
     for key in ("firescape_level", "name", "spread_rate_per_s", "spread_seed", "sources"):
         if key not in data:
             raise fail(f"missing required key '{key}'")
@@ -165,9 +164,7 @@ def parse_level(data: Any, source: str) -> Level:
         where = f"sources[{k}]"
         if not isinstance(item, dict):
             raise fail(f"{where}: expected a mapping with keys time_s, floor, x, y")
-        for key in item:
-            if key not in _SOURCE_KEYS:
-                raise fail(f"{where}: unknown key '{key}'; allowed keys: floor, time_s, x, y")
+        check_keys(item, _SOURCE_KEYS, f"{source}: {where}", LevelError)
         for key in _SOURCE_KEYS:
             if key not in item:
                 raise fail(f"{where}: missing key '{key}'")

@@ -40,6 +40,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from firescape._atomic import write_text_atomic
+from firescape._strict import check_keys
 from firescape._yaml import read_yaml
 from firescape.building.model import CellType
 from firescape.env.rewards import group_reward, resolved_weights
@@ -437,9 +438,8 @@ def load_constants(path: str | os.PathLike[str]) -> EfficiencyConstants:
         raise ConstantsError(f"{path}: expected a mapping with 'format: {FORMAT}'")
     wanted = set(_NUMBERS) | {"how"}
     given = set(data) - {"format"}
-    unknown, missing = sorted(given - wanted), sorted(wanted - given)
-    if unknown:
-        raise ConstantsError(f"{path}: unknown key '{unknown[0]}'; allowed keys: {', '.join(sorted(wanted))}")
+    check_keys(dict.fromkeys(sorted(given)), wanted, str(path), ConstantsError)
+    missing = sorted(wanted - given)
     if missing:
         raise ConstantsError(f"{path}: missing key '{missing[0]}'")
     try:

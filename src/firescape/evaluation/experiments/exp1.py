@@ -11,6 +11,7 @@ bars per band), ``report.md`` and ``config.yaml``.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import io
 import math
 import os
@@ -23,6 +24,7 @@ import numpy as np
 import yaml
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
+from firescape._strict import load_dataclass
 from firescape.building import default_building, load_building
 from firescape.evaluation.experiments.efficiency import (
     ConstantsError,
@@ -72,13 +74,7 @@ def load_exp1_config(path: str | os.PathLike[str], **overrides: Any) -> Exp1Conf
 
 
 def exp1_config_from_dict(data: dict[str, Any], *, where: str = "exp1 config") -> Exp1Config:
-    fields = {f.name for f in dataclasses.fields(Exp1Config)}
-    clean: dict[str, Any] = {}
-    for key, value in data.items():
-        if key not in fields:
-            raise ExperimentConfigError(
-                f"{where}: unknown key '{key}'; allowed keys: {', '.join(sorted(fields))}"
-            )
+    def checked(key: str, value: Any) -> Any:
         if key in ("strategy", "level"):
             if not isinstance(value, str) or not value:
                 raise ExperimentConfigError(f"{where}: key '{key}': expected a name")
@@ -105,8 +101,7 @@ def exp1_config_from_dict(data: dict[str, Any], *, where: str = "exp1 config") -
             value = tuple(float(v) for v in value)
         else:  # integers
             if value is None and key == "population":
-                clean[key] = value
-                continue
+                return value
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:
                 raise ExperimentConfigError(
                     f"{where}: key '{key}': expected a non-negative integer, got {value!r}"
@@ -121,8 +116,10 @@ def exp1_config_from_dict(data: dict[str, Any], *, where: str = "exp1 config") -
             }.get(key, 0)
             if value < least:
                 raise ExperimentConfigError(f"{where}: key '{key}': expected >= {least}")
-        clean[key] = value
-    return Exp1Config(**clean)
+        return value
+
+    convert = {f.name: functools.partial(checked, f.name) for f in dataclasses.fields(Exp1Config)}
+    return load_dataclass(Exp1Config, data, where=where, error=ExperimentConfigError, convert=convert)
 
 
 def difficulty_bands(h: np.ndarray, bands: int) -> tuple[np.ndarray, np.ndarray]:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import functools
 import io
 import os
 import time
@@ -21,6 +22,7 @@ import numpy as np
 import yaml
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
+from firescape._strict import load_dataclass
 from firescape._yaml import read_yaml
 from firescape.building import default_building, load_building
 from firescape.evaluation.experiments.statistics import AnovaResult, anova_by_level, mean_sem
@@ -134,14 +136,8 @@ def load_exp2_config(path: str | os.PathLike[str], **overrides: Any) -> Exp2Conf
 
 
 def exp2_config_from_dict(data: dict[str, Any], *, where: str = "exp2 config") -> Exp2Config:
-    fields = {f.name: f for f in dataclasses.fields(Exp2Config)}
-    for key in data:
-        if key not in fields:
-            raise ExperimentConfigError(
-                f"{where}: unknown key '{key}'; allowed keys: {', '.join(sorted(fields))}"
-            )
-    clean: dict[str, Any] = {}
-    for key, value in data.items():
+
+    def checked(key: str, value: Any) -> Any:
         if key in ("strategies", "levels", "metrics"):
             if isinstance(value, str):
                 value = [value]
@@ -171,8 +167,10 @@ def exp2_config_from_dict(data: dict[str, Any], *, where: str = "exp2 config") -
             raise ExperimentConfigError(f"{where}: key 'backend': expected 'local' or 'ray', got {value!r}")
         elif key == "address" and value is not None and not isinstance(value, str):
             raise ExperimentConfigError(f"{where}: key 'address': expected a Ray address string")
-        clean[key] = value
-    return Exp2Config(**clean)
+        return value
+
+    convert = {f.name: functools.partial(checked, f.name) for f in dataclasses.fields(Exp2Config)}
+    return load_dataclass(Exp2Config, data, where=where, error=ExperimentConfigError, convert=convert)
 
 
 def _write_atomic(path: Path, text: str) -> None:

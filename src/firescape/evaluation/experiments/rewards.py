@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import functools
 import io
 import math
 import os
@@ -41,6 +42,7 @@ from scipy import stats
 from tensorboard.backend.event_processing import event_accumulator as ea
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
+from firescape._strict import load_dataclass
 from firescape.evaluation.experiments.exp2 import ExperimentConfigError, read_experiment_file
 from firescape.rl.trainer import train
 
@@ -120,13 +122,8 @@ def load_rewards_config(path: str | os.PathLike[str], **overrides: Any) -> Rewar
 
 def rewards_config_from_dict(data: dict[str, Any], *, where: str = "rewards config") -> RewardsConfig:
     """Check every key and value; an unknown key or a bad value raises ExperimentConfigError."""
-    fields = {f.name for f in dataclasses.fields(RewardsConfig)}
-    clean: dict[str, Any] = {}
-    for key, value in data.items():
-        if key not in fields:
-            raise ExperimentConfigError(
-                f"{where}: unknown key '{key}'; allowed keys: {', '.join(sorted(fields))}"
-            )
+
+    def checked(key: str, value: Any) -> Any:
         if key == "methods":
             if not isinstance(value, dict) or not value:
                 raise ExperimentConfigError(
@@ -145,14 +142,15 @@ def rewards_config_from_dict(data: dict[str, Any], *, where: str = "rewards conf
         else:  # integers
             least = 0 if key == "seed" else 1
             if value is None and key in ("max_steps", "num_envs", "summary_freq"):
-                clean[key] = value
-                continue
+                return value
             if isinstance(value, bool) or not isinstance(value, int) or value < least:
                 raise ExperimentConfigError(
                     f"{where}: key '{key}': expected an integer >= {least}, got {value!r}"
                 )
-        clean[key] = value
-    return RewardsConfig(**clean)
+        return value
+
+    convert = {f.name: functools.partial(checked, f.name) for f in dataclasses.fields(RewardsConfig)}
+    return load_dataclass(RewardsConfig, data, where=where, error=ExperimentConfigError, convert=convert)
 
 
 def _default_trainer() -> Trainer:
