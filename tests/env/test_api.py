@@ -157,6 +157,37 @@ def test_config_and_keywords_together_are_refused() -> None:
     env = firescape.parallel_env(**SMALL)
     with pytest.raises(ValueError, match="either"):
         FirescapeEnv(env.config, population=3)
+    with pytest.raises(ValueError, match="either"):
+        firescape.vector_env(1, config=env.config, population=3)
+
+
+def test_an_env_built_from_a_building_object_plays_as_one_built_from_its_file(tmp_path) -> None:
+    from firescape.building import default_building, save_building
+
+    building = default_building()
+    save_building(building, tmp_path / "b.yaml")
+    from_object = FirescapeEnv(building=building, **SMALL)
+    from_file = FirescapeEnv(building=str(tmp_path / "b.yaml"), **SMALL)
+    assert from_object.building is building
+    for env in (from_object, from_file):
+        env.reset(seed=3)
+        seed_action_spaces(env, 3)
+    while from_object.agents:
+        actions = sample_actions(from_object)
+        a, _, _, _, _ = from_object.step(actions)
+        b, _, _, _, _ = from_file.step(actions)
+        assert a.keys() == b.keys()
+        for agent in a:
+            assert np.array_equal(a[agent]["vector"], b[agent]["vector"])
+
+
+def test_a_vector_env_takes_an_env_config_object_as_it_is() -> None:
+    config = firescape.parallel_env(**SMALL).config
+    venv = firescape.vector_env(2, config=config)
+    try:
+        assert venv.config is config
+    finally:
+        venv.close()
 
 
 # ----------------------------------------------------------------------------------------------

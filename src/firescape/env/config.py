@@ -9,6 +9,7 @@ from enum import Enum
 from typing import Any
 
 from firescape._strict import load_dataclass
+from firescape.building.model import Building
 from firescape.sim.config import ConfigError, SimConfig
 
 
@@ -83,7 +84,7 @@ class RewardWeights:
 class EnvConfig:
     """Arguments of ``firescape.parallel_env`` (see the env module docstring)."""
 
-    building: str | None = None  # a building file; None = the shipped default building
+    building: str | Building | None = None  # a building file or a Building; None = the shipped default
     fire: FireControl = FireControl.RANDOM
     level: str = "L3"  # with fire="level": L1..L5 or a level file
     reward: RewardVariant = RewardVariant.OPTIMIZED
@@ -135,7 +136,9 @@ class EnvConfig:
             raise ConfigError(f"env config key 'grid_size': expected an integer >= 8, got {self.grid_size!r}")
 
     def to_dict(self) -> dict[str, Any]:
-        out = dataclasses.asdict(self)
+        """The settings as plain values (enums as their values; a Building object as it is)."""
+        out = dataclasses.asdict(dataclasses.replace(self, building=None))
+        out["building"] = self.building
         for key, value in out.items():
             if isinstance(value, Enum):
                 out[key] = value.value

@@ -91,7 +91,7 @@ Box-only clients
     spaces (SuperSuit and other Box-only wrappers accept it); see that module.
 
 Arguments (``EnvConfig``)
-    building=None (file; None = default), fire="random"|"adversary"|"level"|"none", level="L3",
+    building=None (file or Building; None = default), fire="random"|"adversary"|"level"|"none", level="L3",
     reward="optimized"|"basic", robot_command="learned"|"auto", training=True (an invalid fire
     placement is penalised and makes no fire; False relocates it), population=None,
     render_mode=None|"rgb_array"|"human", max_decision_interval_s=10.0, grid_size=40, max_cycles=None
@@ -115,7 +115,7 @@ from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec
 
 from firescape.building import default_building, load_building
-from firescape.building.model import CellType
+from firescape.building.model import Building, CellType
 from firescape.env.config import EnvConfig, FireControl, NavigationCredit, RobotCommandMode, RouteFeatures
 from firescape.env.observation import fill_flame_grid, fill_world_vector
 from firescape.env.route_features import DoorDeadlines
@@ -165,7 +165,10 @@ class FirescapeEnv(ParallelEnv):
         self.config = config if config is not None else EnvConfig.from_kwargs(**kwargs)
         cfg = self.config
         self.render_mode = cfg.render_mode
-        self.building = load_building(cfg.building) if cfg.building else default_building()
+        if isinstance(cfg.building, Building):
+            self.building = cfg.building
+        else:
+            self.building = load_building(cfg.building) if cfg.building else default_building()
         self.weights = cfg.rewards.resolved(cfg.reward)
         mode = {
             FireControl.ADVERSARY: FireScenario(FireMode.EXTERNAL),

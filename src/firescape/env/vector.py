@@ -77,10 +77,13 @@ def episode_seed(base_seed: int, env_index: int, episode: int) -> int:
     return int(base_seed) + int(env_index) * SEED_STRIDE + int(episode)
 
 
-def vector_env(num_envs: int, *, workers: int = 0, seed: int = 0, **config: Any) -> VectorEnv:
-    """``num_envs`` envs built from ``config`` (the keyword arguments of ``firescape.parallel_env``),
-    stepped in this process (``workers=0``) or spread over ``workers`` subprocesses."""
-    return VectorEnv(num_envs, workers=workers, seed=seed, **config)
+def vector_env(
+    num_envs: int, *, workers: int = 0, seed: int = 0, config: EnvConfig | None = None, **kwargs: Any
+) -> VectorEnv:
+    """``num_envs`` envs built from ``config`` (an EnvConfig) or from ``kwargs`` (the keyword arguments
+    of ``firescape.parallel_env``), stepped in this process (``workers=0``) or spread over ``workers``
+    subprocesses."""
+    return VectorEnv(num_envs, workers=workers, seed=seed, config=config, **kwargs)
 
 
 class _Batch:
@@ -313,14 +316,25 @@ class _ChildEnvironment:
 class VectorEnv:
     """``num_envs`` firescape envs stepped together; see the module docstring."""
 
-    def __init__(self, num_envs: int, *, workers: int = 0, seed: int = 0, **config: Any) -> None:
+    def __init__(
+        self,
+        num_envs: int,
+        *,
+        workers: int = 0,
+        seed: int = 0,
+        config: EnvConfig | None = None,
+        **kwargs: Any,
+    ) -> None:
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"vector_env: num_envs must be a positive integer, got {num_envs!r}")
         if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 0:
             raise ValueError(f"vector_env: workers must be an integer >= 0, got {workers!r}")
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
             raise ValueError(f"vector_env: seed must be an integer, got {seed!r}")
-        self.config = EnvConfig.from_kwargs(**config)  # strict: a bad key fails here, before any worker
+        if config is not None and kwargs:
+            raise ValueError("vector_env: pass either an EnvConfig or keyword arguments, not both")
+        # strict: a bad key fails here, before any worker
+        self.config = config if config is not None else EnvConfig.from_kwargs(**kwargs)
         self.num_envs = int(num_envs)
         self.workers = min(int(workers), self.num_envs)
         self.seed = int(seed)

@@ -29,13 +29,10 @@ policy to the env of a run.
 
 from __future__ import annotations
 
-import os
-import tempfile
-import weakref
 from pathlib import Path
 from typing import Any
 
-from firescape.building import default_building, load_building, save_building
+from firescape.building import default_building, load_building
 from firescape.building.model import Building
 from firescape.env import episode_metrics
 from firescape.env.config import EnvConfig
@@ -82,26 +79,6 @@ def is_learned_name(name: str) -> bool:
     if is_shipped_name(name):
         return True
     return Path(split_learned_name(name)[0]).exists()
-
-
-# --------------------------------------------------------------------------------------------------
-# the building as a file for the env (EnvConfig takes a path)
-
-_BUILDING_FILES: dict[int, tuple[weakref.ref, str]] = {}
-_TMP: list[tempfile.TemporaryDirectory] = []
-
-
-def _building_file(building: Building) -> str:
-    """A building file holding ``building`` (written once per process and building)."""
-    entry = _BUILDING_FILES.get(id(building))
-    if entry is not None and entry[0]() is building:
-        return entry[1]
-    if not _TMP:
-        _TMP.append(tempfile.TemporaryDirectory(prefix="firescape-learned-"))
-    path = os.path.join(_TMP[0].name, f"building-{len(_BUILDING_FILES)}.yaml")
-    save_building(building, path)
-    _BUILDING_FILES[id(building)] = (weakref.ref(building), path)
-    return path
 
 
 # --------------------------------------------------------------------------------------------------
@@ -182,7 +159,7 @@ class LearnedEpisodes:
         }
         try:
             env_config = EnvConfig.from_kwargs(
-                building=_building_file(building),
+                building=building,
                 population=population,
                 training=False,
                 reward=reward,

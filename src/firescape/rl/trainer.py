@@ -102,8 +102,7 @@ class Trainer:
         self.on_update = on_update
         torch.set_num_threads(cfg.torch_threads)
         torch.manual_seed(cfg.seed)
-        env_kwargs = cfg.env.to_dict()
-        self.venv: VectorEnv = vector_env(cfg.num_envs, workers=cfg.workers, seed=cfg.seed, **env_kwargs)
+        self.venv: VectorEnv = vector_env(cfg.num_envs, workers=cfg.workers, seed=cfg.seed, config=cfg.env)
         agents = self.venv.possible_agents
         self.robots = [a for a in agents if a != "fire"]
         self.n_robots = len(self.robots)
