@@ -285,3 +285,14 @@ def test_a_results_file_written_by_hand_with_a_bad_number_is_reported_with_its_l
         writer.writerow(["0", "none", "L1", "x"] + ["0"] * (len(COLUMNS) - 5) + ["B"])
     with pytest.raises(ResultsFileError, match="line 2.*smoke_deaths"):
         read_results(out)
+
+
+def test_the_csv_columns_and_the_env_infos_name_the_episode_metrics_of_one_list():
+    from firescape.env import EPISODE_KEYS
+    from firescape.evaluation.runner import COLUMNS
+    from firescape.sim.simulation import EPISODE_METRICS, EpisodeResult
+
+    assert (*EPISODE_METRICS, "group_return") == EPISODE_KEYS
+    assert [c for c in COLUMNS if c in EPISODE_KEYS] == list(EPISODE_KEYS)
+    result = EpisodeResult(10, 8, 1, 1, 0.8, 60.0, 70.0, 56.0, 120.0, 5, 0.4)
+    assert tuple(result.as_row()) == EPISODE_METRICS and result.as_row()["evacuated"] == 8

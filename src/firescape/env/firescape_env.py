@@ -121,7 +121,7 @@ from firescape.env.observation import fill_flame_grid, fill_world_vector
 from firescape.env.route_features import DoorDeadlines
 from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
-from firescape.sim.simulation import EventTally, Simulation
+from firescape.sim.simulation import EPISODE_METRICS, EventTally, Simulation
 from firescape.sim.state import Command, PersonStatus
 from firescape.strategies.planner import GreedySettings, GreedyStrategy
 
@@ -129,20 +129,7 @@ FRAME_S = 0.02  # the paper's frame
 GREEDY_PLAN_SIZE = 2 + len(Command)  # route_features="greedy_plan": target (x, y), one-hot command
 _NON_INTERACTIVE_BACKENDS = {"agg", "cairo", "pdf", "pgf", "ps", "svg", "template"}
 # the episode's metrics in every info, as flat floats (0.0 until ``episode_over``)
-EPISODE_KEYS = (
-    "smoke_deaths",
-    "fire_deaths",
-    "survival_rate",
-    "evacuation_time_s",
-    "remaining_health",
-    "global_health",
-    "duration_s",
-    "spread_fires",
-    "difficulty",
-    "evacuated",
-    "population",
-    "group_return",
-)
+EPISODE_KEYS = (*EPISODE_METRICS, "group_return")
 EPISODE_PREFIX = "episode_"
 
 

@@ -44,24 +44,14 @@ from firescape.evaluation.episode import (
 )
 from firescape.policies import make_strategy
 from firescape.sim.config import SimConfig
-from firescape.sim.simulation import Simulation
+from firescape.sim.simulation import EPISODE_METRICS, Simulation
 
 # The per-episode CSV columns, in order.
 COLUMNS: tuple[str, ...] = (
     "seed",
     "strategy",
     "level",
-    "smoke_deaths",
-    "fire_deaths",
-    "survival_rate",
-    "evacuation_time_s",
-    "remaining_health",
-    "global_health",
-    "duration_s",
-    "spread_fires",
-    "difficulty",
-    "evacuated",
-    "population",
+    *EPISODE_METRICS,
     "building",
     "group_return",
     "inputs",

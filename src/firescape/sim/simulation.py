@@ -76,6 +76,23 @@ class EventTally:
     group_only: bool = False
 
 
+# The metrics of SPEC §5 of one episode, in the order of the results columns: the one list of their
+# names (the env's infos add group_return; the runner's CSV adds seed, strategy, level and the inputs).
+EPISODE_METRICS: tuple[str, ...] = (
+    "smoke_deaths",
+    "fire_deaths",
+    "survival_rate",
+    "evacuation_time_s",
+    "remaining_health",
+    "global_health",
+    "duration_s",
+    "spread_fires",
+    "difficulty",
+    "evacuated",
+    "population",
+)
+
+
 @dataclass(frozen=True)
 class EpisodeResult:
     """The metrics of SPEC §5 for one finished (or stopped) episode."""
@@ -95,19 +112,8 @@ class EpisodeResult:
     invalid_placements: int = 0
 
     def as_row(self) -> dict[str, float | int]:
-        return {
-            "smoke_deaths": self.smoke_deaths,
-            "fire_deaths": self.fire_deaths,
-            "survival_rate": self.survival_rate,
-            "evacuation_time_s": self.evacuation_time_s,
-            "remaining_health": self.remaining_health,
-            "global_health": self.global_health,
-            "duration_s": self.duration_s,
-            "spread_fires": self.spread_fires,
-            "difficulty": self.difficulty,
-            "evacuated": self.evacuated,
-            "population": self.population,
-        }
+        """The metrics named by :data:`EPISODE_METRICS`, in that order."""
+        return {name: getattr(self, name) for name in EPISODE_METRICS}
 
 
 def _ro(a: np.ndarray) -> np.ndarray:
