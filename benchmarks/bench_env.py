@@ -23,25 +23,12 @@ import argparse  # noqa: E402
 import platform  # noqa: E402
 import time  # noqa: E402
 
-import gymnasium  # noqa: E402
 import numpy as np  # noqa: E402
 
 import firescape  # noqa: E402
+from firescape.env import batched_random_actions  # noqa: E402
 
 WARMUP_STEPS = 3
-
-
-def _batched_actions(venv, rng: np.random.Generator) -> dict:
-    out = {}
-    for agent in venv.possible_agents:
-        parts = {}
-        for key, space in venv.action_space(agent).spaces.items():
-            if isinstance(space, gymnasium.spaces.Discrete):
-                parts[key] = rng.integers(space.start, space.start + space.n, size=venv.num_envs)
-            else:
-                parts[key] = rng.uniform(-1.0, 1.0, size=(venv.num_envs, *space.shape)).astype(np.float32)
-        out[agent] = parts
-    return out
 
 
 def bench_single(seconds: float, config: dict) -> dict:
@@ -102,7 +89,7 @@ def bench_vector(num_envs: int, workers: int, seconds: float, config: dict) -> d
     def one_step() -> tuple[int, float]:
         before = state["infos"]
         acting = int(before["needs_action"][:, robot_cols].sum())
-        _, _, _, _, infos = venv.step(_batched_actions(venv, rng))
+        _, _, _, _, infos = venv.step(batched_random_actions(venv, rng))
         advanced = 0.0
         for i, episode in enumerate(infos["episode"]):
             if episode is None:

@@ -33,7 +33,6 @@ import tempfile  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-import gymnasium  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
 import yaml  # noqa: E402
@@ -41,6 +40,7 @@ import yaml  # noqa: E402
 import firescape  # noqa: E402
 from firescape.building import default_building  # noqa: E402
 from firescape.cli.main import main as cli_main  # noqa: E402
+from firescape.env import batched_random_actions  # noqa: E402
 from firescape.policies import make_strategy  # noqa: E402
 from firescape.sim.fire import FireScenario  # noqa: E402
 from firescape.sim.simulation import Simulation  # noqa: E402
@@ -119,26 +119,13 @@ def sim_digest() -> str:
     return h.hexdigest()
 
 
-def _random_actions(venv, rng: np.random.Generator) -> dict:
-    out = {}
-    for agent in venv.possible_agents:
-        parts = {}
-        for key, space in venv.action_space(agent).spaces.items():
-            if isinstance(space, gymnasium.spaces.Discrete):
-                parts[key] = rng.integers(space.start, space.start + space.n, size=venv.num_envs)
-            else:
-                parts[key] = rng.uniform(-1.0, 1.0, size=(venv.num_envs, *space.shape)).astype(np.float32)
-        out[agent] = parts
-    return out
-
-
 def env_digest() -> str:
     h = hashlib.md5()
     rng = np.random.default_rng(0)
     with firescape.vector_env(ENV_COUNT, seed=0, fire="adversary") as venv:
         _feed(h, venv.reset())
         for _ in range(ENV_STEPS):
-            _feed(h, venv.step(_random_actions(venv, rng)))
+            _feed(h, venv.step(batched_random_actions(venv, rng)))
     return h.hexdigest()
 
 

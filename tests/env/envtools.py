@@ -1,9 +1,11 @@
-"""Helpers shared by the env tests (imported as ``envtools``): seeded random actions, single and batched."""
+"""Helpers shared by the env tests (imported as ``envtools``): seeded random actions, single and batched
+(``batched_random_actions`` is the env layer's own)."""
 
 from __future__ import annotations
 
-import gymnasium
-import numpy as np
+from firescape.env import batched_random_actions
+
+__all__ = ["SMALL", "batched_random_actions", "row_action", "sample_actions", "seed_action_spaces"]
 
 # a small crowd keeps whole episodes short (about 25 decisions, well under a second)
 SMALL = {"population": 12}
@@ -18,22 +20,6 @@ def seed_action_spaces(env, seed: int) -> None:
 def sample_actions(env) -> dict:
     """One sampled action for every live agent (action spaces seeded beforehand)."""
     return {agent: env.action_space(agent).sample() for agent in env.agents}
-
-
-def batched_random_actions(venv, rng: np.random.Generator) -> dict:
-    """Uniform random batched actions for every agent of a ``VectorEnv`` (all rows)."""
-    actions = {}
-    for agent in venv.possible_agents:
-        parts = {}
-        for key, space in venv.action_space(agent).spaces.items():
-            if isinstance(space, gymnasium.spaces.Discrete):
-                parts[key] = rng.integers(space.start, space.start + space.n, size=venv.num_envs)
-            else:
-                parts[key] = rng.uniform(space.low, space.high, size=(venv.num_envs, *space.shape)).astype(
-                    np.float32
-                )
-        actions[agent] = parts
-    return actions
 
 
 def row_action(batched: dict, agent: str, i: int) -> dict:

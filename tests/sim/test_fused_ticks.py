@@ -11,6 +11,7 @@ import pytest
 
 import firescape
 from firescape.building import default_building
+from firescape.env import batched_random_actions
 from firescape.sim.fire import FireMode, FireScenario
 from firescape.sim.simulation import Simulation
 
@@ -108,18 +109,7 @@ def test_vector_workers_send_compact_grids_that_expand_to_the_same_arrays() -> N
         obs, _ = venv.reset()
         out = [{a: o["grid"].copy() for a, o in obs.items()}]
         for _ in range(12):
-            actions = {
-                a: {
-                    k: (
-                        rng.integers(0, s.n, size=3)
-                        if hasattr(s, "n")
-                        else rng.uniform(-1, 1, size=(3, *s.shape)).astype(np.float32)
-                    )
-                    for k, s in venv.action_space(a).spaces.items()
-                }
-                for a in venv.possible_agents
-            }
-            obs, *_ = venv.step(actions)
+            obs, *_ = venv.step(batched_random_actions(venv, rng))
             out.append({a: o["grid"].copy() for a, o in obs.items()})
         venv.close()
         return out

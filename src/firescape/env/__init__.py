@@ -13,7 +13,7 @@ from firescape.env.firescape_env import (
     render_frame,
 )
 from firescape.env.flat import FlatEnv, flatten_env
-from firescape.env.vector import VectorEnv, vector_env
+from firescape.env.vector import VectorEnv, batched_random_actions, vector_env
 
 __all__ = [
     "EPISODE_KEYS",
@@ -29,6 +29,7 @@ __all__ = [
     "flatten_env",
     "parallel_env",
     "VectorEnv",
+    "batched_random_actions",
     "render_frame",
     "vector_env",
 ]

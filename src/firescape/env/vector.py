@@ -86,6 +86,23 @@ def vector_env(
     return VectorEnv(num_envs, workers=workers, seed=seed, config=config, **kwargs)
 
 
+def batched_random_actions(venv: VectorEnv, rng: np.random.Generator) -> dict[str, dict[str, np.ndarray]]:
+    """Uniform random actions for every agent of ``venv``, one row per env: each discrete part an
+    integer in its range, each box part (float32) between its bounds, drawn from ``rng`` agent by
+    agent and part by part in the spaces' order."""
+    actions = {}
+    for agent in venv.possible_agents:
+        parts = {}
+        for key, space in venv.action_space(agent).spaces.items():
+            if isinstance(space, gymnasium.spaces.Discrete):
+                parts[key] = rng.integers(space.start, space.start + space.n, size=venv.num_envs)
+            else:
+                shape = (venv.num_envs, *space.shape)
+                parts[key] = rng.uniform(space.low, space.high, size=shape).astype(np.float32)
+        actions[agent] = parts
+    return actions
+
+
 class _Batch:
     """A slice of the envs and their episode counters; lives in the main process or in a worker.
 
