@@ -129,6 +129,23 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"{PROG} {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
+    _add_run_parser(sub)
+    _add_train_parser(sub)
+    _add_record_demos_parser(sub)
+    _add_ship_policy_parser(sub)
+    _add_curves_parser(sub)
+    _add_export_parser(sub)
+    _add_experiment_parser(sub)
+    _add_calibrate_parser(sub)
+    _add_replay_parser(sub)
+    _add_view_parser(sub)
+    _add_render_parser(sub)
+    _add_validate_parser(sub)
+    return parser
+
+
+def _add_run_parser(sub) -> None:
+    """The ``run`` command."""
     run = sub.add_parser(
         "run",
         help="run strategies on levels and print the metrics",
@@ -190,6 +207,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     run.set_defaults(handler=_cmd_run)
 
+
+def _add_train_parser(sub) -> None:
+    """The ``train`` command."""
     tr = sub.add_parser(
         "train",
         help="train the robots (MA-POCA), optionally against the fire adversary (PPO), from a YAML config",
@@ -221,6 +241,9 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     tr.set_defaults(handler=_cmd_train)
 
+
+def _add_record_demos_parser(sub) -> None:
+    """The ``record-demos`` command."""
     demos = sub.add_parser(
         "record-demos",
         help="record the greedy robots' decisions as demonstrations for behavioural cloning",
@@ -264,6 +287,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     demos.set_defaults(handler=_cmd_record_demos)
 
+
+def _add_ship_policy_parser(sub) -> None:
+    """The ``ship-policy`` command."""
     ship = sub.add_parser(
         "ship-policy",
         help="ship a training run's final robot policy in the package as rlr-b, rlr-o, arlr-b or arlr-o",
@@ -295,6 +321,9 @@ def build_parser() -> argparse.ArgumentParser:
     ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     ship.set_defaults(handler=_cmd_ship_policy)
 
+
+def _add_curves_parser(sub) -> None:
+    """The ``curves`` command."""
     curves = sub.add_parser(
         "curves",
         help="plot training curves of runs from their TensorBoard scalars (PNG and SVG)",
@@ -306,6 +335,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     curves.set_defaults(handler=_cmd_curves)
 
+
+def _add_export_parser(sub) -> None:
+    """The ``export`` command."""
     export = sub.add_parser(
         "export",
         help="export a learned policy to ONNX and check it against PyTorch",
@@ -319,6 +351,9 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--out", required=True, metavar="FILE.onnx", help="the ONNX file to write")
     export.set_defaults(handler=_cmd_export)
 
+
+def _add_experiment_parser(sub) -> None:
+    """The ``experiment`` command."""
     exp = sub.add_parser(
         "experiment",
         help="run one of the paper's experiments from a YAML file",
@@ -375,6 +410,9 @@ def build_parser() -> argparse.ArgumentParser:
         own = set(_EXP_ONLY[name]) | ({"episodes", "workers", "building"} if name != "rewards" else set())
         e.set_defaults(handler=_cmd_experiment, **{k: None for k in every_key if k not in own})
 
+
+def _add_calibrate_parser(sub) -> None:
+    """The ``calibrate`` command."""
     cal = sub.add_parser(
         "calibrate",
         help="fit the constants of the evaluation function E (eq. 12)",
@@ -416,6 +454,9 @@ def build_parser() -> argparse.ArgumentParser:
     cal.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     cal.set_defaults(handler=_cmd_calibrate)
 
+
+def _add_replay_parser(sub) -> None:
+    """The ``replay`` command."""
     replay = sub.add_parser(
         "replay",
         help="record one episode as a self-contained HTML replay",
@@ -429,6 +470,9 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--trace", metavar="FILE.json[.gz]", help="also save the trace to this file")
     replay.set_defaults(handler=_cmd_replay)
 
+
+def _add_view_parser(sub) -> None:
+    """The ``view`` command."""
     view = sub.add_parser(
         "view",
         help="serve a replay page or a trace on 127.0.0.1",
@@ -438,6 +482,9 @@ def build_parser() -> argparse.ArgumentParser:
     view.add_argument("--port", type=_port, default=0, metavar="P", help="the port (default: any free port)")
     view.set_defaults(handler=_cmd_view)
 
+
+def _add_render_parser(sub) -> None:
+    """The ``render`` command."""
     render = sub.add_parser(
         "render",
         help="write one episode as a GIF or an MP4",
@@ -460,8 +507,6 @@ def build_parser() -> argparse.ArgumentParser:
         "--width", type=_positive_int, metavar="W", help="target width in pixels (whole pixels per cell)"
     )
     render.set_defaults(handler=_cmd_render)
-    _add_validate_parser(sub)
-    return parser
 
 
 def _add_validate_parser(sub) -> None:
