@@ -218,7 +218,88 @@ def angle_diff(a, b):
     return d
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
+_PHASE = dict(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
+
+
+@njit(**_PHASE)
+def leader_boxes(state, old_mode, old_team):
+    """The cells that hold a possible human leader (a walking member of a robot-led team at the tick's
+    start), per floor as a box of rows and columns: rows (r0, r1, c0, c1), columns floors; the leader
+    search scans only its part of that."""
+    n_floors, rows, cols = state.cells.shape
+    plane = rows * cols
+    lead_box = np.empty((4, n_floors), dtype=np.int64)
+    lead_r0 = lead_box[0]
+    lead_r1 = lead_box[1]
+    lead_c0 = lead_box[2]
+    lead_c1 = lead_box[3]
+    lead_r0[:] = rows
+    lead_r1[:] = -1
+    lead_c0[:] = cols
+    lead_c1[:] = -1
+    for j in range(state.pos.shape[0]):
+        k = state.cell_key[j]
+        if k < 0 or old_mode[j] != FOLLOWER or old_team[j] < 0:
+            continue
+        fj = k // plane
+        rj = (k - fj * plane) // cols
+        cj = k % cols
+        lead_r0[fj] = min(lead_r0[fj], rj)
+        lead_r1[fj] = max(lead_r1[fj], rj)
+        lead_c0[fj] = min(lead_c0[fj], cj)
+        lead_c1[fj] = max(lead_c1[fj], cj)
+    return lead_box
+
+
+@njit(**_PHASE)
+def steer_round_to_doors(state, tick_index):
+    """A person making for a seen exit or stair door walks round what stands in the way (or gives the
+    door up and explores on), rather than pressing against a wall in front of it."""
+    cells = state.cells
+    burning = state.burning
+    pos = state.pos
+    target = state.target
+    target_kind = state.target_kind
+    cs = state.cs
+    # steer_to_door's distances and queue: the robots' planning scratch and the fire's candidate list
+    # (spread_fire_cells), which hold nothing from one of their uses to the next
+    path_dist = state.scratch.reshape(-1)
+    path_queue = state.fire_cand[: cells.shape[1] * cells.shape[2]]
+    for i in range(pos.shape[0]):
+        if (
+            state.status[i] != ACTIVE
+            or (tick_index + i) % state.think_every != 0
+            or state.mode[i] != EXPLORER
+        ):
+            continue
+        tk = target_kind[i]
+        if tk != T_EXIT and tk != T_STAIR_DOWN and tk != T_STAIR_UP:
+            continue
+        f = state.floor[i]
+        tc = state.target_cell[i]
+        ok, wx, wy = steer_to_door(
+            cells[f],
+            burning[f],
+            pos[i, 0],
+            pos[i, 1],
+            tc,
+            cs,
+            state.door_path_max_ratio,
+            path_dist,
+            path_queue,
+        )
+        if not ok:
+            push_memory(state.memory, state.memory_head, i, tc)
+            target_kind[i] = T_NONE
+            state.nav_robot[i] = -1
+            continue
+        if abs(wx - target[i, 0]) + abs(wy - target[i, 1]) > 0.5 * cs:
+            state.progress_dist[i] = INF  # a new point to walk to: progress is measured afresh
+        target[i, 0] = wx
+        target[i, 1] = wy
+
+
+@njit(**_PHASE)
 def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old_leader_kind, old_leader_id):
     """Perception (ray casting, seeing leaders) and mode/target decisions for people due this tick.
 
@@ -265,11 +346,9 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     room_door_preference = state.room_door_preference
     stuck_time_s = state.stuck_time_s
     trust_probability = state.trust_probability
-    door_path_max_ratio = state.door_path_max_ratio
     team_release_m = state.team_release_m
     robot_goal = state.robot_goal
     robot_reached_prev = state.robot_reached_prev
-    memory_head = state.memory_head
     n = pos.shape[0]
     n_floors, rows, cols = cells.shape
     n_robots = robot_pos.shape[0]
@@ -289,32 +368,12 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     burn_all = burning.reshape(-1)
     signs_all = signs.reshape(-1)
     plane = rows * cols
-    # steer_to_door's distances and queue: the robots' planning scratch and the fire's candidate list
-    # (spread_fire_cells), which hold nothing from one of their uses to the next
-    path_dist = state.scratch.reshape(-1)
-    path_queue = state.fire_cand[:plane]
-    # the cells that hold a possible human leader (a walking member of a robot-led team at the tick's
-    # start), per floor as a box of rows and columns: the leader search scans only its part of that
-    lead_box = np.empty((4, n_floors), dtype=np.int64)
+    # the cells that may hold a human leader, per floor as a box (leader_boxes)
+    lead_box = leader_boxes(state, old_mode, old_team)
     lead_r0 = lead_box[0]
     lead_r1 = lead_box[1]
     lead_c0 = lead_box[2]
     lead_c1 = lead_box[3]
-    lead_r0[:] = rows
-    lead_r1[:] = -1
-    lead_c0[:] = cols
-    lead_c1[:] = -1
-    for j in range(n):
-        k = state.cell_key[j]
-        if k < 0 or old_mode[j] != FOLLOWER or old_team[j] < 0:
-            continue
-        fj = k // plane
-        rj = (k - fj * plane) // cols
-        cj = k % cols
-        lead_r0[fj] = min(lead_r0[fj], rj)
-        lead_r1[fj] = max(lead_r1[fj], rj)
-        lead_c0[fj] = min(lead_c0[fj], cj)
-        lead_c1[fj] = max(lead_c1[fj], cj)
     for i in range(n):
         if status[i] != ACTIVE or (tick_index + i) % think_every != 0:
             continue
@@ -720,25 +779,4 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             u = uniform(seed, tick_index, i, P_TURN)
             turn = 0.5 * math.pi if u < 0.4 else (-0.5 * math.pi if u < 0.8 else math.pi)
             heading[i] = heading[i] + turn
-    # a person making for a seen exit or stair door walks round what stands in the way (or gives the
-    # door up and explores on), rather than pressing against a wall in front of it
-    for i in range(n):
-        if status[i] != ACTIVE or (tick_index + i) % think_every != 0 or mode[i] != EXPLORER:
-            continue
-        tk = target_kind[i]
-        if tk != T_EXIT and tk != T_STAIR_DOWN and tk != T_STAIR_UP:
-            continue
-        f = floor[i]
-        tc = target_cell[i]
-        ok, wx, wy = steer_to_door(
-            cells[f], burning[f], pos[i, 0], pos[i, 1], tc, cs, door_path_max_ratio, path_dist, path_queue
-        )
-        if not ok:
-            push_memory(memory, memory_head, i, tc)
-            target_kind[i] = T_NONE
-            nav_robot[i] = -1
-            continue
-        if abs(wx - target[i, 0]) + abs(wy - target[i, 1]) > 0.5 * cs:
-            progress_dist[i] = INF  # a new point to walk to: progress is measured afresh
-        target[i, 0] = wx
-        target[i, 1] = wy
+    steer_round_to_doors(state, tick_index)
