@@ -59,15 +59,9 @@ COLUMNS: tuple[str, ...] = (
 _INT_COLUMNS = frozenset({"seed", "smoke_deaths", "fire_deaths", "spread_fires", "evacuated", "population"})
 _STR_COLUMNS = frozenset({"strategy", "level", "building", "inputs"})
 
-# The six metrics of SPEC §5 that the summary reports, with their table headings.
-METRICS: tuple[str, ...] = (
-    "smoke_deaths",
-    "fire_deaths",
-    "survival_rate",
-    "evacuation_time_s",
-    "remaining_health",
-    "global_health",
-)
+# The six metrics of SPEC §5 that the summary reports (the first six episode metrics), with their
+# table headings.
+METRICS: tuple[str, ...] = EPISODE_METRICS[:6]
 _HEADINGS = {
     "smoke_deaths": "smoke deaths",
     "fire_deaths": "fire deaths",
