@@ -221,6 +221,135 @@ def angle_diff(a, b):
 _PHASE = dict(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 
+@njit(cache=True, error_model="numpy")
+def look(
+    i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
+    view_range_m, sign_range_m, stuck_time_s, side_glances,
+    mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
+    ray_free, ray_angle,
+):  # fmt: skip
+    """What person ``i`` sees (think's first phase; its arrays come as arguments: a phase per person
+    that read them from the TickState made the simulator about a third slower): rays over its field
+    of view (round about, ``looks`` looks, for an explorer at a decision point), their free distances
+    and angles written to ``ray_free`` and ``ray_angle``, and glances to either side for signs.
+    Returns (rays cast, the nearest exit, the nearest unremembered stair door down and up, a
+    remembered stair door up, the unremembered and the remembered door with the longest view through
+    it), cells or -1."""
+    # --- rays: what lies in the field of view --------------------------------------------
+    best_exit_d = INF
+    best_exit = -1
+    best_down_d = INF
+    best_down = -1
+    best_up_d = INF
+    best_up = -1
+    best_up_mem = -1
+    best_door_d = INF
+    best_door = -1
+    best_old_door_d = INF
+    best_old_door = -1
+    # an explorer at a decision point looks round (``look_round_looks`` looks, evenly round);
+    # otherwise one look ahead
+    n_cones = 1
+    if mode[i] == EXPLORER:
+        tk = target_kind[i]
+        if tk == T_NONE or tk == T_LEADER or tk == T_LEADER_LAST:
+            n_cones = looks
+        elif tk == T_WAYPOINT or tk == T_DOOR:
+            tc = target_cell[i]
+            patience = stuck_time_s * (3.0 if tk == T_DOOR else 1.0)  # queueing at a door takes time
+            if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
+                n_cones = looks
+    n_all = n_rays * n_cones
+    # what every ray of this person shares (as cast_ray_flat computes it)
+    gx = x / cs
+    gy = y / cs
+    gcx = int(math.floor(gx))
+    gcy = int(math.floor(gy))
+    limit = sign_range_m / cs
+    base = f * plane
+    # the gaze wanders by up to half a ray's spacing, so that what falls between two rays (a door
+    # at a slant in a room's corner) is seen at one look or another
+    gaze = 0.0
+    if n_rays > 1:
+        gaze = (uniform(seed, tick_index, i, P_GAZE) - 0.5) * fov_rad / (n_rays - 1)
+    for k in range(n_all):
+        cone = k // n_rays
+        kk = k % n_rays
+        a = heading[i] + gaze + cone * (2.0 * math.pi / n_cones)
+        if n_rays > 1:
+            a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
+        ray_angle[k] = a
+        free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
+            kinds_all, burn_all, signs_all, base, rows, cols,
+            gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
+        )  # fmt: skip
+        if flame_d >= 0 and flame_d < free:
+            free = flame_d
+        if free > view_range_m:
+            free = view_range_m
+        ray_free[k] = free
+        # a door counts as seen only if no flame lies before it
+        d = exit_d
+        if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
+            best_exit_d = d
+            best_exit = exit_c
+        d = down_d
+        if d >= 0 and (flame_d < 0 or d < flame_d):
+            cell = down_c
+            if not in_memory(memory, i, cell) and d < best_down_d:
+                best_down_d = d
+                best_down = cell
+        d = up_d
+        if d >= 0 and (flame_d < 0 or d < flame_d):
+            cell = up_c
+            if not in_memory(memory, i, cell):
+                if d < best_up_d:
+                    best_up_d = d
+                    best_up = cell
+            else:
+                best_up_mem = cell
+        d = door_d
+        if d >= 0 and (flame_d < 0 or d < flame_d):
+            cell = door_c
+            if d > 0.6 and d <= view_range_m:
+                # the door with the longest view through it (a corridor rather than a cupboard)
+                beyond = d - free
+                if not in_memory(memory, i, cell):
+                    if beyond < best_door_d:
+                        best_door_d = beyond
+                        best_door = cell
+                elif beyond < best_old_door_d:
+                    best_old_door_d = beyond
+                    best_old_door = cell
+
+    if n_cones == 1 and side_glances:
+        # glances to either side: exit and stair signs in the corner of one's eye
+        for g in range(2):
+            a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
+            _, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, _, _ = march_ray(
+                kinds_all, burn_all, signs_all, base, rows, cols,
+                gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
+            )  # fmt: skip
+            d = exit_d
+            if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
+                best_exit_d = d
+                best_exit = exit_c
+            d = down_d
+            if d >= 0 and (flame_d < 0 or d < flame_d):
+                cell = down_c
+                if not in_memory(memory, i, cell) and d < best_down_d:
+                    best_down_d = d
+                    best_down = cell
+            d = up_d
+            if d >= 0 and (flame_d < 0 or d < flame_d):
+                cell = up_c
+                if not in_memory(memory, i, cell) and d < best_up_d:
+                    best_up_d = d
+                    best_up = cell
+
+    return n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door
+
+
 @njit(**_PHASE)
 def leader_boxes(state, old_mode, old_team):
     """The cells that hold a possible human leader (a walking member of a robot-led team at the tick's
@@ -387,118 +516,12 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             tc = target_cell[i]
             if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
                 continue
-        # --- rays: what lies in the field of view --------------------------------------------
-        best_exit_d = INF
-        best_exit = -1
-        best_down_d = INF
-        best_down = -1
-        best_up_d = INF
-        best_up = -1
-        best_up_mem = -1
-        best_door_d = INF
-        best_door = -1
-        best_old_door_d = INF
-        best_old_door = -1
-        # an explorer at a decision point looks round (``look_round_looks`` looks, evenly round);
-        # otherwise one look ahead
-        n_cones = 1
-        if mode[i] == EXPLORER:
-            tk = target_kind[i]
-            if tk == T_NONE or tk == T_LEADER or tk == T_LEADER_LAST:
-                n_cones = looks
-            elif tk == T_WAYPOINT or tk == T_DOOR:
-                tc = target_cell[i]
-                patience = stuck_time_s * (3.0 if tk == T_DOOR else 1.0)  # queueing at a door takes time
-                if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
-                    n_cones = looks
-        n_all = n_rays * n_cones
-        # what every ray of this person shares (as cast_ray_flat computes it)
-        gx = x / cs
-        gy = y / cs
-        gcx = int(math.floor(gx))
-        gcy = int(math.floor(gy))
-        limit = sign_range_m / cs
-        base = f * plane
-        # the gaze wanders by up to half a ray's spacing, so that what falls between two rays (a door
-        # at a slant in a room's corner) is seen at one look or another
-        gaze = 0.0
-        if n_rays > 1:
-            gaze = (uniform(seed, tick_index, i, P_GAZE) - 0.5) * fov_rad / (n_rays - 1)
-        for k in range(n_all):
-            cone = k // n_rays
-            kk = k % n_rays
-            a = heading[i] + gaze + cone * (2.0 * math.pi / n_cones)
-            if n_rays > 1:
-                a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
-            ray_angle[k] = a
-            free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
-                kinds_all, burn_all, signs_all, base, rows, cols,
-                gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
-            )  # fmt: skip
-            if flame_d >= 0 and flame_d < free:
-                free = flame_d
-            if free > view_range_m:
-                free = view_range_m
-            ray_free[k] = free
-            # a door counts as seen only if no flame lies before it
-            d = exit_d
-            if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
-                best_exit_d = d
-                best_exit = exit_c
-            d = down_d
-            if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = down_c
-                if not in_memory(memory, i, cell) and d < best_down_d:
-                    best_down_d = d
-                    best_down = cell
-            d = up_d
-            if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = up_c
-                if not in_memory(memory, i, cell):
-                    if d < best_up_d:
-                        best_up_d = d
-                        best_up = cell
-                else:
-                    best_up_mem = cell
-            d = door_d
-            if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = door_c
-                if d > 0.6 and d <= view_range_m:
-                    # the door with the longest view through it (a corridor rather than a cupboard)
-                    beyond = d - free
-                    if not in_memory(memory, i, cell):
-                        if beyond < best_door_d:
-                            best_door_d = beyond
-                            best_door = cell
-                    elif beyond < best_old_door_d:
-                        best_old_door_d = beyond
-                        best_old_door = cell
-
-        if n_cones == 1 and side_glances:
-            # glances to either side: exit and stair signs in the corner of one's eye
-            for g in range(2):
-                a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
-                _, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, _, _ = march_ray(
-                    kinds_all, burn_all, signs_all, base, rows, cols,
-                    gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
-                )  # fmt: skip
-                d = exit_d
-                if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
-                    best_exit_d = d
-                    best_exit = exit_c
-                d = down_d
-                if d >= 0 and (flame_d < 0 or d < flame_d):
-                    cell = down_c
-                    if not in_memory(memory, i, cell) and d < best_down_d:
-                        best_down_d = d
-                        best_down = cell
-                d = up_d
-                if d >= 0 and (flame_d < 0 or d < flame_d):
-                    cell = up_c
-                    if not in_memory(memory, i, cell) and d < best_up_d:
-                        best_up_d = d
-                        best_up = cell
-
+        n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door = look(
+            i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
+            view_range_m, sign_range_m, stuck_time_s, side_glances,
+            mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
+            ray_free, ray_angle,
+        )  # fmt: skip
         if mode[i] == FOLLOWER:
             # --- follower: keep sight of the leader, obey the team's command ----------------
             r = team_robot[i]
