@@ -18,9 +18,9 @@ from __future__ import annotations
 import argparse
 import signal
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from firescape._version import __version__
 from firescape.seeds import SELECTION_SEEDS
@@ -49,44 +49,31 @@ def _version() -> str:
     return __version__
 
 
-def _positive_int(text: str) -> int:
+def _argument(text: str, convert: Callable[[str], Any], ok: Callable[[Any], bool], expected: str) -> Any:
+    """``convert(text)`` if that works and passes ``ok``, else an argparse error: "expected ..., got ..."."""
     try:
-        value = int(text)
+        value = convert(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected {expected}, got {text!r}") from None
+    if not ok(value):
+        raise argparse.ArgumentTypeError(f"expected {expected}, got {text!r}")
     return value
+
+
+def _positive_int(text: str) -> int:
+    return _argument(text, int, lambda v: v >= 1, "a positive integer")
 
 
 def _non_negative_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}")
-    return value
+    return _argument(text, int, lambda v: v >= 0, "an integer >= 0")
 
 
 def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}") from None
-    if not (value > 0 and value < float("inf")):
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
-    return value
+    return _argument(text, float, lambda v: 0 < v < float("inf"), "a positive number")
 
 
 def _port(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a port number 0..65535, got {text!r}") from None
-    if not 0 <= value <= 65535:
-        raise argparse.ArgumentTypeError(f"expected a port number 0..65535, got {text!r}")
-    return value
+    return _argument(text, int, lambda v: 0 <= v <= 65535, "a port number 0..65535")
 
 
 def _add_episode_args(parser: argparse.ArgumentParser) -> None:
@@ -131,6 +118,24 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"{PROG} {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
+    _add_run_parser(sub)
+    _add_train_parser(sub)
+    _add_record_demos_parser(sub)
+    _add_ship_policy_parser(sub)
+    _add_curves_parser(sub)
+    _add_export_parser(sub)
+    _add_experiment_parser(sub)
+    _add_calibrate_parser(sub)
+    _add_replay_parser(sub)
+    _add_view_parser(sub)
+    _add_render_parser(sub)
+    _add_validate_parser(sub)
+    _add_generate_building_parser(sub)
+    return parser
+
+
+def _add_run_parser(sub) -> None:
+    """The ``run`` command."""
     run = sub.add_parser(
         "run",
         help="run strategies on levels and print the metrics",
@@ -194,6 +199,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     run.set_defaults(handler=_cmd_run)
 
+
+def _add_train_parser(sub) -> None:
+    """The ``train`` command."""
     tr = sub.add_parser(
         "train",
         help="train the robots (MA-POCA), optionally against the fire adversary (PPO), from a YAML config",
@@ -225,6 +233,9 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     tr.set_defaults(handler=_cmd_train)
 
+
+def _add_record_demos_parser(sub) -> None:
+    """The ``record-demos`` command."""
     demos = sub.add_parser(
         "record-demos",
         help="record scripted robots' decisions (the planner's by default) as demonstrations for cloning",
@@ -272,6 +283,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     demos.set_defaults(handler=_cmd_record_demos)
 
+
+def _add_ship_policy_parser(sub) -> None:
+    """The ``ship-policy`` command."""
     ship = sub.add_parser(
         "ship-policy",
         help="ship a training run's final robot policy in the package as rlr-b, rlr-o, arlr-b or arlr-o",
@@ -310,6 +324,9 @@ def build_parser() -> argparse.ArgumentParser:
     ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     ship.set_defaults(handler=_cmd_ship_policy)
 
+
+def _add_curves_parser(sub) -> None:
+    """The ``curves`` command."""
     curves = sub.add_parser(
         "curves",
         help="plot training curves of runs from their TensorBoard scalars (PNG and SVG)",
@@ -321,6 +338,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     curves.set_defaults(handler=_cmd_curves)
 
+
+def _add_export_parser(sub) -> None:
+    """The ``export`` command."""
     export = sub.add_parser(
         "export",
         help="export a learned policy to ONNX and check it against PyTorch",
@@ -334,6 +354,9 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--out", required=True, metavar="FILE.onnx", help="the ONNX file to write")
     export.set_defaults(handler=_cmd_export)
 
+
+def _add_experiment_parser(sub) -> None:
+    """The ``experiment`` command."""
     exp = sub.add_parser(
         "experiment",
         help="run one of the paper's experiments from a YAML file",
@@ -390,6 +413,9 @@ def build_parser() -> argparse.ArgumentParser:
         own = set(_EXP_ONLY[name]) | ({"episodes", "workers", "building"} if name != "rewards" else set())
         e.set_defaults(handler=_cmd_experiment, **{k: None for k in every_key if k not in own})
 
+
+def _add_calibrate_parser(sub) -> None:
+    """The ``calibrate`` command."""
     cal = sub.add_parser(
         "calibrate",
         help="fit the constants of the evaluation function E (eq. 12)",
@@ -433,6 +459,9 @@ def build_parser() -> argparse.ArgumentParser:
     cal.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     cal.set_defaults(handler=_cmd_calibrate)
 
+
+def _add_replay_parser(sub) -> None:
+    """The ``replay`` command."""
     replay = sub.add_parser(
         "replay",
         help="record one episode as a self-contained HTML replay",
@@ -446,6 +475,9 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--trace", metavar="FILE.json[.gz]", help="also save the trace to this file")
     replay.set_defaults(handler=_cmd_replay)
 
+
+def _add_view_parser(sub) -> None:
+    """The ``view`` command."""
     view = sub.add_parser(
         "view",
         help="serve a replay page or a trace on 127.0.0.1",
@@ -455,6 +487,9 @@ def build_parser() -> argparse.ArgumentParser:
     view.add_argument("--port", type=_port, default=0, metavar="P", help="the port (default: any free port)")
     view.set_defaults(handler=_cmd_view)
 
+
+def _add_render_parser(sub) -> None:
+    """The ``render`` command."""
     render = sub.add_parser(
         "render",
         help="write one episode as a GIF or an MP4",
@@ -477,9 +512,6 @@ def build_parser() -> argparse.ArgumentParser:
         "--width", type=_positive_int, metavar="W", help="target width in pixels (whole pixels per cell)"
     )
     render.set_defaults(handler=_cmd_render)
-    _add_validate_parser(sub)
-    _add_generate_building_parser(sub)
-    return parser
 
 
 def _add_generate_building_parser(sub) -> None:

@@ -8,6 +8,8 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
 
+from firescape._strict import load_dataclass
+from firescape.building.model import Building
 from firescape.sim.config import ConfigError, SimConfig
 
 
@@ -84,7 +86,7 @@ class RewardWeights:
 class EnvConfig:
     """Arguments of ``firescape.parallel_env`` (see the env module docstring)."""
 
-    building: str | None = None  # a building file; None = the shipped default building
+    building: str | Building | None = None  # a building file or a Building; None = the shipped default
     fire: FireControl = FireControl.RANDOM
     level: str = "L3"  # with fire="level": L1..L5 or a level file
     reward: RewardVariant = RewardVariant.OPTIMIZED
@@ -102,40 +104,9 @@ class EnvConfig:
 
     @classmethod
     def from_kwargs(cls, **kwargs: Any) -> EnvConfig:
-        """Build from keyword arguments, converting strings to enums; strict about keys and values."""
-        known = {f.name for f in dataclasses.fields(cls)}
-        for key in kwargs:
-            if key not in known:
-                raise ConfigError(
-                    f"env config: unknown key '{key}'; allowed keys: {', '.join(sorted(known))}"
-                )
-        data = dict(kwargs)
-        for key, enum in (
-            ("fire", FireControl),
-            ("reward", RewardVariant),
-            ("robot_command", RobotCommandMode),
-            ("navigation_credit", NavigationCredit),
-            ("route_features", RouteFeatures),
-        ):
-            if key in data and not isinstance(data[key], enum):
-                try:
-                    data[key] = enum(data[key])
-                except ValueError:
-                    allowed = ", ".join(repr(e.value) for e in enum)
-                    raise ConfigError(
-                        f"env config key '{key}': got {data[key]!r}, expected one of {allowed}"
-                    ) from None
-        if "rewards" in data and isinstance(data["rewards"], dict):
-            names = {f.name for f in dataclasses.fields(RewardWeights)}
-            for k in data["rewards"]:
-                if k not in names:
-                    raise ConfigError(
-                        f"env config key 'rewards': unknown weight '{k}'; allowed: {', '.join(sorted(names))}"
-                    )
-            data["rewards"] = RewardWeights(**data["rewards"])
-        if "sim" in data and isinstance(data["sim"], dict):
-            data["sim"] = SimConfig.from_dict(data["sim"], where="env config key 'sim'")
-        cfg = cls(**data)
+        """Build from keyword arguments, converting strings to enums and mappings to the ``rewards`` and
+        ``sim`` sections; strict about keys, types and values."""
+        cfg = load_dataclass(cls, kwargs, where="env config", error=ConfigError)
         cfg.validate()
         return cfg
 
@@ -167,7 +138,9 @@ class EnvConfig:
             raise ConfigError(f"env config key 'grid_size': expected an integer >= 8, got {self.grid_size!r}")
 
     def to_dict(self) -> dict[str, Any]:
-        out = dataclasses.asdict(self)
+        """The settings as plain values (enums as their values; a Building object as it is)."""
+        out = dataclasses.asdict(dataclasses.replace(self, building=None))
+        out["building"] = self.building
         for key, value in out.items():
             if isinstance(value, Enum):
                 out[key] = value.value

@@ -92,7 +92,7 @@ Box-only clients
     spaces (SuperSuit and other Box-only wrappers accept it); see that module.
 
 Arguments (``EnvConfig``)
-    building=None (file; None = default), fire="random"|"adversary"|"level"|"none", level="L3",
+    building=None (file or Building; None = default), fire="random"|"adversary"|"level"|"none", level="L3",
     reward="optimized"|"basic", robot_command="learned"|"auto", training=True (an invalid fire
     placement is penalised and makes no fire; False relocates it), population=None,
     render_mode=None|"rgb_array"|"human", max_decision_interval_s=10.0, grid_size=40, max_cycles=None
@@ -116,13 +116,13 @@ from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec
 
 from firescape.building import default_building, load_building
-from firescape.building.model import CellType
+from firescape.building.model import Building, CellType
 from firescape.env.config import EnvConfig, FireControl, NavigationCredit, RobotCommandMode, RouteFeatures
 from firescape.env.observation import fill_flame_grid, fill_world_vector
 from firescape.env.route_features import DoorDeadlines
 from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
-from firescape.sim.simulation import EventTally, Simulation
+from firescape.sim.simulation import EPISODE_METRICS, EventTally, Simulation
 from firescape.sim.state import Command, PersonStatus
 from firescape.strategies.planner import PlannerSettings, PlannerStrategy
 
@@ -130,22 +130,7 @@ FRAME_S = 0.02  # the paper's frame
 GREEDY_PLAN_SIZE = 2 + len(Command)  # route_features="greedy_plan": target (x, y), one-hot command
 _NON_INTERACTIVE_BACKENDS = {"agg", "cairo", "pdf", "pgf", "ps", "svg", "template"}
 # the episode's metrics in every info, as flat floats (0.0 until ``episode_over``)
-EPISODE_KEYS = (
-    "smoke_deaths",
-    "fire_deaths",
-    "survival_rate",
-    "evacuation_time_s",
-    "remaining_health",
-    "global_health",
-    "duration_s",
-    "spread_fires",
-    "difficulty",
-    "spread_at_120_s",
-    "difficulty_h_120",
-    "evacuated",
-    "population",
-    "group_return",
-)
+EPISODE_KEYS = (*EPISODE_METRICS, "group_return")
 EPISODE_PREFIX = "episode_"
 
 
@@ -168,7 +153,10 @@ class FirescapeEnv(ParallelEnv):
         self.config = config if config is not None else EnvConfig.from_kwargs(**kwargs)
         cfg = self.config
         self.render_mode = cfg.render_mode
-        self.building = load_building(cfg.building) if cfg.building else default_building()
+        if isinstance(cfg.building, Building):
+            self.building = cfg.building
+        else:
+            self.building = load_building(cfg.building) if cfg.building else default_building()
         self.weights = cfg.rewards.resolved(cfg.reward)
         mode = {
             FireControl.ADVERSARY: FireScenario(FireMode.EXTERNAL),

@@ -44,26 +44,14 @@ from firescape.evaluation.episode import (
 )
 from firescape.policies import make_strategy
 from firescape.sim.config import SimConfig
-from firescape.sim.simulation import Simulation
+from firescape.sim.simulation import EPISODE_METRICS, Simulation
 
 # The per-episode CSV columns, in order.
 COLUMNS: tuple[str, ...] = (
     "seed",
     "strategy",
     "level",
-    "smoke_deaths",
-    "fire_deaths",
-    "survival_rate",
-    "evacuation_time_s",
-    "remaining_health",
-    "global_health",
-    "duration_s",
-    "spread_fires",
-    "difficulty",
-    "spread_at_120_s",
-    "difficulty_h_120",
-    "evacuated",
-    "population",
+    *EPISODE_METRICS,
     "building",
     "group_return",
     "inputs",
@@ -73,15 +61,9 @@ _INT_COLUMNS = frozenset(
 )
 _STR_COLUMNS = frozenset({"strategy", "level", "building", "inputs"})
 
-# The six metrics of docs/design.md §5 that the summary reports, with their table headings.
-METRICS: tuple[str, ...] = (
-    "smoke_deaths",
-    "fire_deaths",
-    "survival_rate",
-    "evacuation_time_s",
-    "remaining_health",
-    "global_health",
-)
+# The six metrics of docs/design.md §5 that the summary reports (the first six episode metrics), with their
+# table headings.
+METRICS: tuple[str, ...] = EPISODE_METRICS[:6]
 _HEADINGS = {
     "smoke_deaths": "smoke deaths",
     "fire_deaths": "fire deaths",

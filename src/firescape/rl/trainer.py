@@ -113,9 +113,8 @@ class Trainer:
         torch.set_num_threads(cfg.torch_threads)
         torch.manual_seed(cfg.seed)
         check_training_envs(cfg.num_envs)
-        env_kwargs = cfg.env.to_dict()
         self.venv: VectorEnv = vector_env(
-            cfg.num_envs, workers=cfg.workers, seed=epoch_seed(cfg.seed, 0), **env_kwargs
+            cfg.num_envs, workers=cfg.workers, seed=epoch_seed(cfg.seed, 0), config=cfg.env
         )
         agents = self.venv.possible_agents
         self.robots = [a for a in agents if a != "fire"]

@@ -218,7 +218,217 @@ def angle_diff(a, b):
     return d
 
 
-@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
+_PHASE = dict(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
+
+
+@njit(cache=True, error_model="numpy")
+def look(
+    i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
+    view_range_m, sign_range_m, stuck_time_s, side_glances,
+    mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
+    ray_free, ray_angle,
+):  # fmt: skip
+    """What person ``i`` sees (think's first phase; its arrays come as arguments: a phase per person
+    that read them from the TickState made the simulator about a third slower): rays over its field
+    of view (round about, ``looks`` looks, for an explorer at a decision point), their free distances
+    and angles written to ``ray_free`` and ``ray_angle``, and glances to either side for signs.
+    Returns (rays cast, the nearest exit, the nearest unremembered stair door down and up, a
+    remembered stair door up, the unremembered and the remembered door with the longest view through
+    it), cells or -1."""
+    # --- rays: what lies in the field of view --------------------------------------------
+    best_exit_d = INF
+    best_exit = -1
+    best_down_d = INF
+    best_down = -1
+    best_up_d = INF
+    best_up = -1
+    best_up_mem = -1
+    best_door_d = INF
+    best_door = -1
+    best_old_door_d = INF
+    best_old_door = -1
+    # an explorer at a decision point looks round (``look_round_looks`` looks, evenly round);
+    # otherwise one look ahead
+    n_cones = 1
+    if mode[i] == EXPLORER:
+        tk = target_kind[i]
+        if tk == T_NONE or tk == T_LEADER or tk == T_LEADER_LAST:
+            n_cones = looks
+        elif tk == T_WAYPOINT or tk == T_DOOR:
+            tc = target_cell[i]
+            patience = stuck_time_s * (3.0 if tk == T_DOOR else 1.0)  # queueing at a door takes time
+            if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
+                n_cones = looks
+    n_all = n_rays * n_cones
+    # what every ray of this person shares (as cast_ray_flat computes it)
+    gx = x / cs
+    gy = y / cs
+    gcx = int(math.floor(gx))
+    gcy = int(math.floor(gy))
+    limit = sign_range_m / cs
+    base = f * plane
+    # the gaze wanders by up to half a ray's spacing, so that what falls between two rays (a door
+    # at a slant in a room's corner) is seen at one look or another
+    gaze = 0.0
+    if n_rays > 1:
+        gaze = (uniform(seed, tick_index, i, P_GAZE) - 0.5) * fov_rad / (n_rays - 1)
+    for k in range(n_all):
+        cone = k // n_rays
+        kk = k % n_rays
+        a = heading[i] + gaze + cone * (2.0 * math.pi / n_cones)
+        if n_rays > 1:
+            a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
+        ray_angle[k] = a
+        free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
+            kinds_all, burn_all, signs_all, base, rows, cols,
+            gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
+        )  # fmt: skip
+        if flame_d >= 0 and flame_d < free:
+            free = flame_d
+        if free > view_range_m:
+            free = view_range_m
+        ray_free[k] = free
+        # a door counts as seen only if no flame lies before it
+        d = exit_d
+        if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
+            best_exit_d = d
+            best_exit = exit_c
+        d = down_d
+        if d >= 0 and (flame_d < 0 or d < flame_d):
+            cell = down_c
+            if not in_memory(memory, i, cell) and d < best_down_d:
+                best_down_d = d
+                best_down = cell
+        d = up_d
+        if d >= 0 and (flame_d < 0 or d < flame_d):
+            cell = up_c
+            if not in_memory(memory, i, cell):
+                if d < best_up_d:
+                    best_up_d = d
+                    best_up = cell
+            else:
+                best_up_mem = cell
+        d = door_d
+        if d >= 0 and (flame_d < 0 or d < flame_d):
+            cell = door_c
+            if d > 0.6 and d <= view_range_m:
+                # the door with the longest view through it (a corridor rather than a cupboard)
+                beyond = d - free
+                if not in_memory(memory, i, cell):
+                    if beyond < best_door_d:
+                        best_door_d = beyond
+                        best_door = cell
+                elif beyond < best_old_door_d:
+                    best_old_door_d = beyond
+                    best_old_door = cell
+
+    if n_cones == 1 and side_glances:
+        # glances to either side: exit and stair signs in the corner of one's eye
+        for g in range(2):
+            a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
+            _, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, _, _ = march_ray(
+                kinds_all, burn_all, signs_all, base, rows, cols,
+                gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
+            )  # fmt: skip
+            d = exit_d
+            if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
+                best_exit_d = d
+                best_exit = exit_c
+            d = down_d
+            if d >= 0 and (flame_d < 0 or d < flame_d):
+                cell = down_c
+                if not in_memory(memory, i, cell) and d < best_down_d:
+                    best_down_d = d
+                    best_down = cell
+            d = up_d
+            if d >= 0 and (flame_d < 0 or d < flame_d):
+                cell = up_c
+                if not in_memory(memory, i, cell) and d < best_up_d:
+                    best_up_d = d
+                    best_up = cell
+
+    return n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door
+
+
+@njit(**_PHASE)
+def leader_boxes(state, old_mode, old_team):
+    """The cells that hold a possible human leader (a walking member of a robot-led team at the tick's
+    start), per floor as a box of rows and columns: rows (r0, r1, c0, c1), columns floors; the leader
+    search scans only its part of that."""
+    n_floors, rows, cols = state.cells.shape
+    plane = rows * cols
+    lead_box = np.empty((4, n_floors), dtype=np.int64)
+    lead_r0 = lead_box[0]
+    lead_r1 = lead_box[1]
+    lead_c0 = lead_box[2]
+    lead_c1 = lead_box[3]
+    lead_r0[:] = rows
+    lead_r1[:] = -1
+    lead_c0[:] = cols
+    lead_c1[:] = -1
+    for j in range(state.pos.shape[0]):
+        k = state.cell_key[j]
+        if k < 0 or old_mode[j] != FOLLOWER or old_team[j] < 0:
+            continue
+        fj = k // plane
+        rj = (k - fj * plane) // cols
+        cj = k % cols
+        lead_r0[fj] = min(lead_r0[fj], rj)
+        lead_r1[fj] = max(lead_r1[fj], rj)
+        lead_c0[fj] = min(lead_c0[fj], cj)
+        lead_c1[fj] = max(lead_c1[fj], cj)
+    return lead_box
+
+
+@njit(**_PHASE)
+def steer_round_to_doors(state, tick_index):
+    """A person making for a seen exit or stair door walks round what stands in the way (or gives the
+    door up and explores on), rather than pressing against a wall in front of it."""
+    cells = state.cells
+    burning = state.burning
+    pos = state.pos
+    target = state.target
+    target_kind = state.target_kind
+    cs = state.cs
+    # steer_to_door's distances and queue: the robots' planning scratch and the fire's candidate list
+    # (spread_fire_cells), which hold nothing from one of their uses to the next
+    path_dist = state.scratch.reshape(-1)
+    path_queue = state.fire_cand[: cells.shape[1] * cells.shape[2]]
+    for i in range(pos.shape[0]):
+        if (
+            state.status[i] != ACTIVE
+            or (tick_index + i) % state.think_every != 0
+            or state.mode[i] != EXPLORER
+        ):
+            continue
+        tk = target_kind[i]
+        if tk != T_EXIT and tk != T_STAIR_DOWN and tk != T_STAIR_UP:
+            continue
+        f = state.floor[i]
+        tc = state.target_cell[i]
+        ok, wx, wy = steer_to_door(
+            cells[f],
+            burning[f],
+            pos[i, 0],
+            pos[i, 1],
+            tc,
+            cs,
+            state.door_path_max_ratio,
+            path_dist,
+            path_queue,
+        )
+        if not ok:
+            push_memory(state.memory, state.memory_head, i, tc)
+            target_kind[i] = T_NONE
+            state.nav_robot[i] = -1
+            continue
+        if abs(wx - target[i, 0]) + abs(wy - target[i, 1]) > 0.5 * cs:
+            state.progress_dist[i] = INF  # a new point to walk to: progress is measured afresh
+        target[i, 0] = wx
+        target[i, 1] = wy
+
+
+@njit(**_PHASE)
 def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old_leader_kind, old_leader_id):
     """Perception (ray casting, seeing leaders) and mode/target decisions for people due this tick.
 
@@ -265,11 +475,9 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     room_door_preference = state.room_door_preference
     stuck_time_s = state.stuck_time_s
     trust_probability = state.trust_probability
-    door_path_max_ratio = state.door_path_max_ratio
     team_release_m = state.team_release_m
     robot_goal = state.robot_goal
     robot_reached_prev = state.robot_reached_prev
-    memory_head = state.memory_head
     n = pos.shape[0]
     n_floors, rows, cols = cells.shape
     n_robots = robot_pos.shape[0]
@@ -289,32 +497,12 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     burn_all = burning.reshape(-1)
     signs_all = signs.reshape(-1)
     plane = rows * cols
-    # steer_to_door's distances and queue: the robots' planning scratch and the fire's candidate list
-    # (spread_fire_cells), which hold nothing from one of their uses to the next
-    path_dist = state.scratch.reshape(-1)
-    path_queue = state.fire_cand[:plane]
-    # the cells that hold a possible human leader (a walking member of a robot-led team at the tick's
-    # start), per floor as a box of rows and columns: the leader search scans only its part of that
-    lead_box = np.empty((4, n_floors), dtype=np.int64)
+    # the cells that may hold a human leader, per floor as a box (leader_boxes)
+    lead_box = leader_boxes(state, old_mode, old_team)
     lead_r0 = lead_box[0]
     lead_r1 = lead_box[1]
     lead_c0 = lead_box[2]
     lead_c1 = lead_box[3]
-    lead_r0[:] = rows
-    lead_r1[:] = -1
-    lead_c0[:] = cols
-    lead_c1[:] = -1
-    for j in range(n):
-        k = state.cell_key[j]
-        if k < 0 or old_mode[j] != FOLLOWER or old_team[j] < 0:
-            continue
-        fj = k // plane
-        rj = (k - fj * plane) // cols
-        cj = k % cols
-        lead_r0[fj] = min(lead_r0[fj], rj)
-        lead_r1[fj] = max(lead_r1[fj], rj)
-        lead_c0[fj] = min(lead_c0[fj], cj)
-        lead_c1[fj] = max(lead_c1[fj], cj)
     for i in range(n):
         if status[i] != ACTIVE or (tick_index + i) % think_every != 0:
             continue
@@ -328,118 +516,12 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             tc = target_cell[i]
             if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
                 continue
-        # --- rays: what lies in the field of view --------------------------------------------
-        best_exit_d = INF
-        best_exit = -1
-        best_down_d = INF
-        best_down = -1
-        best_up_d = INF
-        best_up = -1
-        best_up_mem = -1
-        best_door_d = INF
-        best_door = -1
-        best_old_door_d = INF
-        best_old_door = -1
-        # an explorer at a decision point looks round (``look_round_looks`` looks, evenly round);
-        # otherwise one look ahead
-        n_cones = 1
-        if mode[i] == EXPLORER:
-            tk = target_kind[i]
-            if tk == T_NONE or tk == T_LEADER or tk == T_LEADER_LAST:
-                n_cones = looks
-            elif tk == T_WAYPOINT or tk == T_DOOR:
-                tc = target_cell[i]
-                patience = stuck_time_s * (3.0 if tk == T_DOOR else 1.0)  # queueing at a door takes time
-                if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
-                    n_cones = looks
-        n_all = n_rays * n_cones
-        # what every ray of this person shares (as cast_ray_flat computes it)
-        gx = x / cs
-        gy = y / cs
-        gcx = int(math.floor(gx))
-        gcy = int(math.floor(gy))
-        limit = sign_range_m / cs
-        base = f * plane
-        # the gaze wanders by up to half a ray's spacing, so that what falls between two rays (a door
-        # at a slant in a room's corner) is seen at one look or another
-        gaze = 0.0
-        if n_rays > 1:
-            gaze = (uniform(seed, tick_index, i, P_GAZE) - 0.5) * fov_rad / (n_rays - 1)
-        for k in range(n_all):
-            cone = k // n_rays
-            kk = k % n_rays
-            a = heading[i] + gaze + cone * (2.0 * math.pi / n_cones)
-            if n_rays > 1:
-                a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
-            ray_angle[k] = a
-            free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
-                kinds_all, burn_all, signs_all, base, rows, cols,
-                gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
-            )  # fmt: skip
-            if flame_d >= 0 and flame_d < free:
-                free = flame_d
-            if free > view_range_m:
-                free = view_range_m
-            ray_free[k] = free
-            # a door counts as seen only if no flame lies before it
-            d = exit_d
-            if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
-                best_exit_d = d
-                best_exit = exit_c
-            d = down_d
-            if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = down_c
-                if not in_memory(memory, i, cell) and d < best_down_d:
-                    best_down_d = d
-                    best_down = cell
-            d = up_d
-            if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = up_c
-                if not in_memory(memory, i, cell):
-                    if d < best_up_d:
-                        best_up_d = d
-                        best_up = cell
-                else:
-                    best_up_mem = cell
-            d = door_d
-            if d >= 0 and (flame_d < 0 or d < flame_d):
-                cell = door_c
-                if d > 0.6 and d <= view_range_m:
-                    # the door with the longest view through it (a corridor rather than a cupboard)
-                    beyond = d - free
-                    if not in_memory(memory, i, cell):
-                        if beyond < best_door_d:
-                            best_door_d = beyond
-                            best_door = cell
-                    elif beyond < best_old_door_d:
-                        best_old_door_d = beyond
-                        best_old_door = cell
-
-        if n_cones == 1 and side_glances:
-            # glances to either side: exit and stair signs in the corner of one's eye
-            for g in range(2):
-                a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
-                _, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, _, _ = march_ray(
-                    kinds_all, burn_all, signs_all, base, rows, cols,
-                    gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
-                )  # fmt: skip
-                d = exit_d
-                if d >= 0 and (flame_d < 0 or d < flame_d) and d < best_exit_d:
-                    best_exit_d = d
-                    best_exit = exit_c
-                d = down_d
-                if d >= 0 and (flame_d < 0 or d < flame_d):
-                    cell = down_c
-                    if not in_memory(memory, i, cell) and d < best_down_d:
-                        best_down_d = d
-                        best_down = cell
-                d = up_d
-                if d >= 0 and (flame_d < 0 or d < flame_d):
-                    cell = up_c
-                    if not in_memory(memory, i, cell) and d < best_up_d:
-                        best_up_d = d
-                        best_up = cell
-
+        n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door = look(
+            i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
+            view_range_m, sign_range_m, stuck_time_s, side_glances,
+            mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
+            ray_free, ray_angle,
+        )  # fmt: skip
         if mode[i] == FOLLOWER:
             # --- follower: keep sight of the leader, obey the team's command ----------------
             r = team_robot[i]
@@ -720,25 +802,4 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             u = uniform(seed, tick_index, i, P_TURN)
             turn = 0.5 * math.pi if u < 0.4 else (-0.5 * math.pi if u < 0.8 else math.pi)
             heading[i] = heading[i] + turn
-    # a person making for a seen exit or stair door walks round what stands in the way (or gives the
-    # door up and explores on), rather than pressing against a wall in front of it
-    for i in range(n):
-        if status[i] != ACTIVE or (tick_index + i) % think_every != 0 or mode[i] != EXPLORER:
-            continue
-        tk = target_kind[i]
-        if tk != T_EXIT and tk != T_STAIR_DOWN and tk != T_STAIR_UP:
-            continue
-        f = floor[i]
-        tc = target_cell[i]
-        ok, wx, wy = steer_to_door(
-            cells[f], burning[f], pos[i, 0], pos[i, 1], tc, cs, door_path_max_ratio, path_dist, path_queue
-        )
-        if not ok:
-            push_memory(memory, memory_head, i, tc)
-            target_kind[i] = T_NONE
-            nav_robot[i] = -1
-            continue
-        if abs(wx - target[i, 0]) + abs(wy - target[i, 1]) > 0.5 * cs:
-            progress_dist[i] = INF  # a new point to walk to: progress is measured afresh
-        target[i, 0] = wx
-        target[i, 1] = wy
+    steer_round_to_doors(state, tick_index)
