@@ -36,6 +36,7 @@ import numpy as np  # noqa: E402
 
 from firescape.building import Building, generate_building  # noqa: E402
 from firescape.building.loader import building_from_data  # noqa: E402
+from firescape.building.model import CellType  # noqa: E402
 from firescape.evaluation import validation as V  # noqa: E402
 from firescape.policies import make_strategy  # noqa: E402
 from firescape.sim.config import SimConfig  # noqa: E402
@@ -89,6 +90,8 @@ def bench_building(floors: int, per_floor: int, strategies: list[str], episodes:
         f"{b.n_floors} floors of {b.rows} x {b.cols} cells of {b.cell_size_m:g} m, "
         f"{sum(b.population_per_floor)} people (generated in {time.perf_counter() - t0:.1f} s)"
     )
+    exit_m = float((b.cells[0] == CellType.EXIT).sum()) * b.cell_size_m
+    print(f"  ground-floor exit cells: {exit_m:g} m in all; stairwells: {len(b.stairwells)}")
     print(f"  peak RSS after imports and generation: {peak_rss_mib():.0f} MiB")
     for name in strategies:
         strategy = make_strategy(name)
@@ -99,7 +102,8 @@ def bench_building(floors: int, per_floor: int, strategies: list[str], episodes:
         for seed in range(episodes):
             sim_s, wall, updates = play(sim, strategy, seed)
             print(
-                f"  {name:>8} robots, random fire, seed {seed}: {sim_s:.0f} s simulated in {wall:.1f} s wall: "
+                f"  {name:>8} robots, random fire, seed {seed}: {sim_s:.0f} s simulated in {wall:.1f} s "
+                f"wall: "
                 f"x{sim_s / wall:.1f} real time, {wall / max(updates, 1) * 1e6:.2f} us per agent-update "
                 f"({updates:,} updates); {outcome(sim)}; peak RSS {peak_rss_mib():.0f} MiB "
                 f"(warm-up {warm:.1f} s excluded)"
@@ -110,9 +114,9 @@ def bench_building(floors: int, per_floor: int, strategies: list[str], episodes:
         sim = Simulation(b, config=cfg, fire=FireScenario(FireMode.NONE), robots=strategy is not None)
         sim_s, wall, updates = play(sim, strategy, 0)
         print(
-            f"  {name:>8} robots, no fire, smoke off, {GRIDLOCK_LIMIT_S:.0f} s limit, seed 0: ended at {sim_s:.1f} s "
-            f"in {wall:.1f} s wall (x{sim_s / wall:.1f}, {wall / max(updates, 1) * 1e6:.2f} us per "
-            f"agent-update); {outcome(sim)}"
+            f"  {name:>8} robots, no fire, smoke off, {GRIDLOCK_LIMIT_S:.0f} s limit, seed 0: ended at "
+            f"{sim_s:.1f} s in {wall:.1f} s wall (x{sim_s / wall:.1f}, "
+            f"{wall / max(updates, 1) * 1e6:.2f} us per agent-update); {outcome(sim)}"
         )
 
 
@@ -162,12 +166,14 @@ def bench_room(sizes: list[int], rounds: int) -> None:
             js_wall.append(j.wall_s)
         ratios = [j / f for f, j in zip(fs_us, js_us, strict=True)]
         per_sim = [j / f for f, j in zip(fs_wall, js_wall, strict=True)]
+        med = statistics.median
+        per_round = ", ".join(f"{r:.2f}" for r in ratios)
         print(
-            f"  {n:>5} people: firescape {statistics.median(fs_us):.3f} us/agent-update "
-            f"({statistics.median(fs_wall) / TIMED_S * 1e3:.1f} ms per simulated s), JuPedSim "
-            f"{statistics.median(js_us):.3f} us/agent-update ({statistics.median(js_wall) / TIMED_S * 1e3:.1f} "
-            f"ms per simulated s); firescape faster per agent-update x{statistics.median(ratios):.2f} "
-            f"(rounds {', '.join(f'{r:.2f}' for r in ratios)}), per simulated s x{statistics.median(per_sim):.1f}"
+            f"  {n:>5} people: firescape {med(fs_us):.3f} us/agent-update "
+            f"({med(fs_wall) / TIMED_S * 1e3:.1f} ms per simulated s), JuPedSim "
+            f"{med(js_us):.3f} us/agent-update "
+            f"({med(js_wall) / TIMED_S * 1e3:.1f} ms per simulated s); firescape faster per agent-update "
+            f"x{med(ratios):.2f} (rounds {per_round}), per simulated s x{med(per_sim):.1f}"
         )
 
 
@@ -178,7 +184,9 @@ def main() -> None:
     ap.add_argument("--per-floor", type=int, default=250)
     ap.add_argument("--strategies", nargs="+", default=["planner", "greedy"])
     ap.add_argument("--episodes", type=int, default=1)
-    ap.add_argument("--people", type=int, nargs="+", default=[100, 1000, 5000], help="room sizes (one or more)")
+    ap.add_argument(
+        "--people", type=int, nargs="+", default=[100, 1000, 5000], help="room sizes (one or more)"
+    )
     ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
     print(
