@@ -14,7 +14,6 @@ import pytest
 from firescape.building.model import CellType
 from firescape.evaluation import validation as V
 
-NOT_YET = pytest.mark.xfail(strict=True, reason="issue 11: movement not yet validated")
 CASES = [
     "hall_1000_four_exits",
     "hall_1000_two_exits",
@@ -187,7 +186,10 @@ def test_every_one_of_the_100_gets_through_the_1_m_door_and_the_passage(passage_
     assert math.isfinite(r.details["evacuation_time_s"]) and math.isfinite(r.value)
 
 
-@NOT_YET
+@pytest.mark.xfail(
+    strict=True,
+    reason="known: 0.69 p/s, below IMO's 0.9-1.33; JuPedSim 0.64 in the same geometry (docs/validation.md)",
+)
 def test_imo4_with_a_passage_the_1_m_door_passes_0_9_to_1_33_people_a_second(passage_results):
     (r,) = passage_results
     assert r.verdict == V.Verdict.PASS, r.figure
