@@ -2,4 +2,4 @@
 checks that the two agree). Here, not in ``firescape/__init__.py``, so that a module that records the
 version (a trace's ``firescape_version``) does not import the root package."""
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
