@@ -209,6 +209,224 @@ def nearer_goal(rel_x, rel_y, x, y, gx, gy, dist):
 
 
 @njit(cache=True, error_model="numpy")
+def walk_wish(
+    i, x, y, f, tk, t_s, cs, cells, exit_dir, heading, target, target_kind, target_cell, memory,
+    memory_head, progress_dist, progress_t, follow_distance_m,
+):  # fmt: skip
+    """``walk_people``'s first phase for person i at (x, y) on floor f with target kind ``tk``:
+    the wish, before the flames bend it. Returns ``(want, ux, uy, dist, stop_at, gx, gy)``: whether
+    it wants to walk, the unit direction to its goal (gx, gy) ``dist`` away, and the distance it stops
+    short at. Arriving at a waypoint or door updates the target bookkeeping."""
+    _, rows, cols = cells.shape
+    want = False
+    ux = 0.0
+    uy = 0.0
+    dist = 0.0
+    stop_at = 0.0
+    gx = x
+    gy = y
+    if tk != T_NONE:
+        gx = target[i, 0]
+        gy = target[i, 1]
+        if tk == T_EXIT:
+            # walk on through the exit, towards its outer edge
+            tc = target_cell[i]
+            gx += exit_dir[f, tc // cols, tc % cols, 0] * 0.5 * cs
+            gy += exit_dir[f, tc // cols, tc % cols, 1] * 0.5 * cs
+        dxt = gx - x
+        dyt = gy - y
+        dist = math.hypot(dxt, dyt)
+        stop_at = follow_distance_m if tk == T_LEADER else (0.0 if tk == T_EXIT else 0.05)
+        arrived = False
+        if tk == T_WAYPOINT or tk == T_DOOR:
+            if dist < 0.45 * cs:
+                arrived = True
+                push_memory(memory, memory_head, i, target_cell[i])
+                if tk == T_DOOR:
+                    # walk on through the doorway instead of stopping in it
+                    ahead = 1.2 * cs
+                    target_kind[i] = T_WAYPOINT
+                    hx = math.cos(heading[i])
+                    hy = math.sin(heading[i])
+                    nx = target[i, 0] + hx * ahead
+                    ny = target[i, 1] + hy * ahead
+                    nc = int(nx / cs)
+                    nr = int(ny / cs)
+                    if 0 <= nr < rows and 0 <= nc < cols and cells[f, nr, nc] != WALL:
+                        target[i, 0] = nx
+                        target[i, 1] = ny
+                        target_cell[i] = nr * cols + nc
+                        progress_dist[i] = INF
+                        progress_t[i] = t_s
+                    else:
+                        target_kind[i] = T_NONE
+                else:
+                    target_kind[i] = T_NONE
+        if not arrived:
+            if dist + 0.25 < progress_dist[i]:
+                progress_dist[i] = dist
+                progress_t[i] = t_s
+            if dist > stop_at and dist > 1e-9:
+                want = True
+                ux = dxt / dist
+                uy = dyt / dist
+    return want, ux, uy, dist, stop_at, gx, gy
+
+
+@njit(cache=True, error_model="numpy")
+def steer_round_flames(x, y, f, pr, pc, ux, uy, cs, burning, flame_radius_m, flame_far2):
+    """The wish (ux, uy) of a walker at (x, y) in cell (pr, pc) of floor f, bent away from the
+    burning cells within ``flame_radius_m`` (``flame_far2``: its square, a little widened); the unit
+    direction, unchanged where no flame is that near."""
+    _, rows, cols = burning.shape
+    fx = 0.0
+    fy = 0.0
+    reach = int(math.ceil(flame_radius_m / cs))
+    for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
+        for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
+            if burning[f, rr, cc]:
+                qx = min(max(x, cc * cs), (cc + 1) * cs)
+                qy = min(max(y, rr * cs), (rr + 1) * cs)
+                ddx = x - qx
+                ddy = y - qy
+                if ddx * ddx + ddy * ddy > flame_far2:
+                    continue  # certainly outside the radius, whatever hypot's rounding
+                dd = math.hypot(ddx, ddy)
+                if dd < flame_radius_m:
+                    w = (flame_radius_m - dd) / flame_radius_m
+                    if dd > 1e-6:
+                        fx += w * ddx / dd
+                        fy += w * ddy / dd
+    if fx != 0.0 or fy != 0.0:
+        # steer round the flames: keep the part of the wish that does not point into them
+        ux += 1.5 * fx
+        uy += 1.5 * fy
+        norm = math.hypot(ux, uy)
+        if norm > 1e-9:
+            ux /= norm
+            uy /= norm
+    return ux, uy
+
+
+@njit(cache=True, error_model="numpy")
+def neighbour_repulsion(
+    i, x, y, f, pr, pc, pos, cells, cell_head, cell_next, l2, hz2, reach, nb_strength, nb_range_m, nbr
+):  # fmt: skip
+    """``walk_people``'s second phase, the people: the summed repulsion (rx, ry) on person i at
+    (x, y) from the neighbours closer than ``sqrt(hz2)`` in the cells within ``reach`` of (pr, pc),
+    whether one overlaps (closer than ``l2``), and how many there are, ``k_n``. Writes
+    ``nbr[:k_n]``: each neighbour's vector from i and distance. Returns ``(rx, ry, overlap, k_n)``."""
+    _, rows, cols = cells.shape
+    rx = 0.0
+    ry = 0.0
+    overlap = False
+    k_n = 0
+    for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
+        for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
+            jn = cell_head[(f * rows + rr) * cols + cc]
+            while jn >= 0:
+                j = jn
+                jn = cell_next[j]
+                if j == i:
+                    continue
+                ddx = x - pos[j, 0]
+                ddy = y - pos[j, 1]
+                d2 = ddx * ddx + ddy * ddy
+                if d2 >= hz2:
+                    continue
+                d = math.sqrt(d2)
+                if d < 1e-9:
+                    # coincident: apart along a direction fixed by the pair's order
+                    ang = 0.7 * (i - j)
+                    ddx = math.cos(ang)
+                    ddy = math.sin(ang)
+                else:
+                    ddx /= d
+                    ddy /= d
+                if d < l2:
+                    overlap = True
+                w = nb_strength * math.exp((l2 - d) / nb_range_m)
+                rx += w * ddx
+                ry += w * ddy
+                # kept for the gap ahead: the vector from i to j and the distance
+                nbr[k_n, 0] = -ddx * d
+                nbr[k_n, 1] = -ddy * d
+                nbr[k_n, 2] = d
+                k_n += 1
+    return rx, ry, overlap, k_n
+
+
+@njit(cache=True, error_model="numpy")
+def wall_repulsion(x, y, f, pr, pc, cells, near_solid, radius, cs, wall_strength, wall_range_m):
+    """``walk_people``'s second phase, the walls: the summed repulsion (wx, wy) on a body of
+    ``radius`` at (x, y) in cell (pr, pc) of floor f from the wall cells (and the grid's edge)
+    around it, and whether one overlaps it. Returns ``(wx, wy, overlap)``."""
+    _, rows, cols = cells.shape
+    overlap = False
+    wx = 0.0
+    wy = 0.0
+    if near_solid[f, pr, pc]:
+        for rr in range(pr - 1, pr + 2):
+            for cc in range(pc - 1, pc + 2):
+                solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
+                if not solid:
+                    solid = cells[f, rr, cc] == WALL
+                if not solid:
+                    continue
+                qx = min(max(x, cc * cs), (cc + 1) * cs)
+                qy = min(max(y, rr * cs), (rr + 1) * cs)
+                ddx = x - qx
+                ddy = y - qy
+                d = math.hypot(ddx, ddy)
+                if d < 1e-9:
+                    continue
+                if d < radius:
+                    overlap = True
+                w = wall_strength * math.exp((radius - d) / wall_range_m)
+                wx += w * ddx / d
+                wy += w * ddy / d
+    return wx, wy, overlap
+
+
+@njit(cache=True, error_model="numpy")
+def gap_ahead(nbr, k_n, ex, ey, want, x, y, gx, gy, dist, l2):
+    """``walk_people``'s third phase: the free gap (centre distance less ``l2``) to the nearest of
+    the ``k_n`` neighbours in ``nbr`` ahead along the unit direction (ex, ey) whose centre lies
+    within ``l2`` of the line of motion; for a walker (``want``) at (x, y) with goal (gx, gy)
+    ``dist`` away, only neighbours nearer that goal count. ``INF`` where there is none."""
+    gap = INF
+    for q in range(k_n):
+        along = nbr[q, 0] * ex + nbr[q, 1] * ey
+        if along < 0.0:
+            continue
+        if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
+            continue  # right of way: one farther from the goal gives way (see ``nearer_goal``)
+        side = nbr[q, 0] * ey - nbr[q, 1] * ex
+        if abs(side) > l2:
+            continue
+        s = nbr[q, 2] - l2
+        if s < gap:
+            gap = s
+    return gap
+
+
+@njit(cache=True, error_model="numpy")
+def step_into_body(nbr, k_n, mx, my, want, x, y, gx, gy, dist, l2):
+    """Whether the step (mx, my) of the person at (x, y) ends closer than ``l2`` to one of the
+    ``k_n`` neighbours in ``nbr`` that it was not already closer to (for a walker, ``want``, with
+    goal (gx, gy) ``dist`` away: only one nearer that goal)."""
+    for q in range(k_n):
+        ddx = nbr[q, 0] - mx
+        ddy = nbr[q, 1] - my
+        d2 = ddx * ddx + ddy * ddy
+        if d2 < l2 * l2 and d2 < nbr[q, 2] * nbr[q, 2]:
+            if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
+                continue
+            return True
+    return False
+
+
+@njit(cache=True, error_model="numpy")
 def walk_people(
     dt,
     t_s,
@@ -262,85 +480,12 @@ def walk_people(
         pc = min(cols - 1, max(0, int(x / cs)))
         pr = min(rows - 1, max(0, int(y / cs)))
         # --- the wish: a unit direction (ux, uy), or none ------------------------------------
-        want = False
-        ux = 0.0
-        uy = 0.0
-        dist = 0.0
-        stop_at = 0.0
-        gx = x
-        gy = y
-        if tk != T_NONE:
-            gx = target[i, 0]
-            gy = target[i, 1]
-            if tk == T_EXIT:
-                # walk on through the exit, towards its outer edge
-                tc = target_cell[i]
-                gx += exit_dir[f, tc // cols, tc % cols, 0] * 0.5 * cs
-                gy += exit_dir[f, tc // cols, tc % cols, 1] * 0.5 * cs
-            dxt = gx - x
-            dyt = gy - y
-            dist = math.hypot(dxt, dyt)
-            stop_at = follow_distance_m if tk == T_LEADER else (0.0 if tk == T_EXIT else 0.05)
-            arrived = False
-            if tk == T_WAYPOINT or tk == T_DOOR:
-                if dist < 0.45 * cs:
-                    arrived = True
-                    push_memory(memory, memory_head, i, target_cell[i])
-                    if tk == T_DOOR:
-                        # walk on through the doorway instead of stopping in it
-                        ahead = 1.2 * cs
-                        target_kind[i] = T_WAYPOINT
-                        hx = math.cos(heading[i])
-                        hy = math.sin(heading[i])
-                        nx = target[i, 0] + hx * ahead
-                        ny = target[i, 1] + hy * ahead
-                        nc = int(nx / cs)
-                        nr = int(ny / cs)
-                        if 0 <= nr < rows and 0 <= nc < cols and cells[f, nr, nc] != WALL:
-                            target[i, 0] = nx
-                            target[i, 1] = ny
-                            target_cell[i] = nr * cols + nc
-                            progress_dist[i] = INF
-                            progress_t[i] = t_s
-                        else:
-                            target_kind[i] = T_NONE
-                    else:
-                        target_kind[i] = T_NONE
-            if not arrived:
-                if dist + 0.25 < progress_dist[i]:
-                    progress_dist[i] = dist
-                    progress_t[i] = t_s
-                if dist > stop_at and dist > 1e-9:
-                    want = True
-                    ux = dxt / dist
-                    uy = dyt / dist
+        want, ux, uy, dist, stop_at, gx, gy = walk_wish(
+            i, x, y, f, tk, t_s, cs, cells, exit_dir, heading, target, target_kind, target_cell,
+            memory, memory_head, progress_dist, progress_t, follow_distance_m,
+        )  # fmt: skip
         if want:
-            fx = 0.0
-            fy = 0.0
-            reach = int(math.ceil(flame_radius_m / cs))
-            for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
-                for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
-                    if burning[f, rr, cc]:
-                        qx = min(max(x, cc * cs), (cc + 1) * cs)
-                        qy = min(max(y, rr * cs), (rr + 1) * cs)
-                        ddx = x - qx
-                        ddy = y - qy
-                        if ddx * ddx + ddy * ddy > flame_far2:
-                            continue  # certainly outside the radius, whatever hypot's rounding
-                        dd = math.hypot(ddx, ddy)
-                        if dd < flame_radius_m:
-                            w = (flame_radius_m - dd) / flame_radius_m
-                            if dd > 1e-6:
-                                fx += w * ddx / dd
-                                fy += w * ddy / dd
-            if fx != 0.0 or fy != 0.0:
-                # steer round the flames: keep the part of the wish that does not point into them
-                ux += 1.5 * fx
-                uy += 1.5 * fy
-                norm = math.hypot(ux, uy)
-                if norm > 1e-9:
-                    ux /= norm
-                    uy /= norm
+            ux, uy = steer_round_flames(x, y, f, pr, pc, ux, uy, cs, burning, flame_radius_m, flame_far2)
         # --- neighbours within l + v0 T: repulsion, overlap, local density -------------------
         v0 = speed_free[i]
         horizon = l2 + v0 * time_gap_s
@@ -350,65 +495,13 @@ def walk_people(
             i, x, y, f, pr, pc, pos, cells, near_solid, cell_head, cell_next, l2, hz2, reach, radius, cs
         ):
             continue  # standing, and nothing overlaps: no step (the overlap test below, made first)
-        rx = 0.0
-        ry = 0.0
-        overlap = False
-        k_n = 0
-        for rr in range(max(0, pr - reach), min(rows, pr + reach + 1)):
-            for cc in range(max(0, pc - reach), min(cols, pc + reach + 1)):
-                jn = cell_head[(f * rows + rr) * cols + cc]
-                while jn >= 0:
-                    j = jn
-                    jn = cell_next[j]
-                    if j == i:
-                        continue
-                    ddx = x - pos[j, 0]
-                    ddy = y - pos[j, 1]
-                    d2 = ddx * ddx + ddy * ddy
-                    if d2 >= hz2:
-                        continue
-                    d = math.sqrt(d2)
-                    if d < 1e-9:
-                        # coincident: apart along a direction fixed by the pair's order
-                        ang = 0.7 * (i - j)
-                        ddx = math.cos(ang)
-                        ddy = math.sin(ang)
-                    else:
-                        ddx /= d
-                        ddy /= d
-                    if d < l2:
-                        overlap = True
-                    w = nb_strength * math.exp((l2 - d) / nb_range_m)
-                    rx += w * ddx
-                    ry += w * ddy
-                    # kept for the gap ahead: the vector from i to j and the distance
-                    nbr[k_n, 0] = -ddx * d
-                    nbr[k_n, 1] = -ddy * d
-                    nbr[k_n, 2] = d
-                    k_n += 1
-        wx = 0.0
-        wy = 0.0
-        if near_solid[f, pr, pc]:
-            for rr in range(pr - 1, pr + 2):
-                for cc in range(pc - 1, pc + 2):
-                    solid = rr < 0 or cc < 0 or rr >= rows or cc >= cols
-                    if not solid:
-                        solid = cells[f, rr, cc] == WALL
-                    if not solid:
-                        continue
-                    qx = min(max(x, cc * cs), (cc + 1) * cs)
-                    qy = min(max(y, rr * cs), (rr + 1) * cs)
-                    ddx = x - qx
-                    ddy = y - qy
-                    d = math.hypot(ddx, ddy)
-                    if d < 1e-9:
-                        continue
-                    if d < radius:
-                        overlap = True
-                    w = wall_strength * math.exp((radius - d) / wall_range_m)
-                    wx += w * ddx / d
-                    wy += w * ddy / d
-        if not want and not overlap:
+        rx, ry, overlap, k_n = neighbour_repulsion(
+            i, x, y, f, pr, pc, pos, cells, cell_head, cell_next, l2, hz2, reach, nb_strength, nb_range_m, nbr
+        )  # fmt: skip
+        wx, wy, wall_overlap = wall_repulsion(
+            x, y, f, pr, pc, cells, near_solid, radius, cs, wall_strength, wall_range_m
+        )
+        if not want and not overlap and not wall_overlap:
             continue
         ex = ux + rx + wx
         ey = uy + ry + wy
@@ -426,19 +519,7 @@ def walk_people(
         ex /= norm
         ey /= norm
         # --- speed: the gap to the nearest body ahead within the corridor of width 2 l --------
-        gap = INF
-        for q in range(k_n):
-            along = nbr[q, 0] * ex + nbr[q, 1] * ey
-            if along < 0.0:
-                continue
-            if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
-                continue  # right of way: one farther from the goal gives way (see ``nearer_goal``)
-            side = nbr[q, 0] * ey - nbr[q, 1] * ex
-            if abs(side) > l2:
-                continue
-            s = nbr[q, 2] - l2
-            if s < gap:
-                gap = s
+        gap = gap_ahead(nbr, k_n, ex, ey, want, x, y, gx, gy, dist, l2)
         v = min(v0, max(0.0, gap / time_gap_s))
         step = v * dt
         if want and tk != T_EXIT:
@@ -453,19 +534,7 @@ def walk_people(
         if qc < 0 or qr < 0 or qc >= cols or qr >= rows or cells[f, qr, qc] == WALL:
             continue
         # no step into a body that stood apart (a wall's push can turn a step sideways)
-        mx = nx - x
-        my = ny - y
-        blocked = False
-        for q in range(k_n):
-            ddx = nbr[q, 0] - mx
-            ddy = nbr[q, 1] - my
-            d2 = ddx * ddx + ddy * ddy
-            if d2 < l2 * l2 and d2 < nbr[q, 2] * nbr[q, 2]:
-                if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
-                    continue
-                blocked = True
-                break
-        if blocked:
+        if step_into_body(nbr, k_n, nx - x, ny - y, want, x, y, gx, gy, dist, l2):
             continue
         new_pos[i, 0] = nx
         new_pos[i, 1] = ny
