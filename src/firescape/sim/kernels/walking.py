@@ -208,7 +208,7 @@ def nearer_goal(rel_x, rel_y, x, y, gx, gy, dist):
     return math.hypot(gx - x - rel_x, gy - y - rel_y) < dist
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def walk_wish(
     i, x, y, f, tk, t_s, cs, cells, exit_dir, heading, target, target_kind, target_cell, memory,
     memory_head, progress_dist, progress_t, follow_distance_m,
@@ -273,7 +273,7 @@ def walk_wish(
     return want, ux, uy, dist, stop_at, gx, gy
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def steer_round_flames(x, y, f, pr, pc, ux, uy, cs, burning, flame_radius_m, flame_far2):
     """The wish (ux, uy) of a walker at (x, y) in cell (pr, pc) of floor f, bent away from the
     burning cells within ``flame_radius_m`` (``flame_far2``: its square, a little widened); the unit
@@ -308,7 +308,7 @@ def steer_round_flames(x, y, f, pr, pc, ux, uy, cs, burning, flame_radius_m, fla
     return ux, uy
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def neighbour_repulsion(
     i, x, y, f, pr, pc, pos, cells, cell_head, cell_next, l2, hz2, reach, nb_strength, nb_range_m, nbr
 ):  # fmt: skip
@@ -356,7 +356,7 @@ def neighbour_repulsion(
     return rx, ry, overlap, k_n
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def wall_repulsion(x, y, f, pr, pc, cells, near_solid, radius, cs, wall_strength, wall_range_m):
     """``walk_people``'s second phase, the walls: the summed repulsion (wx, wy) on a body of
     ``radius`` at (x, y) in cell (pr, pc) of floor f from the wall cells (and the grid's edge)
@@ -388,7 +388,7 @@ def wall_repulsion(x, y, f, pr, pc, cells, near_solid, radius, cs, wall_strength
     return wx, wy, overlap
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def gap_ahead(nbr, k_n, ex, ey, want, x, y, gx, gy, dist, l2):
     """``walk_people``'s third phase: the free gap (centre distance less ``l2``) to the nearest of
     the ``k_n`` neighbours in ``nbr`` ahead along the unit direction (ex, ey) whose centre lies
@@ -410,7 +410,7 @@ def gap_ahead(nbr, k_n, ex, ey, want, x, y, gx, gy, dist, l2):
     return gap
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def step_into_body(nbr, k_n, mx, my, want, x, y, gx, gy, dist, l2):
     """Whether the step (mx, my) of the person at (x, y) ends closer than ``l2`` to one of the
     ``k_n`` neighbours in ``nbr`` that it was not already closer to (for a walker, ``want``, with
