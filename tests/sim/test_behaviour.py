@@ -466,6 +466,17 @@ def test_invalid_placement_outside_training_is_relocated() -> None:
     assert len(sim.sources) == 3
 
 
+def test_a_relocated_placement_keeps_the_floor_it_was_asked_for() -> None:
+    cfg = SimConfig(fire_sources=8, fire_interval_s=0.0)  # all eight due at t = 0
+    sim = Simulation(two_floors((1, 1)), config=cfg, fire=FireScenario(FireMode.EXTERNAL), training=False)
+    sim.reset(0)
+    asked = [0, 1] * 4
+    moved = [sim.place_fire(floor, 3.5, 1.5) for floor in asked]  # stair doors: invalid, relocated
+    assert [p.outcome for p in moved] == [PlacementOutcome.RELOCATED] * 8
+    assert any(p.floor != floor for p, floor in zip(moved, asked, strict=True))  # some moved floor
+    assert [p.requested for p in moved] == [(floor, 3.5, 1.5) for floor in asked]
+
+
 def test_random_fire_at_start_keeps_clear_of_people() -> None:
     b = generate_building(4, rows=24, cols=30, population_per_floor=10)
     sim = Simulation(b, fire=FireScenario(FireMode.RANDOM))

@@ -764,13 +764,14 @@ class Simulation:
         sx, sy = (
             snap_to_cell_centre(x_m, y_m, cs) if math.isfinite(x_m) and math.isfinite(y_m) else (x_m, y_m)
         )
+        requested = (floor, x_m, y_m)
         outcome = self.placement_outcome(floor, sx, sy)
         if outcome != PlacementOutcome.PLACED and relocate:
             found = self._random_valid_cell()
             if found is not None:
                 floor, sx, sy = found
                 outcome = PlacementOutcome.RELOCATED
-        placement = Placement(floor, sx, sy, outcome, (floor, x_m, y_m))
+        placement = Placement(floor, sx, sy, outcome, requested)
         if outcome.made_fire:
             r, c = int(sy / cs), int(sx / cs)
             self._burning[floor, r, c] = True
