@@ -99,6 +99,10 @@ class EnvConfig:
     max_cycles: int | None = None  # truncate every agent after this many steps (None: only at 300 s)
     navigation_credit: NavigationCredit = NavigationCredit.ONCE_TOWARD_EXIT
     route_features: RouteFeatures = RouteFeatures.NONE
+    # (ours) a scripted strategy's name (firescape.strategies.SCRIPTED) that drives the robots inside
+    # the env's tick loop, so that the env's only agent is ``fire`` (needs fire="adversary"); None:
+    # the robots are agents
+    robot_driver: str | None = None
     rewards: RewardWeights = field(default_factory=RewardWeights)
     sim: SimConfig = field(default_factory=SimConfig)
 
@@ -134,6 +138,19 @@ class EnvConfig:
             raise ConfigError(
                 f"env config key 'max_cycles': expected None or a positive integer, got {self.max_cycles!r}"
             )
+        if self.robot_driver is not None:
+            from firescape.strategies import SCRIPTED
+
+            if self.robot_driver not in SCRIPTED:
+                raise ConfigError(
+                    f"env config key 'robot_driver': unknown scripted strategy {self.robot_driver!r}: "
+                    f"expected one of {', '.join(SCRIPTED)} (or None: the robots are agents)"
+                )
+            if self.fire != FireControl.ADVERSARY:
+                raise ConfigError(
+                    "env config key 'robot_driver': a scripted robot driver leaves the fire agent as the "
+                    f"env's only agent, so it needs fire: adversary, got fire: {self.fire.value}"
+                )
         if not isinstance(self.grid_size, int) or self.grid_size < 8:
             raise ConfigError(f"env config key 'grid_size': expected an integer >= 8, got {self.grid_size!r}")
 

@@ -98,7 +98,10 @@ Arguments (``EnvConfig``)
     render_mode=None|"rgb_array"|"human", max_decision_interval_s=10.0, grid_size=40, max_cycles=None
     (truncate every agent after that many steps, PettingZoo's convention),
     navigation_credit="once_toward_exit"|"paper", route_features="none"|"door_deadlines"|"greedy_plan",
-    rewards=RewardWeights (or a dict), sim=SimConfig (or a dict).
+    robot_driver=None|"none"|"greedy"|"planner"|... (ours, with fire="adversary": a scripted strategy
+    drives the robots inside ``step()``'s tick loop, as the evaluation runner plays it, and ``fire`` is
+    the env's only agent: each step places the due source and plays on to the next one, or to the
+    episode's end), rewards=RewardWeights (or a dict), sim=SimConfig (or a dict).
 
 Version history
     v0: first release.
@@ -124,6 +127,7 @@ from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
 from firescape.sim.simulation import EPISODE_METRICS, EventTally, Simulation
 from firescape.sim.state import Command, PersonStatus
+from firescape.strategies import SCRIPTED
 from firescape.strategies.planner import PlannerSettings, PlannerStrategy
 
 FRAME_S = 0.02  # the paper's frame
@@ -164,17 +168,20 @@ class FirescapeEnv(ParallelEnv):
             FireControl.LEVEL: FireScenario.from_name(cfg.level),
             FireControl.NONE: FireScenario(FireMode.NONE),
         }[cfg.fire]
+        # a scripted robot driver (robot_driver) moves the robots inside step()'s tick loop
+        self._driver = SCRIPTED[cfg.robot_driver]() if cfg.robot_driver is not None else None
         self.sim = Simulation(
             self.building,
             config=cfg.sim,
             fire=mode,
-            robots=True,
+            robots=self._driver.robots_present if self._driver is not None else True,
             population=cfg.population,
             training=cfg.training,
         )
         b = self.building
         self.n_floors = b.n_floors
-        self.robot_agents = [f"robot_{k}" for k in range(self.sim.n_robots)]
+        driven = self._driver is not None
+        self.robot_agents = [] if driven else [f"robot_{k}" for k in range(self.sim.n_robots)]
         self.possible_agents = self.robot_agents + (["fire"] if cfg.fire == FireControl.ADVERSARY else [])
         self.agents: list[str] = []
         self._grid_index, self._static_grid = self._grid_mapping()
@@ -282,7 +289,9 @@ class FirescapeEnv(ParallelEnv):
             )
         if self._planner is not None:
             self._planner.reset(self.sim)
-        if self.config.robot_command == RobotCommandMode.AUTO:
+        if self._driver is not None:
+            self._driver.reset(self.sim)
+        elif self.config.robot_command == RobotCommandMode.AUTO:
             for r in range(self.sim.n_robots):
                 self.sim.set_robot_command(r, Command.EXIT if r == 0 else Command.DOWNSTAIRS)
         obs = self._observations()
@@ -298,6 +307,8 @@ class FirescapeEnv(ParallelEnv):
                 raise ValueError(
                     f"{agent}: no action given (every live agent must send one, even when unused)"
                 )
+        if self._driver is not None:
+            return self._step_driven(actions)
         # check every action before any is applied, so a refused step changes nothing
         learned = self.config.robot_command == RobotCommandMode.LEARNED
         robot_moves = []
@@ -345,6 +356,32 @@ class FirescapeEnv(ParallelEnv):
             posthumous = EventTally(self._tally_weights, self._pending, self._live, self._group_total, True)
             while not sim.done:
                 sim.advance(tally=posthumous)
+        return self._end_step()
+
+    def _step_driven(self, actions: dict[str, Any]):
+        """``step`` with a scripted robot driver: place the due source, then run the driver's loop
+        (the evaluation runner's: ``act`` before each stretch of ticks, every event tick seen) until
+        the next source is due or the episode ends, summing the fire agent's rewards of every tick."""
+        sim = self.sim
+        fire_move = (
+            _discrete("fire", actions["fire"], "floor", self.n_floors),
+            _vector("fire", actions["fire"], "position", 2),
+        )
+        if sim.fire_due:
+            self._place_fire(*fire_move)
+        driver = self._driver
+        next_act = getattr(driver, "ticks_to_next_act", None)
+        tally = EventTally(self._tally_weights, self._pending, self._live, self._group_total)
+        while not (sim.done or sim.fire_due):
+            driver.act(sim)
+            sim.advance(max_ticks=next_act(sim) if next_act is not None else 1)
+            if sim.had_events:
+                sim.tally_last_tick(tally)
+        return self._end_step()
+
+    def _end_step(self):
+        """The step's observations, rewards, terminations, truncations and infos (both step loops)."""
+        sim = self.sim
         self._cycles += 1
         cut = not sim.done and self.config.max_cycles is not None and self._cycles >= self.config.max_cycles
         ended = sim.done or cut

@@ -121,7 +121,10 @@ class FireScenario:
 
     @property
     def label(self) -> str:
-        return self.level.name if self.level is not None else self.mode.value
+        """The level's name, else ``extra["label"]`` (a fire agent's level name), else the mode's."""
+        if self.level is not None:
+            return self.level.name
+        return str(self.extra.get("label", self.mode.value))
 
 
 _LEVEL_KEYS = {

@@ -906,6 +906,12 @@ class Simulation:
         self.t_s = self.tick * cfg.dt_s
         return n
 
+    def tally_last_tick(self, tally: EventTally) -> None:
+        """Add the last tick's event rewards to ``tally`` (``kernels.tally_events``), for a caller
+        that advances without a tally (so that every event tick stops ``advance``, as the runner's
+        loop does) and still needs the rewards; call it after each ``advance`` with ``had_events``."""
+        self._tally(tally)
+
     def _tally(self, tally: EventTally) -> None:
         K.tally_events(
             tally.weights,
