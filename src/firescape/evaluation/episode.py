@@ -12,6 +12,7 @@ from typing import Any
 from firescape.building.model import Building
 from firescape.env.rewards import group_reward, resolved_weights
 from firescape.policies import make_strategy
+from firescape.policies.fire_agent_names import is_fire_agent_level
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireScenario, LevelError
 from firescape.sim.simulation import Simulation
@@ -35,7 +36,13 @@ class Episode:
 
 
 def level_scenario(level: str) -> FireScenario:
-    """``FireScenario.from_name`` with an unreadable shipped level reported as a LevelError."""
+    """``FireScenario.from_name`` with an unreadable shipped level reported as a LevelError; a
+    ``fire-agent:NAME`` level (:mod:`firescape.policies.fire_agents`) is external fire placed by that
+    trained fire agent."""
+    if is_fire_agent_level(level):
+        from firescape.policies.fire_agents import fire_agent_scenario  # brings torch
+
+        return fire_agent_scenario(level)
     try:
         return FireScenario.from_name(level)
     except LevelError:
@@ -70,11 +77,19 @@ def new_simulation(
     reward: str = "optimized",
 ) -> Any:
     """The ``Simulation`` a scripted strategy's episodes run on, or, for a learned strategy, its
-    ``LearnedEpisodes`` (the policy bound to a ``FirescapeEnv`` of this run; checks its shapes)."""
+    ``LearnedEpisodes`` (the policy bound to a ``FirescapeEnv`` of this run; checks its shapes); against
+    a fire agent (a ``fire-agent:NAME`` level) a scripted strategy's ``FireAgentEpisodes`` (the env with
+    the strategy as its robot driver and the fire agent as its only agent)."""
     made = make_strategy(strategy)
     if hasattr(made, "bind"):  # a learned strategy plays through FirescapeEnv
         level_scenario(level)  # a bad level is reported as for the scripted strategies
         return made.bind(building, level, population=population, config=config, reward=reward)
+    if is_fire_agent_level(level):
+        from firescape.policies.fire_agents import FireAgentEpisodes
+
+        return FireAgentEpisodes(
+            strategy, building, level, population=population, config=config, reward=reward
+        )
     robots = made.robots_present
     return Simulation(
         building, config=config, fire=level_scenario(level), robots=robots, population=population

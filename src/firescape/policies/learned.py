@@ -37,6 +37,7 @@ from firescape.building.model import Building
 from firescape.env import episode_metrics
 from firescape.env.config import EnvConfig
 from firescape.env.firescape_env import FirescapeEnv
+from firescape.policies.fire_agents import _IDLE_FIRE, is_fire_agent_level
 from firescape.policies.shipped import is_shipped_name, shipped_policy_path
 from firescape.rl.policy_runtime import (
     DETERMINISTIC_SUFFIX,
@@ -146,8 +147,21 @@ class LearnedEpisodes:
     ) -> None:
         self.strategy = strategy
         policy = strategy.policy
-        if level == "random":
-            fire: dict[str, Any] = {"fire": "random"}
+        self.fire_agent = None
+        if is_fire_agent_level(level):
+            # a trained fire agent places the sources (firescape.policies.fire_agents)
+            from firescape.policies.fire_agents import _load, fire_env_kwargs
+
+            self.fire_agent, fire_deterministic = _load(level)
+            fire: dict[str, Any] = fire_env_kwargs(self.fire_agent)
+            if "grid_size" in fire and policy.env.get("grid_size") not in (None, fire["grid_size"]):
+                raise LearnedStrategyError(
+                    f"{policy.path}: grid size {policy.env.get('grid_size')} differs from the fire agent's "
+                    f"({fire['grid_size']}, {self.fire_agent.path})"
+                )
+            fire.pop("grid_size", None)
+        elif level == "random":
+            fire = {"fire": "random"}
         elif level == "none":
             fire = {"fire": "none"}
         else:
@@ -196,6 +210,13 @@ class LearnedEpisodes:
                 f"(the policy was trained with {trained})"
             )
         self.n_people = sim.n_people
+        self.fire_player = None
+        if self.fire_agent is not None:
+            from firescape.policies.fire_agents import check_fire_shape
+            from firescape.rl.fire_agent import FireAgentPlayer
+
+            check_fire_shape(self.fire_agent, self.env, level)
+            self.fire_player = FireAgentPlayer(self.fire_agent, deterministic=fire_deterministic)
 
     def play(self, seed: int):
         """Play one episode; returns ``(EpisodeResult, group_return)``."""
@@ -228,7 +249,7 @@ class LearnedEpisodes:
 
     def _play(self, seed: int, started: Any):
         env, policy = self.env, self.strategy.policy
-        obs, _ = env.reset(seed=int(seed))
+        obs, infos = env.reset(seed=int(seed))
         if started is not None:
             started(env.sim)
         actor = PolicyActor(
@@ -238,11 +259,18 @@ class LearnedEpisodes:
             pad_at=self._pad_at,
             pad=self._pad,
         )
-        actor.reset(env.agents, seed)
-        infos: dict[str, Any] = {}
+        actor.reset(env.robot_agents, seed)
+        fire = self.fire_player
+        if fire is not None:
+            fire.reset(seed)
         with policy.session():
             while env.agents:
-                obs, _, _, _, infos = env.step(actor.act(obs, list(env.agents)))
+                robots = [a for a in env.agents if a != "fire"]
+                actions = actor.act(obs, robots) if robots else {}
+                if "fire" in env.agents:
+                    need = infos["fire"]["needs_action"]
+                    actions["fire"] = fire.act(obs["fire"]) if need else dict(_IDLE_FIRE)
+                obs, _, _, _, infos = env.step(actions)
         episode = next((m for m in map(episode_metrics, infos.values()) if m is not None), None)
         group_return = float(episode["group_return"]) if episode is not None else float(env._group_return)
         return env.sim.result(), group_return

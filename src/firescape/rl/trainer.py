@@ -12,6 +12,7 @@ run folder holds:
                                 normalisers, RNG, counters; ``torch.load(weights_only=True)``)
 ``tensorboard/``                robot scalars with ML-Agents' names; ``tensorboard/fire/`` the adversary's
 ``policy.pt`` / ``policy.onnx`` the final robot policy (:mod:`firescape.rl.policy_io`)
+``fire_agent.pt``               against the adversary, its co-trained fire agent (:mod:`.fire_agent`)
 
 Checkpoints are taken at update boundaries (every robot update; against the adversary, every generator
 update): at the first boundary (so that even a short run can be continued), then every
@@ -51,6 +52,13 @@ from firescape.rl.buffer import DecisionLog, GroupSegment, RobotBuffer
 from firescape.rl.config import TrainConfig, load_train_config
 from firescape.rl.demos import BehavioralCloning
 from firescape.rl.export import export_onnx
+from firescape.rl.fire_agent import (
+    CO_TRAINED,
+    FIRE_AGENT_FILE,
+    fire_agent_dict,
+    fire_env_settings,
+    save_fire_agent,
+)
 from firescape.rl.models import (
     FireActorCritic,
     ObsSpec,
@@ -577,11 +585,17 @@ class Trainer:
             raise RunFolderError(f"{path}: checkpoint does not match this run's config ({exc})") from None
 
     def export(self) -> None:
-        """Write ``policy.pt`` and, when ONNX export is installed, ``policy.onnx``."""
+        """Write ``policy.pt`` and, when ONNX export is installed, ``policy.onnx``; against the
+        adversary also its co-trained fire agent, ``fire_agent.pt`` (:mod:`firescape.rl.fire_agent`)."""
         path = self.run_dir / "policy.pt"
         save_torch(policy_dict(self.actor, _policy_env(self.cfg), self.step), path)
         with contextlib.suppress(ImportError):  # onnx (the export extra) not installed
             export_onnx(path, self.run_dir / "policy.onnx")
+        if self.fire_model is not None:
+            fire = fire_agent_dict(
+                self.fire_model, fire_env_settings(self.cfg.env), self.step, trained_against=CO_TRAINED
+            )
+            save_fire_agent(fire, self.run_dir / FIRE_AGENT_FILE)
 
 
 def _scaler_state(scaler: ReturnScaler) -> dict[str, Any]:
