@@ -120,6 +120,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     _add_run_parser(sub)
     _add_train_parser(sub)
+    _add_train_fire_parser(sub)
     _add_record_demos_parser(sub)
     _add_ship_policy_parser(sub)
     _add_curves_parser(sub)
@@ -232,6 +233,74 @@ def _add_train_parser(sub) -> None:
     group.add_argument("--force", action="store_true", help="delete an existing run folder and start again")
     tr.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     tr.set_defaults(handler=_cmd_train)
+
+
+def _add_train_fire_parser(sub) -> None:
+    """The ``train-fire`` command."""
+    tf = sub.add_parser(
+        "train-fire",
+        help="train a fire agent (the paper's adversary, PPO on eq. 10) against a fixed robot strategy",
+        description=(
+            "Train a fire agent from a config (configs/train/fire_greedy.yaml) against fixed robots: a "
+            "scripted strategy (none, greedy, planner, ...) or a robot policy (a shipped policy's name or a "
+            "path). Results go to RESULTS/ID/: config.yaml, checkpoints/, tensorboard/ and fire_agent.pt, "
+            "which plays as the fire mode --level fire-agent:RESULTS/ID. --resume continues exactly from the "
+            "newest checkpoint."
+        ),
+    )
+    tf.add_argument("config", metavar="CONFIG", help="a fire-agent training config YAML")
+    tf.add_argument(
+        "--against", metavar="NAME", help="the robots: a scripted strategy or a policy (overrides the config)"
+    )
+    tf.add_argument("--run-id", required=True, metavar="ID", help="the run's name: results go to RESULTS/ID/")
+    tf.add_argument(
+        "--results", default="results", metavar="DIR", help="where run folders go (default: results)"
+    )
+    tf.add_argument("--seed", type=_non_negative_int, metavar="S", help="override the config's seed")
+    tf.add_argument("--num-envs", type=_positive_int, metavar="N", help="override the number of envs")
+    tf.add_argument("--max-steps", type=_positive_int, metavar="N", help="override the number of steps")
+    group = tf.add_mutually_exclusive_group()
+    group.add_argument(
+        "--resume", action="store_true", help="continue an existing run from its newest checkpoint"
+    )
+    group.add_argument("--force", action="store_true", help="delete an existing run folder and start again")
+    tf.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
+    tf.set_defaults(handler=_cmd_train_fire)
+
+
+def _cmd_train_fire(args: argparse.Namespace) -> int:
+    from firescape.policies.shipped import is_shipped_name, shipped_policy_path
+    from firescape.rl.fire_trainer import train_fire
+    from firescape.rl.trainer import RunFolderError
+    from firescape.sim.config import ConfigError
+
+    def resolve(name: str) -> str:
+        return str(shipped_policy_path(name)) if is_shipped_name(name) else name
+
+    run_dir = Path(args.results) / args.run_id
+    try:
+        train_fire(
+            args.config,
+            run_dir,
+            against=args.against,
+            seed=args.seed,
+            max_steps=args.max_steps,
+            num_envs=args.num_envs,
+            resume=args.resume,
+            force=args.force,
+            progress=not args.no_progress,
+            resolve_policy=resolve,
+        )
+    except (ConfigError, RunFolderError, ValueError) as exc:  # ShippedPolicyMissing, a bad policy
+        raise UsageError(str(exc)) from None
+    except OSError as exc:
+        raise UsageError(f"--results {args.results}: cannot write the run folder {run_dir} ({exc})") from None
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted; continue with --resume ({run_dir})", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    print(f"trained fire agent: {run_dir / 'fire_agent.pt'} (play it with --level fire-agent:{run_dir})")
+    print(f"TensorBoard: tensorboard --logdir {run_dir / 'tensorboard'}")
+    return 0
 
 
 def _add_record_demos_parser(sub) -> None:
