@@ -123,6 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_train_fire_parser(sub)
     _add_record_demos_parser(sub)
     _add_ship_policy_parser(sub)
+    _add_ship_fire_agent_parser(sub)
     _add_curves_parser(sub)
     _add_export_parser(sub)
     _add_experiment_parser(sub)
@@ -392,6 +393,71 @@ def _add_ship_policy_parser(sub) -> None:
     )
     ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     ship.set_defaults(handler=_cmd_ship_policy)
+
+
+def _add_ship_fire_agent_parser(sub) -> None:
+    """The ``ship-fire-agent`` command."""
+    ship = sub.add_parser(
+        "ship-fire-agent",
+        help="ship a trained fire agent in the package, usable as --level fire-agent:NAME",
+        description=(
+            "Evaluate the run's fire agent as the fire mode beside random fire (survival, global health, "
+            "deaths, h per strategy) and copy it with its card (what it was trained against, env settings, "
+            "steps, reward curve, commit, evaluation) into the package's fire agents "
+            "(FIRESCAPE_FIRE_AGENT_DIR overrides where)."
+        ),
+    )
+    ship.add_argument("run", metavar="RUN_FOLDER", help="a train-fire (or ARLR train) run folder")
+    ship.add_argument("--name", required=True, metavar="NAME", help="the fire agent's name")
+    ship.add_argument("--note", default="", metavar="TEXT", help="what to know before using it (in its card)")
+    ship.add_argument(
+        "--eval-episodes", type=_positive_int, default=20, metavar="N", help="episodes per cell (default: 20)"
+    )
+    ship.add_argument(
+        "--strategies",
+        nargs="+",
+        default=["none", "greedy", "planner"],
+        metavar="S",
+        help="(default: none greedy planner)",
+    )
+    ship.add_argument(
+        "--seed",
+        type=_non_negative_int,
+        default=SELECTION_SEEDS.start,
+        metavar="S",
+        help=f"first seed of the evaluation (default: {SELECTION_SEEDS.start}, the selection seeds)",
+    )
+    ship.add_argument("--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)")
+    ship.add_argument(
+        "--commit", metavar="SHA", help="the commit the run was trained at (default: this checkout's HEAD)"
+    )
+    ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
+    ship.set_defaults(handler=_cmd_ship_fire_agent)
+
+
+def _cmd_ship_fire_agent(args: argparse.Namespace) -> int:
+    from firescape.evaluation.fire_shipping import ship_fire_agent
+
+    try:
+        folder = ship_fire_agent(
+            args.run,
+            args.name,
+            note=args.note,
+            episodes=args.eval_episodes,
+            strategies=args.strategies,
+            seed=args.seed,
+            workers=args.workers,
+            progress=not args.no_progress,
+            commit=args.commit,
+        )
+    except (ValueError, OSError) as exc:
+        raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted; nothing shipped", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    print((folder / "card.md").read_text(encoding="utf-8"))
+    print(f"shipped fire agent {args.name}: {folder / 'fire_agent.pt'} (--level fire-agent:{args.name})")
+    return 0
 
 
 def _add_curves_parser(sub) -> None:
