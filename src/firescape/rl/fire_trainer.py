@@ -236,10 +236,12 @@ class FireTrainer:
         *,
         progress: bool = True,
         resolve_policy: Callable[[str], str] | None = None,
+        on_update: Callable[[FireTrainer], None] | None = None,
     ) -> None:
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.progress = progress
+        self.on_update = on_update
         torch.set_num_threads(cfg.torch_threads)
         torch.manual_seed(cfg.seed)
         check_training_envs(cfg.num_envs)
@@ -432,6 +434,8 @@ class FireTrainer:
         w.add_scalar("Policy/Learning Rate", stats.learning_rate, self.step)
         w.add_scalar("Policy/Beta", stats.beta, self.step)
         w.add_scalar("Policy/Epsilon", stats.epsilon, self.step)
+        if self.on_update is not None:
+            self.on_update(self)
         if not final and (self.step >= self.next_checkpoint or self.env_epoch == 0):
             while self.next_checkpoint <= self.step:
                 self.next_checkpoint += cfg.checkpoint_interval
@@ -545,13 +549,14 @@ def train_fire(
     force: bool = False,
     progress: bool = True,
     resolve_policy: Callable[[str], str] | None = None,
+    on_update: Callable[[FireTrainer], None] | None = None,
 ) -> Path:
     """Train a fire agent from ``config`` (a YAML path or a :class:`FireTrainConfig`) into ``run_dir``.
 
     ``against``, ``seed``, ``max_steps`` and ``num_envs`` override the config. An existing run folder
     needs ``resume`` (continue from its newest checkpoint with its saved config; only ``max_steps`` may
     change) or ``force`` (start again). ``resolve_policy`` maps a robot policy's name (a shipped one) to
-    its path."""
+    its path; ``on_update(trainer)`` is called after every update (tests, tools)."""
     if resume and force:
         raise RunFolderError("choose --resume or --force, not both")
     run_dir = Path(run_dir)
@@ -584,7 +589,7 @@ def train_fire(
             cfg = cfg.replace(**changes)
     run_dir.mkdir(parents=True, exist_ok=True)
     write_text_atomic(saved, yaml.safe_dump(cfg.to_dict(), sort_keys=False))
-    trainer = FireTrainer(cfg, run_dir, progress=progress, resolve_policy=resolve_policy)
+    trainer = FireTrainer(cfg, run_dir, progress=progress, resolve_policy=resolve_policy, on_update=on_update)
     ckpt = latest_checkpoint(run_dir) if resume else None
     if ckpt is not None:
         trainer.load_checkpoint(ckpt)
