@@ -89,7 +89,10 @@ def _add_episode_args(parser: argparse.ArgumentParser) -> None:
         ),
     )
     parser.add_argument(
-        "--level", default="L3", metavar="LEVEL", help="L1..L5, random, none, or a level file (default: L3)"
+        "--level",
+        default="L3",
+        metavar="LEVEL",
+        help="L1..L5, random, none, a level file, or fire-agent:NAME (a trained fire agent) (default: L3)",
     )
     parser.add_argument(
         "--seed", type=_non_negative_int, default=0, metavar="N", help="the seed (default: 0)"
@@ -166,7 +169,10 @@ def _add_run_parser(sub) -> None:
         nargs="+",
         default=["L3"],
         metavar="LEVEL",
-        help="one or more of L1..L5, random, none, or a level file (default: L3)",
+        help=(
+            "one or more of L1..L5, random, none, a level file, or fire-agent:NAME (a shipped fire agent or "
+            "the path of a fire_agent.pt or run folder) (default: L3)"
+        ),
     )
     run.add_argument(
         "--episodes",

@@ -42,8 +42,13 @@ from firescape.building import default_building, load_building
 from firescape.evaluation.runner import EpisodeRun
 from firescape.evaluation.shipping import _machine, _number, git_commit, training_wall_time
 from firescape.policies.fire_agents import CARD_FILE, CARD_MD_FILE, FIRE_AGENT_PREFIX, shipped_fire_agent_dir
-from firescape.rl.fire_agent import FIRE_AGENT_FILE, FireAgentFileError, _resolve, load_fire_agent
-from firescape.rl.policy_io import CHECKPOINT_FORMAT
+from firescape.rl.fire_agent import (
+    FIRE_AGENT_FILE,
+    FireAgentFileError,
+    _resolve,
+    fire_agent_dict,
+    load_fire_agent,
+)
 from firescape.seeds import SELECTION_SEEDS
 
 CARD_FORMAT = "firescape-fire-agent-card v1"
@@ -56,18 +61,22 @@ class ShipFireAgentError(ValueError):
     """A run folder or name that cannot be shipped; the message says why."""
 
 
-def _agent_bytes(run_dir: Path) -> tuple[bytes, str]:
-    """The fire-agent file's bytes (the run's ``fire_agent.pt``, else re-saved from its newest
-    checkpoint) and where they came from, relative to the run folder."""
+def _agent_bytes(run_dir: Path, agent: Any) -> tuple[bytes, str]:
+    """The fire-agent file's bytes (the run's ``fire_agent.pt``, byte for byte, else the loaded agent
+    of its newest checkpoint saved as one) and where they came from, relative to the run folder."""
     file = _resolve(run_dir)
     if file.name == FIRE_AGENT_FILE:
         return file.read_bytes(), file.name
-    data = torch.load(file, map_location="cpu", weights_only=True)
-    if isinstance(data, dict) and data.get("format") == CHECKPOINT_FORMAT and "fire_agent" in data:
-        buf = io.BytesIO()
-        torch.save(data["fire_agent"], buf)
-        return buf.getvalue(), str(file.relative_to(run_dir))
-    raise ShipFireAgentError(f"{run_dir}: no {FIRE_AGENT_FILE} to ship (finish or --resume the run first)")
+    data = fire_agent_dict(
+        agent.model,
+        agent.env,
+        agent.step,
+        trained_against=agent.trained_against,
+        decisions=agent.decisions if agent.decisions >= 0 else None,
+    )
+    buf = io.BytesIO()
+    torch.save(data, buf)
+    return buf.getvalue(), str(file.relative_to(run_dir))
 
 
 def reward_curve(run_dir: str | Path) -> list[dict[str, Any]]:
@@ -108,6 +117,7 @@ def _evaluate(
     seed: int,
     workers: int,
     progress: bool,
+    population: int | None,
 ) -> list[dict[str, Any]]:
     level = FIRE_AGENT_PREFIX + str(agent_path)
     rows = EpisodeRun(
@@ -115,6 +125,7 @@ def _evaluate(
         list(strategies),
         [level, "random"],
         range(seed, seed + episodes),
+        population=population,
         workers=workers,
         progress=progress,
     ).run()
@@ -196,16 +207,16 @@ def ship_fire_agent(
         raise ShipFireAgentError(f"--name {name!r}: expected a plain folder name (no '/', ':')")
     try:
         agent = load_fire_agent(run_dir)
-        data, source = _agent_bytes(run_dir)
+        data, source = _agent_bytes(run_dir, agent)
     except FireAgentFileError as exc:
         raise ShipFireAgentError(str(exc)) from None
     config_file = run_dir / "config.yaml"
     config = yaml.safe_load(config_file.read_text(encoding="utf-8")) if config_file.is_file() else {}
     building_file = agent.env.get("building")
     building = load_building(building_file) if building_file else default_building()
-    rows = _evaluate(
-        agent.path, f"{FIRE_AGENT_PREFIX}{name}", building, strategies, episodes, seed, workers, progress
-    )
+    label = f"{FIRE_AGENT_PREFIX}{name}"
+    population = agent.env.get("population")
+    rows = _evaluate(agent.path, label, building, strategies, episodes, seed, workers, progress, population)
     checkpoints = sorted((run_dir / "checkpoints").glob("step-*.pt"))
     updates = None
     wall = None
