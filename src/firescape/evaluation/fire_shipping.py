@@ -222,7 +222,9 @@ def ship_fire_agent(
     wall = None
     if checkpoints:
         ck = torch.load(checkpoints[-1], map_location="cpu", weights_only=True)
-        updates = int(ck.get("updates", 0)) if isinstance(ck, dict) else None
+        # the fire agent's updates: a robot trainer's checkpoint (ARLR) counts them as fire_updates
+        key = "fire_updates" if isinstance(ck, dict) and "fire_updates" in ck else "updates"
+        updates = int(ck.get(key, 0)) if isinstance(ck, dict) else None
         wall = round(float(ck.get("wall_time_s", 0.0)), 1) if isinstance(ck, dict) else None
     if wall is None:
         wall, _, _ = training_wall_time(run_dir)

@@ -1074,11 +1074,16 @@ class Simulation:
     def resample_future(self, seed: int, *, sources: bool = True) -> None:
         """Give this simulation (a fork, say) a future of its own from ``seed``: new fire-spread and
         behaviour draws and, for a level with ``sources``, its sources still to come at random valid
-        cells of random floors (as random fire places them). The past and the present are kept."""
+        cells of random floors (as random fire places them); with external fire (a fire agent's) and
+        ``sources``, every source still to come is drawn so. The past and the present are kept."""
         rng = np.random.default_rng([int(seed), 0xF0F0])
         self._rng = rng
         self._fire_seed = int(rng.integers(2**62))
         self._kernel_seed = int(rng.integers(2**62))
+        if sources and self.fire.mode == FireMode.EXTERNAL:
+            # the sources still to come are a fire agent's, unknown ahead: drawn as random fire draws them
+            # (at the same times); a fork in EXTERNAL mode would otherwise wait for place_fire forever
+            self.fire = FireScenario(FireMode.RANDOM)
         level = self.fire.level
         if (
             sources

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from firescape.sim.fire import FireMode
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import PersonStatus
 from firescape.strategies.planner import PlannerSettings, PlannerStrategy
@@ -72,6 +73,14 @@ class LookaheadStrategy:
         self.expected_score = float("nan")  # the chosen plan's score at the last decision
 
     def reset(self, sim: Simulation) -> None:
+        if sim.fire.mode == FireMode.EXTERNAL and (
+            self.settings.futures == 0 or not self.settings.resample_sources
+        ):
+            raise ValueError(
+                f"{self.name}: against external fire (a fire agent) the sources still to come are not "
+                "known, so rollouts on the true future (lookahead-oracle) or with the sources kept cannot be "
+                "played; 'lookahead' draws them at random"
+            )
         self.planner.reset(sim)
         self._chosen: dict[int, _Target] = {}
         self._plan_tick = 0
