@@ -168,3 +168,44 @@ def test_a_shipped_fire_agent_has_its_card_and_plays_by_its_name(tmp_path, monke
     )
     shipped = card["evaluation"]["rows"][0]
     assert shipped["survival_pct"] == pytest.approx(100 * sum(r["survival_rate"] for r in rows) / 2, abs=1e-3)
+
+
+def test_an_arlr_runs_co_trained_fire_agent_ships_and_plays_by_its_name(tmp_path, monkeypatch):
+    from firescape.evaluation.fire_shipping import ship_fire_agent
+    from firescape.policies.fire_agents import load_fire_agent_card
+    from firescape.rl.config import TrainConfig
+    from firescape.rl.trainer import train
+
+    monkeypatch.setenv("FIRESCAPE_FIRE_AGENT_DIR", str(tmp_path / "shipped"))
+    cfg = TrainConfig.from_dict(
+        {
+            "env": {"fire": "adversary", "population": PEOPLE},
+            "robots": {
+                "batch_size": 64,
+                "buffer_size": 96,
+                "time_horizon": 8,
+                "network": {"hidden_units": 32, "num_layers": 1, "memory_size": 16, "sequence_length": 4},
+            },
+            "fire": {"batch_size": 16, "network": {"hidden_units": 16, "num_layers": 1}},
+            "adversarial": {"solver_updates_per_generator_update": 1},
+            "num_envs": 2,
+            "workers": 0,
+            "max_steps": 96,
+            "seed": 2,
+        }
+    )
+    run = train(cfg, tmp_path / "arlr", progress=False)
+    ship_fire_agent(run, "arlr-adversary", episodes=1, strategies=["none"], progress=False)
+    card = load_fire_agent_card("arlr-adversary")
+    assert card["trained_against"] == "co-trained"
+    newest = sorted((run / "checkpoints").glob("step-*.pt"), key=lambda p: int(p.stem.split("-")[1]))[-1]
+    assert card["training"]["updates"] == torch.load(newest, weights_only=True)["fire_updates"] >= 1
+    rows = run_episodes(
+        default_building(),
+        ["greedy"],
+        ["fire-agent:arlr-adversary"],
+        range(1),
+        population=PEOPLE,
+        progress=False,
+    )
+    assert rows[0]["level"] == "fire-agent:arlr-adversary"
