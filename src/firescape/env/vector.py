@@ -50,7 +50,8 @@ Workers
     contiguous slice of the envs and steps them when the batch steps. Actions are checked in this
     process before any env moves, so a bad action changes nothing. ``worker_info()`` lists each
     slice's process id, env indices and Numba thread count. Call ``close()`` (or use the batch as a
-    context manager) to stop the workers.
+    context manager) to stop the workers. :mod:`firescape.env.ray_vector` puts the slices on Ray
+    actors instead (a local Ray or a cluster; a dead actor is replaced).
 """
 
 from __future__ import annotations
@@ -85,7 +86,7 @@ def vector_env(
 ) -> VectorEnv:
     """``num_envs`` envs built from ``config`` (an EnvConfig) or from ``kwargs`` (the keyword arguments
     of ``firescape.parallel_env``), stepped in this process (``workers=0``) or spread over ``workers``
-    subprocesses."""
+    subprocesses (on Ray actors: :func:`firescape.env.ray_vector.ray_vector_env`)."""
     return VectorEnv(num_envs, workers=workers, seed=seed, config=config, **kwargs)
 
 
@@ -129,8 +130,13 @@ class _Batch:
 
     # ------------------------------------------------------------------ commands
     def reset(self, base_seed: int) -> dict[str, Any]:
+        return self.restart(base_seed, [0] * len(self.envs))
+
+    def restart(self, base_seed: int, episodes: list[int]) -> dict[str, Any]:
+        """Start env j of the slice at its ``episodes[j]``-th episode of ``base_seed`` (``reset`` starts
+        them all at 0; a worker that takes over a dead one's slice starts them where it left off)."""
         self.base_seed = int(base_seed)
-        self.episodes = [0] * len(self.envs)
+        self.episodes = [int(k) for k in episodes]
         out = self._empty()
         for j, env in enumerate(self.envs):
             obs, infos = env.reset(seed=self._seed_of(j))
@@ -376,17 +382,24 @@ class VectorEnv:
         if self.workers == 0:
             self._local = _Batch(self.config, list(range(self.num_envs)))
         else:
-            context = multiprocessing.get_context("spawn")
-            slices = [s.tolist() for s in np.array_split(np.arange(self.num_envs), self.workers)]
-            try:
-                with _ChildEnvironment(NUMBA_NUM_THREADS="1"):  # before the child imports numba
-                    for indices in slices:
-                        self._remotes.append(_Remote(context, self.config, indices))
-                for w, remote in enumerate(self._remotes):
-                    remote.receive(w)
-            except BaseException:
-                self.close()
-                raise
+            self._start_workers(self.slices())
+
+    def slices(self) -> list[list[int]]:
+        """The env indices of each worker: ``workers`` contiguous slices, as even as can be."""
+        return [s.tolist() for s in np.array_split(np.arange(self.num_envs), max(1, self.workers))]
+
+    def _start_workers(self, slices: list[list[int]]) -> None:
+        """One worker process per slice ('spawn', one Numba thread each); a backend overrides this."""
+        context = multiprocessing.get_context("spawn")
+        try:
+            with _ChildEnvironment(NUMBA_NUM_THREADS="1"):  # before the child imports numba
+                for indices in slices:
+                    self._remotes.append(_Remote(context, self.config, indices))
+            for w, remote in enumerate(self._remotes):
+                remote.receive(w)
+        except BaseException:
+            self.close()
+            raise
 
     # ------------------------------------------------------------------ spaces
     def observation_space(self, agent: str) -> gymnasium.Space:
