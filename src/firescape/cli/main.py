@@ -221,6 +221,18 @@ def _add_train_parser(sub) -> None:
     tr.add_argument(
         "--workers", type=_non_negative_int, metavar="K", help="override the env worker processes"
     )
+    tr.add_argument(
+        "--backend",
+        choices=["process", "ray"],
+        help="where the env workers run: worker processes (the default) or Ray actors (pip install "
+        "'firescape[cluster]'); the same results either way",
+    )
+    tr.add_argument(
+        "--ray-address",
+        metavar="ADDR",
+        help="with --backend ray: a Ray cluster's address ('auto', HOST:6379, ray://HOST:10001); "
+        "without it, a local Ray of --workers CPUs is started and stopped",
+    )
     tr.add_argument("--max-steps", type=_positive_int, metavar="N", help="override the number of steps")
     tr.add_argument(
         "--summary-freq", type=_positive_int, metavar="N", help="override the steps between summaries"
@@ -863,6 +875,8 @@ def _cmd_train(args: argparse.Namespace) -> int:
             num_envs=args.num_envs,
             workers=args.workers,
             summary_freq=args.summary_freq,
+            backend=args.backend,
+            ray_address=args.ray_address,
             resume=args.resume,
             force=args.force,
             progress=not args.no_progress,

@@ -9,7 +9,9 @@ and the key path)::
     adversarial:
       solver_updates_per_generator_update: 4
     num_envs: 16               # envs stepped together (firescape.vector_env)
-    workers: 2                 # env worker processes (0 = in the trainer's process)
+    workers: 2                 # env workers (0 = in the trainer's process)
+    workers_backend: process   # process (worker processes) | ray (Ray actors: firescape.env.ray_vector)
+    ray_address: null          # with ray: null = a local Ray of `workers` CPUs; else a cluster's address
     max_steps: 500000          # env steps summed over envs (one step = one decision of every live robot)
     checkpoint_interval: 20000 # steps between checkpoints (taken at the next update)
     keep_checkpoints: 5
@@ -28,6 +30,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from dataclasses import dataclass, field
+from enum import Enum
 from typing import Any
 
 from firescape._strict import load_dataclass
@@ -38,12 +41,21 @@ from firescape.seeds import MAX_TRAINING_ENVS
 from firescape.sim.config import ConfigError
 
 __all__ = [
+    "WorkersBackend",
     "BehavioralCloningSettings",
     "TrainerSettings",
     "AdversarialSettings",
     "TrainConfig",
     "load_train_config",
 ]
+
+
+class WorkersBackend(Enum):
+    """Where the env workers run: worker processes on this machine, or Ray actors (a local Ray or a
+    cluster; same arrays, and a worker that dies is replaced: :mod:`firescape.env.ray_vector`)."""
+
+    PROCESS = "process"
+    RAY = "ray"
 
 
 @dataclass(frozen=True)
@@ -193,6 +205,8 @@ class TrainConfig:
     adversarial: AdversarialSettings = field(default_factory=AdversarialSettings)
     num_envs: int = 16
     workers: int = 2
+    workers_backend: WorkersBackend = WorkersBackend.PROCESS
+    ray_address: str | None = None  # with workers_backend ray: None = a local Ray, else a cluster
     max_steps: int = 500_000
     checkpoint_interval: int = 20_000
     keep_checkpoints: int = 5
@@ -235,6 +249,20 @@ class TrainConfig:
             )
         if self.workers > self.num_envs:
             raise ConfigError(f"{where}: workers ({self.workers}) exceeds num_envs ({self.num_envs})")
+        if not isinstance(self.workers_backend, WorkersBackend):
+            allowed = ", ".join(repr(b.value) for b in WorkersBackend)
+            raise ConfigError(
+                f"{where}: workers_backend: expected one of {allowed}, got {self.workers_backend!r}"
+            )
+        if self.workers_backend == WorkersBackend.RAY and self.workers < 1:
+            raise ConfigError(f"{where}: workers: the ray backend needs at least 1 worker (Ray actor), got 0")
+        if self.ray_address is not None:
+            if not isinstance(self.ray_address, str) or not self.ray_address:
+                raise ConfigError(
+                    f"{where}: ray_address: expected a Ray address string, got {self.ray_address!r}"
+                )
+            if self.workers_backend != WorkersBackend.RAY:
+                raise ConfigError(f"{where}: ray_address: a Ray cluster needs workers_backend: ray")
         if self.env.render_mode is not None:
             raise ConfigError(f"{where}: env.render_mode: training does not render; leave it unset")
         if self.fire.behavioral_cloning is not None:
@@ -255,6 +283,8 @@ class TrainConfig:
             "adversarial": dataclasses.asdict(self.adversarial),
             "num_envs": self.num_envs,
             "workers": self.workers,
+            "workers_backend": self.workers_backend.value,
+            "ray_address": self.ray_address,
             "max_steps": self.max_steps,
             "checkpoint_interval": self.checkpoint_interval,
             "keep_checkpoints": self.keep_checkpoints,

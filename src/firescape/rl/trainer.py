@@ -29,6 +29,7 @@ end, so a run shorter than ``summary_freq`` has its TensorBoard logs too.
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import shutil
 import signal
 import sys
@@ -48,7 +49,7 @@ from tqdm import tqdm
 from firescape._atomic import write_text_atomic
 from firescape.env.vector import VectorEnv, vector_env
 from firescape.rl.buffer import DecisionLog, GroupSegment, RobotBuffer
-from firescape.rl.config import TrainConfig, load_train_config
+from firescape.rl.config import TrainConfig, WorkersBackend, load_train_config
 from firescape.rl.demos import BehavioralCloning
 from firescape.rl.export import export_onnx
 from firescape.rl.models import (
@@ -95,6 +96,21 @@ def _policy_env(cfg: TrainConfig) -> dict[str, Any]:
     }
 
 
+def _make_vector_env(cfg: TrainConfig) -> VectorEnv:
+    """The run's envs on the configured backend: worker processes, or Ray actors (a local Ray of
+    ``workers`` CPUs started and stopped here, or the cluster at ``ray_address``)."""
+    seed = epoch_seed(cfg.seed, 0)
+    if cfg.workers_backend == WorkersBackend.RAY:
+        if importlib.util.find_spec("ray") is None:
+            raise ConfigError("workers_backend: ray needs Ray: pip install 'firescape[cluster]'")
+        from firescape.env.ray_vector import ray_vector_env  # Ray (the cluster extra) only when asked
+
+        return ray_vector_env(
+            cfg.num_envs, workers=cfg.workers, seed=seed, address=cfg.ray_address, config=cfg.env
+        )
+    return vector_env(cfg.num_envs, workers=cfg.workers, seed=seed, config=cfg.env)
+
+
 class Trainer:
     """One training run in ``run_dir``; see the module docstring."""
 
@@ -113,9 +129,7 @@ class Trainer:
         torch.set_num_threads(cfg.torch_threads)
         torch.manual_seed(cfg.seed)
         check_training_envs(cfg.num_envs)
-        self.venv: VectorEnv = vector_env(
-            cfg.num_envs, workers=cfg.workers, seed=epoch_seed(cfg.seed, 0), config=cfg.env
-        )
+        self.venv: VectorEnv = _make_vector_env(cfg)
         agents = self.venv.possible_agents
         self.robots = [a for a in agents if a != "fire"]
         self.n_robots = len(self.robots)
@@ -162,6 +176,9 @@ class Trainer:
         self.next_summary = cfg.summary_freq
         self.last_stats: UpdateStats | None = None
         self.last_fire_stats: UpdateStats | None = None
+        # experience lost with env workers that died (the Ray backend replaces them): episodes in
+        # flight, their env steps so far, and the robot experiences of the step in flight (dropped)
+        self.lost = {"episodes": 0, "env_steps": 0, "experiences": 0}
         self.log = (lambda msg: print(msg, file=sys.stderr)) if progress else (lambda msg: None)
         self._episodes: dict[str, list[float]] = defaultdict(list)
         self._writers: dict[str, Any] = {}
@@ -256,10 +273,13 @@ class Trainer:
             self.step += n
             self.ep_length += 1
             ended = np.array([e is not None for e in infos["episode"]])
+            lost = infos.get("lost")  # envs whose worker died this step (Ray backend)
+            lost = lost if lost is not None and lost.any() else None
             reward = rewards[:, :a] * strength
             if cfg.robots.reward_normalization:
-                reward = self.robot_scaler.scale(reward.ravel(), alive.ravel()).reshape(n, a)
-                self.robot_scaler.reset(np.repeat(ended, a))
+                live = alive if lost is None else alive & ~lost[:, None]
+                reward = self.robot_scaler.scale(reward.ravel(), live.ravel()).reshape(n, a)
+                self.robot_scaler.reset(np.repeat(ended if lost is None else ended | lost, a))
             seg.reward[t] = reward
             self.ep_robot_reward += rewards[:, :a]
             ended_rows[t] = ended
@@ -288,6 +308,9 @@ class Trainer:
                         nv = float(self._fire_value(fo["grid"][None], fo["vector"][None])[0])
                     self.fire_log.close(i, nv, done=not timed_out, cut=timed_out)
                 self._record_episode(i, infos["episode"][i])
+            if lost is not None:
+                self._drop_lost(seg, t, alive, lost, ended_rows)
+                ended = ended | lost
             self.obs, self.infos = obs, infos
             self.starts = ended
         # V(s_{t+1}) for steps that did not end their episode: the next row's group value
@@ -299,6 +322,32 @@ class Trainer:
         seg.rows = t_max
         seg.finish(cfg.robots.gamma, cfg.robots.lambd)
         return seg
+
+    def _drop_lost(
+        self, seg: GroupSegment, t: int, alive: np.ndarray, lost: np.ndarray, ended_rows: np.ndarray
+    ) -> None:
+        """Envs whose worker died at step ``t``: the step's transition never came back, so its row is
+        not learned from (marked absent); the episode's last good transition (row ``t - 1``, when in
+        this segment and not an episode's end) is cut there, bootstrapped from V(s_t), as at a
+        truncation; the fire's open decision is dropped. The loss is counted (``self.lost``)."""
+        rows = np.nonzero(lost)[0]
+        self.lost["experiences"] += int(alive[rows].sum())
+        self.lost["episodes"] += len(rows)
+        self.lost["env_steps"] += int(self.ep_length[rows].sum())
+        seg.alive[t, rows] = False
+        seg.reward[t, rows] = 0.0
+        if t > 0:
+            going = rows[~ended_rows[t - 1, rows]]
+            seg.cut[t - 1, going] = True
+        for i in rows:
+            self.fire_log.open[i] = None
+            self.ep_robot_reward[i] = 0.0
+            self.ep_fire_reward[i] = 0.0
+            self.ep_length[i] = 0
+        self.log(
+            f"note: an env worker died at step {self.step:,}: {len(rows)} episode(s) in flight lost "
+            f"(envs {rows.tolist()}), restarted on their next seeds"
+        )
 
     def _fire_actions(self) -> dict[str, np.ndarray]:
         assert self.fire_model is not None
@@ -493,6 +542,9 @@ class Trainer:
         w = self._writer("robots")
         step = self.step
         w.add_scalar("Environment/Steps per Second", sps, step)
+        if self.cfg.workers_backend == WorkersBackend.RAY:  # totals since the run began
+            w.add_scalar("Environment/Lost Env Steps", self.lost["env_steps"], step)
+            w.add_scalar("Environment/Lost Episodes", self.lost["episodes"], step)
         for key, values in self._episodes.items():
             if not values:
                 continue
@@ -532,6 +584,8 @@ class Trainer:
         }
         if self.bc is not None:
             out["bc"] = self.bc.state_dict()
+        if any(self.lost.values()):  # only a run that lost experience to a dead worker has the entry
+            out["lost"] = dict(self.lost)
         if self.fire_model is not None and self.ppo is not None:
             out["fire_model"] = self.fire_model.state_dict()
             out["ppo"] = self.ppo.state_dict()
@@ -573,6 +627,7 @@ class Trainer:
                 setattr(self, key, int(data[key]))
             # wall time up to the checkpoint; checkpoints written before it was recorded count 0
             self.wall_time_s = float(data.get("wall_time_s", 0.0))
+            self.lost = {key: int(data.get("lost", {}).get(key, 0)) for key in self.lost}
         except (KeyError, RuntimeError, ValueError) as exc:
             raise RunFolderError(f"{path}: checkpoint does not match this run's config ({exc})") from None
 
@@ -609,9 +664,26 @@ def run_report(run_dir: str | Path, interrupted: bool = False) -> str:
         )
     if not interrupted and ckpt is not None:
         lines.append(f"newest checkpoint: {ckpt}")
+    lost = _lost_in(ckpt) if ckpt is not None else None
+    if lost:
+        lines.append(
+            f"lost to env workers that died (replaced): {lost['episodes']:,} episodes in flight, "
+            f"{lost['env_steps']:,} env steps of them; {lost['experiences']:,} robot experiences of the "
+            "steps in flight not learned from"
+        )
     if logs.is_dir() and any(logs.rglob("events.out.tfevents.*")):
         lines.append(f"TensorBoard: tensorboard --logdir {logs}")
     return "\n".join(lines) if lines else f"{run_dir}: no policy, checkpoint or logs were written"
+
+
+def _lost_in(ckpt: Path) -> dict[str, int] | None:
+    """The counts of experience lost with dead env workers that a checkpoint holds (None: nothing lost)."""
+    try:
+        data = torch.load(ckpt, map_location="cpu", weights_only=True)
+    except Exception:  # noqa: BLE001 - a damaged checkpoint says nothing here; resuming reports it
+        return None
+    lost = data.get("lost") if isinstance(data, dict) else None
+    return {key: int(value) for key, value in lost.items()} if isinstance(lost, dict) else None
 
 
 def _step_of(path: Path) -> int:
@@ -653,6 +725,8 @@ def train(
     num_envs: int | None = None,
     workers: int | None = None,
     summary_freq: int | None = None,
+    backend: str | None = None,
+    ray_address: str | None = None,
     resume: bool = False,
     force: bool = False,
     progress: bool = True,
@@ -660,9 +734,11 @@ def train(
 ) -> Path:
     """Train from ``config`` (a YAML path or a :class:`TrainConfig`) into ``run_dir``; returns it.
 
-    ``seed``, ``max_steps``, ``num_envs``, ``workers`` and ``summary_freq`` override the config. An
-    existing run folder needs ``resume`` (continue from its newest checkpoint, with its saved config; only
-    ``max_steps`` may change) or ``force`` (start again, deleting it).
+    ``seed``, ``max_steps``, ``num_envs``, ``workers``, ``summary_freq``, ``backend`` (the env workers'
+    ``workers_backend``: "process" or "ray") and ``ray_address`` override the config. An existing run
+    folder needs ``resume`` (continue from its newest checkpoint, with its saved config; only
+    ``max_steps``, ``backend`` and ``ray_address`` may change: where the workers run changes no result)
+    or ``force`` (start again, deleting it).
     """
     if resume and force:
         raise RunFolderError("choose --resume or --force, not both")
@@ -677,10 +753,23 @@ def train(
                 f"{run_dir}: this run folder already exists; "
                 "pass --resume to continue it or --force to start over"
             )
+    where: dict[str, Any] = {}
+    if backend is not None:
+        try:
+            where["workers_backend"] = WorkersBackend(backend)
+        except ValueError:
+            allowed = ", ".join(b.value for b in WorkersBackend)
+            raise ConfigError(f"backend: expected one of {allowed}, got {backend!r}") from None
+    if ray_address is not None:
+        where["ray_address"] = ray_address
+    elif where.get("workers_backend") == WorkersBackend.PROCESS:
+        where["ray_address"] = None  # back on this machine's processes: no cluster
     if resume and saved.is_file():
         cfg = load_train_config(saved)
         if max_steps is not None:
             cfg = cfg.replace(max_steps=int(max_steps))
+        if where:
+            cfg = cfg.replace(**where)
     else:
         changes: dict[str, Any] = {}
         for key, value in (
@@ -692,10 +781,10 @@ def train(
         ):
             if value is not None:
                 changes[key] = int(value)
-        if changes:
+        if changes or where:
             if "num_envs" in changes and "workers" not in changes:
                 changes["workers"] = min(cfg.workers, changes["num_envs"])
-            cfg = cfg.replace(**changes)
+            cfg = cfg.replace(**changes, **where)
     run_dir.mkdir(parents=True, exist_ok=True)
     write_text_atomic(saved, yaml.safe_dump(cfg.to_dict(), sort_keys=False))
     trainer = Trainer(cfg, run_dir, progress=progress, on_update=on_update)
