@@ -8,10 +8,10 @@ moves. Same seed, config and actions give the same arrays as the process workers
 long as no actor dies.
 
 Ray
-    ``address=None``: the Ray instance this process already has (``ray.init`` called before), else a
-    local one started here, bound to 127.0.0.1 with ``num_cpus=K``, and shut down by ``close()``.
-    ``address="auto"``, ``"HOST:6379"`` or ``"ray://HOST:10001"``: that cluster (Ray's own
-    conventions); every node needs firescape installed. Ray is the optional ``cluster`` extra
+    A process that has called ``ray.init`` already uses its Ray as it is (and leaves it up). Else
+    ``address=None`` starts a local Ray, bound to 127.0.0.1 with ``num_cpus=K``, shut down by
+    ``close()``; ``address="auto"``, ``"HOST:6379"`` or ``"ray://HOST:10001"`` connects to that
+    cluster (Ray's own conventions; every node needs firescape installed). Ray is the optional ``cluster`` extra
     (``pip install 'firescape[cluster]'``), imported only here, when a batch is built.
 
 A worker that dies

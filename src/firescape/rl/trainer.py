@@ -13,6 +13,15 @@ run folder holds:
 ``tensorboard/``                robot scalars with ML-Agents' names; ``tensorboard/fire/`` the adversary's
 ``policy.pt`` / ``policy.onnx`` the final robot policy (:mod:`firescape.rl.policy_io`)
 
+The env workers are processes (``workers_backend: process``) or Ray actors (``workers_backend: ray``,
+``firescape train --backend ray [--ray-address ADDR]``: a local Ray of ``workers`` CPUs started and
+stopped by the trainer, or a cluster; :mod:`firescape.env.ray_vector`); the run is the same, bit for
+bit, as long as no worker dies. A Ray worker that dies is replaced; the episodes in flight on it are
+lost: the step in flight is not learned from, the transition before it is cut as at a truncation
+(bootstrapped from the last state observed), its envs start their next seeds, and the loss is
+counted (``Environment/Lost Env Steps`` and ``Environment/Lost Episodes`` in TensorBoard, totals
+since the run began; the checkpoint; the run report).
+
 Checkpoints are taken at update boundaries (every robot update; against the adversary, every generator
 update): at the first boundary (so that even a short run can be continued), then every
 ``checkpoint_interval`` steps; right after one, every env is reset with a seed
