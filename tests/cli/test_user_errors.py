@@ -181,6 +181,23 @@ def test_train_results_pointing_at_a_file_is_one_line_naming_the_option(capsys, 
     assert "--results" in line and "is a file, not a folder" in line
 
 
+def test_train_with_a_ray_address_but_worker_processes_is_one_line_naming_the_key(capsys, tmp_path):
+    config = str(CONFIGS / "rlr_basic.yaml")
+    line = one_line_error(
+        capsys, "train", config, "--run-id", "x", "--results", str(tmp_path), "--ray-address", "auto"
+    )
+    assert "ray_address" in line and "workers_backend: ray" in line
+
+
+def test_train_on_ray_without_ray_installed_says_what_to_install(capsys, tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "ray", None)  # as on the base install
+    config = str(CONFIGS / "rlr_basic.yaml")
+    line = one_line_error(
+        capsys, "train", config, "--run-id", "x", "--results", str(tmp_path), "--backend", "ray"
+    )
+    assert "pip install 'firescape[cluster]'" in line
+
+
 def test_export_without_the_onnx_packages_says_what_to_install(capsys, tmp_path, monkeypatch):
     policy = save_policy(tmp_path / "policy.pt")
     monkeypatch.setitem(sys.modules, "onnx", None)  # as on the base install

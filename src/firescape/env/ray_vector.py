@@ -11,8 +11,9 @@ Ray
     A process that has called ``ray.init`` already uses its Ray as it is (and leaves it up). Else
     ``address=None`` starts a local Ray, bound to 127.0.0.1 with ``num_cpus=K``, shut down by
     ``close()``; ``address="auto"``, ``"HOST:6379"`` or ``"ray://HOST:10001"`` connects to that
-    cluster (Ray's own conventions; every node needs firescape installed). Ray is the optional ``cluster`` extra
-    (``pip install 'firescape[cluster]'``), imported only here, when a batch is built.
+    cluster (Ray's own conventions; every node needs firescape installed). Ray is the optional
+    ``cluster`` extra (``pip install 'firescape[cluster]'``), imported only here, when a batch is
+    built.
 
 A worker that dies
     An actor can die (its node lost, killed for memory, ``ray.kill``). The next ``step()`` that

@@ -38,7 +38,6 @@ end, so a run shorter than ``summary_freq`` has its TensorBoard logs too.
 from __future__ import annotations
 
 import contextlib
-import importlib.util
 import shutil
 import signal
 import sys
@@ -110,8 +109,10 @@ def _make_vector_env(cfg: TrainConfig) -> VectorEnv:
     ``workers`` CPUs started and stopped here, or the cluster at ``ray_address``)."""
     seed = epoch_seed(cfg.seed, 0)
     if cfg.workers_backend == WorkersBackend.RAY:
-        if importlib.util.find_spec("ray") is None:
-            raise ConfigError("workers_backend: ray needs Ray: pip install 'firescape[cluster]'")
+        try:
+            import ray  # noqa: F401 - the optional cluster extra, imported only when asked
+        except ImportError:
+            raise ConfigError("workers_backend: ray needs Ray: pip install 'firescape[cluster]'") from None
         from firescape.env.ray_vector import ray_vector_env  # Ray (the cluster extra) only when asked
 
         return ray_vector_env(
