@@ -76,7 +76,7 @@ def train(
 
     started = not ray.is_initialized()
     if started:  # sampling and learning both run in this process; Ray only hosts them
-        ray.init(num_cpus=1, include_dashboard=False, log_to_driver=False, _node_ip_address="127.0.0.1")
+        ray.init(num_cpus=1, include_dashboard=False, log_to_driver=False)
     register_env(ENV_NAME, make_env)
     config = (
         PPOConfig()

@@ -24,7 +24,7 @@ SEED = TRAINING_SEEDS.start + 21
 @pytest.fixture(scope="module", autouse=True)
 def local_ray():
     """One local Ray of 2 CPUs for the module (a batch uses a Ray it did not start and leaves it up)."""
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, _node_ip_address="127.0.0.1")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     yield
     ray.shutdown()
 

@@ -9,11 +9,13 @@ long as no actor dies.
 
 Ray
     A process that has called ``ray.init`` already uses its Ray as it is (and leaves it up). Else
-    ``address=None`` starts a local Ray, bound to 127.0.0.1 with ``num_cpus=K``, shut down by
-    ``close()``; ``address="auto"``, ``"HOST:6379"`` or ``"ray://HOST:10001"`` connects to that
-    cluster (Ray's own conventions; every node needs firescape installed). Ray is the optional
-    ``cluster`` extra (``pip install 'firescape[cluster]'``), imported only here, when a batch is
-    built.
+    ``address=None`` starts a local Ray with ``num_cpus=K`` (no dashboard), shut down by
+    ``close()``, and ``address="auto"``, ``"HOST:6379"`` or ``"ray://HOST:10001"`` connects to that
+    cluster (Ray's own conventions; every node needs firescape installed). Ray 2.61 cannot bind a
+    local Ray to 127.0.0.1 (``ray.init`` turns a loopback node address into the machine's own, and
+    its servers listen on every interface): on a shared network keep its ports behind a firewall, as
+    for any Ray head. Ray is the optional ``cluster`` extra (``pip install 'firescape[cluster]'``),
+    imported only here, when a batch is built.
 
 A worker that dies
     An actor can die (its node lost, killed for memory, ``ray.kill``). The next ``step()`` that
@@ -130,7 +132,7 @@ class RayVectorEnv(VectorEnv):
                     "logging_level": logging.WARNING,
                 }
                 if self.address is None:
-                    options.update(num_cpus=len(slices), _node_ip_address="127.0.0.1")
+                    options["num_cpus"] = len(slices)
                 else:
                     options["address"] = self.address
                 ray.init(**options)
