@@ -48,6 +48,7 @@ def rollout(backend: str, kill_at: int | None = None) -> list:
             assert (venv.lost_episodes, venv.replaced_workers) == (1, 1)
     finally:
         venv.close()
+    assert ray.is_initialized()  # a batch leaves up the Ray it did not start
     return out
 
 

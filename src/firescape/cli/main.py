@@ -224,8 +224,8 @@ def _add_train_parser(sub) -> None:
     tr.add_argument(
         "--backend",
         choices=["process", "ray"],
-        help="where the env workers run: worker processes (the default) or Ray actors (pip install "
-        "'firescape[cluster]'); the same results either way",
+        help="where the env workers run: worker processes (the configs' default) or Ray actors (pip "
+        "install 'firescape[cluster]'); the same results as long as no worker dies",
     )
     tr.add_argument(
         "--ray-address",
