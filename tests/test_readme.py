@@ -37,7 +37,7 @@ def test_the_readme_starts_with_the_main_job_and_the_test_command():
         "python3 -m venv .venv && .venv/bin/pip install -c constraints.txt -e . && .venv/bin/firescape run "
         "--strategy none greedy planner --level L1 L2 L3 L4 L5 --episodes 20",
         "python3 -m venv .venv && .venv/bin/pip install -c constraints.txt -e '.[test]' && "
-        ".venv/bin/python -m pytest",
+        ".venv/bin/python -m pytest && scripts/test_rllib.sh",
     ]
 
 
