@@ -73,6 +73,8 @@ def level_digest(scenario: Any) -> str:
         "spread_seed": level.spread_seed,
         "sources": [dataclasses.astuple(s) for s in level.sources],
     }
+    if level.spread_drawn:  # only then: a pinned level's digest is the one it always had
+        content["spread"] = level.spread
     return _digest(_json(content))
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from enum import Enum
@@ -16,6 +17,10 @@ from firescape._yaml import read_yaml
 from firescape.building.model import Building
 
 LEVEL_NAMES = ("L1", "L2", "L3", "L4", "L5")
+# How a level's spread is drawn: "pinned" (the level's own spread_seed, the paper's Experiment 2) or
+# "drawn" (from each episode's seed, the level's sources and times kept: Experiment 1, robustness).
+# A level is named with the mode as a suffix, "L3:drawn"; a plain name (or ":pinned") is pinned.
+SPREAD_MODES = ("pinned", "drawn")
 # Table I: difficulty coefficient F per floor (1-based floor 1, 2, 3); above floor 3 we continue
 # the table's step of 4 (ours).
 FLOOR_DIFFICULTY = (1.5, 5.5, 9.5)
@@ -92,6 +97,28 @@ class Level:
     sources: tuple[FireSource, ...]
     description: str = ""
     source_file: str = ""
+    spread: str = "pinned"  # one of SPREAD_MODES; "drawn": spread_seed unused, the episode's seed decides
+
+    @property
+    def spread_drawn(self) -> bool:
+        return self.spread == "drawn"
+
+
+def with_spread(level: Level, spread: str) -> Level:
+    """``level`` with its spread ``pinned`` (unchanged) or ``drawn`` per episode (named "NAME:drawn")."""
+    if spread not in SPREAD_MODES:
+        raise LevelError(f"level '{level.name}': unknown spread '{spread}': expected pinned or drawn")
+    if spread == "pinned":
+        return level
+    return dataclasses.replace(level, name=f"{level.name}:drawn", spread="drawn")
+
+
+def split_spread(name: str) -> tuple[str, str]:
+    """'L3:drawn' -> ('L3', 'drawn'); 'L3' and 'L3:pinned' -> ('L3', 'pinned')."""
+    base, sep, mode = name.rpartition(":")
+    if sep and mode in SPREAD_MODES and base:
+        return base, mode
+    return name, "pinned"
 
 
 @dataclass(frozen=True)
@@ -104,19 +131,21 @@ class FireScenario:
 
     @classmethod
     def from_name(cls, name: str) -> FireScenario:
-        """'L1'..'L5', 'random', 'none', or a path to a level file."""
+        """'L1'..'L5', 'random', 'none', or a path to a level file; a level may carry its spread
+        mode as a suffix: 'L3:drawn' (spread from each episode's seed) or 'L3:pinned' (= 'L3')."""
         if name == "random":
             return cls(FireMode.RANDOM)
         if name == "none":
             return cls(FireMode.NONE)
-        if name in LEVEL_NAMES:
-            return cls(FireMode.LEVEL, level=shipped_level(name))
-        path = Path(name)
+        base, spread = split_spread(name)
+        if base in LEVEL_NAMES:
+            return cls(FireMode.LEVEL, level=with_spread(shipped_level(base), spread))
+        path = Path(base)
         if path.suffix in (".yaml", ".yml") or path.exists():
-            return cls(FireMode.LEVEL, level=load_level(path))
+            return cls(FireMode.LEVEL, level=with_spread(load_level(path), spread))
         raise LevelError(
             f"unknown level '{name}': expected one of {', '.join(LEVEL_NAMES)}, random, none, "
-            "or the path of a level file"
+            "or the path of a level file, a level optionally with ':drawn' (its spread drawn per episode)"
         )
 
     @property

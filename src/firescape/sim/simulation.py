@@ -123,6 +123,8 @@ class EpisodeResult:
 # The fixed horizon of the fire-alone difficulty (ours): eq. 11's C counts spread until the episode
 # ends, so a strategy that empties the building sooner lowers its own h; C at this horizon does not.
 DIFFICULTY_HORIZON_S = 120.0
+# The stream tag of a level's spread drawn per episode (``Level.spread == "drawn"``).
+SPREAD_DRAW_TAG = 0x5D2A
 
 
 def fire_alone_spread(
@@ -343,9 +345,15 @@ class Simulation:
         self._invalid_placements = 0
         level = self.fire.level
         self._spread_rate = level.spread_rate_per_s if level is not None else cfg.spread_rate_per_s
-        self._fire_seed = (level.spread_seed if level is not None else int(self._rng.integers(2**62))) & (
-            2**63 - 1
-        )
+        if level is None:
+            self._fire_seed = int(self._rng.integers(2**62))
+        elif level.spread_drawn:
+            # from the episode's seed, on a stream of its own: the people, robots and behaviour draw
+            # as with the pinned spread (the same seed gives the same crowd in both modes)
+            self._fire_seed = int(np.random.default_rng([int(seed), SPREAD_DRAW_TAG]).integers(2**62))
+        else:
+            self._fire_seed = level.spread_seed
+        self._fire_seed &= 2**63 - 1
         self._kernel_seed = int(self._rng.integers(2**62))
         self._p_ignite = 1.0 - math.exp(-self._spread_rate * cfg.dt_s)
         # robots
