@@ -83,14 +83,14 @@ def test_exp2_bad_input_is_one_line_and_exit_2(tmp_path: Path, capsys) -> None:
     assert len(err) == 1 and "unknown key 'episodez'" in err[0]
     assert main(["experiment", "exp3", "--out", str(tmp_path / "o")]) == 2
     capsys.readouterr()
-    assert main(["experiment", "exp1", "--strategies", "none", "--out", str(tmp_path / "o")]) == 2
+    assert main(["experiment", "exp1", "--backend", "ray", "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "unrecognized arguments: --strategies" in err[0]
+    assert len(err) == 1 and "unrecognized arguments: --backend" in err[0]
 
 
 def test_each_experiment_lists_only_its_own_options_in_its_help(capsys) -> None:
     for name, own, foreign in [
-        ("exp1", "--constants", "--strategies"),
+        ("exp1", "--constants", "--backend"),
         ("exp2", "--strategies", "--runs"),
         ("rewards", "--runs", "--episodes"),
     ]:
@@ -128,7 +128,12 @@ def test_exp1_and_calibrate_from_the_command_line(building_file: str, tmp_path: 
         "--out",
         str(out),
         "--episodes",
-        "8",
+        "4",
+        "--strategies",
+        "none",
+        "greedy",
+        "--levels",
+        "random",
         "--workers",
         "1",
         "--building",
@@ -139,7 +144,7 @@ def test_exp1_and_calibrate_from_the_command_line(building_file: str, tmp_path: 
     ]
     assert main(args) == 0
     assert "# Experiment 1" in capsys.readouterr().out
-    assert (out / "exp1.png").exists() and len((out / "episodes.csv").read_text().splitlines()) == 1 + 8
+    assert (out / "exp1.png").exists() and len((out / "episodes.csv").read_text().splitlines()) == 1 + 2 * 4
     assert main(["calibrate", "--strategy", "nobody", "--out", str(tmp_path / "x.yaml")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "unknown strategy" in err[0]

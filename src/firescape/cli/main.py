@@ -390,14 +390,20 @@ def _add_experiment_parser(sub) -> None:
                 "--building", metavar="FILE", help="a building file (default: the shipped building)"
             )
         if name == "exp1":
-            e.add_argument("--strategy", metavar="S", help="the strategy (default: greedy)")
+            e.add_argument("--strategies", nargs="+", metavar="S", help="strategies (all scored with one E)")
+            e.add_argument("--levels", nargs="+", metavar="L", help="levels (default: L1:drawn .. L5:drawn)")
             e.add_argument("--constants", metavar="FILE", help="constants from 'firescape calibrate'")
             e.add_argument(
                 "--candidates", type=_positive_int, metavar="K", help="GWC candidates when calibrating"
             )
         if name == "exp2":
             e.add_argument("--strategies", nargs="+", metavar="S", help="strategies to compare")
-            e.add_argument("--levels", nargs="+", metavar="L", help="levels")
+            e.add_argument(
+                "--levels",
+                nargs="+",
+                metavar="L",
+                help="levels (a level with ':drawn': its spread drawn per seed)",
+            )
             e.add_argument("--backend", choices=["local", "ray"], help="local process pool (default) or Ray")
             e.add_argument("--address", metavar="ADDR", help="Ray cluster address (with --backend ray)")
         if name == "rewards":
@@ -661,7 +667,7 @@ def _cmd_calibrate(args: argparse.Namespace) -> int:
 
 
 _EXP_ONLY = {
-    "exp1": ("strategy", "constants", "candidates"),
+    "exp1": ("strategies", "levels", "constants", "candidates"),
     "exp2": ("strategies", "levels", "backend", "address"),
     "rewards": ("runs", "max_steps", "methods", "num_envs", "summary_freq"),
 }
@@ -677,7 +683,8 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
 
     if args.name == "rewards":
         return _cmd_experiment_rewards(args)
-    others = [key for name, keys in _EXP_ONLY.items() if name != args.name for key in keys]
+    own = _EXP_ONLY[args.name]
+    others = [key for name, keys in _EXP_ONLY.items() if name != args.name for key in keys if key not in own]
     wrong = [key for key in others if getattr(args, key) is not None]
     if wrong:
         raise UsageError(f"--{wrong[0].replace('_', '-')} is not an option of {args.name}")

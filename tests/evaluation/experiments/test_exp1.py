@@ -1,103 +1,211 @@
-"""Experiment 1 end to end on a small building: outputs, resume, strict config."""
+"""Experiment 1 end to end on a small building: one calibration for every strategy, on the selection
+seeds; band counts that add up; resume; strict config."""
 
 from __future__ import annotations
 
 import csv
 from pathlib import Path
 
+import numpy as np
 import pytest
+import yaml
 
 from firescape.building import generate_building, save_building
+from firescape.building.model import CellType
+from firescape.evaluation.experiments.efficiency import load_constants
 from firescape.evaluation.experiments.exp1 import (
-    difficulty_bands,
+    band_index,
+    band_labels,
+    e_band_table,
     exp1_config_from_dict,
+    fig5_table,
     load_exp1_config,
     run_exp1,
 )
 from firescape.evaluation.experiments.exp2 import ExperimentConfigError
+from firescape.seeds import SELECTION_SEEDS, TABLE_SEEDS
 
 
 @pytest.fixture(scope="module")
-def small_building(tmp_path_factory) -> str:
-    path = tmp_path_factory.mktemp("b") / "small.yaml"
-    save_building(generate_building(4, rows=20, cols=24, population_per_floor=5), path)
-    return str(path)
+def small_world(tmp_path_factory) -> tuple[str, str]:
+    """A small building and a level for it (three sources on floor cells)."""
+    folder = tmp_path_factory.mktemp("b")
+    building = generate_building(2, rows=20, cols=24, population_per_floor=6)
+    path = folder / "small.yaml"
+    save_building(building, path)
+    sources = []
+    for k, floor in enumerate((0, 1, 0)):
+        rr, cc = np.nonzero(np.asarray(building.cells[floor]) == CellType.FLOOR)
+        i = (len(rr) * (k + 1)) // 4
+        sources.append(
+            {"time_s": 10 * k, "floor": floor + 1, "x": float(cc[i]) + 0.5, "y": float(rr[i]) + 0.5}
+        )
+    level = {
+        "firescape_level": 1,
+        "name": "small",
+        "building": "small",
+        "spread_rate_per_s": 0.08,
+        "spread_seed": 7,
+        "sources": sources,
+    }
+    level_path = folder / "small_level.yaml"
+    level_path.write_text(yaml.safe_dump(level))
+    return str(path), f"{level_path}:drawn"
 
 
-def _config(building: str, episodes: int, **extra):
+def _config(world: tuple[str, str], episodes: int, **extra):
+    building, level = world
     return exp1_config_from_dict(
         {
+            "strategies": ["none", "planner"],
+            "calibration_strategies": ["none", "planner"],
+            "levels": [level],
             "episodes": episodes,
-            # the planner: on this building 12 calibration episodes of the paper's greedy hold no pair
-            # of episodes that k can be fitted on (a higher reward and a lower difficulty than its partner)
-            "strategy": "planner",
             "workers": 1,
-            "candidates": 2,
-            "calibration_episodes": 12,
+            "candidates": 1,
+            "worst_seeds": 1,
+            "best_seeds": 1,
+            "calibration_episodes": 6,
             "building": building,
-            "bands": 3,
             **extra,
         }
     )
 
 
-def test_exp1_writes_its_outputs_and_resumes(small_building: str, tmp_path: Path) -> None:
-    result = run_exp1(_config(small_building, 12), tmp_path, progress=False)
-    for name in ("episodes.csv", "fig5.csv", "exp1.png", "report.md", "config.yaml", "constants.yaml"):
+def _csv(path: Path) -> list[dict[str, str]]:
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_every_strategy_is_scored_with_the_one_calibration_fitted_on_the_selection_seeds(
+    small_world: tuple[str, str], tmp_path: Path
+) -> None:
+    result = run_exp1(_config(small_world, 3), tmp_path, progress=False)
+    for name in (
+        "episodes.csv",
+        "calibration_episodes.csv",
+        "constants.yaml",
+        "fig5.csv",
+        "e_bands.csv",
+        "levels.csv",
+        "scored.csv",
+        "exp1.png",
+        "report.md",
+        "config.yaml",
+    ):
         assert (tmp_path / name).stat().st_size > 0, name
     assert (tmp_path / "exp1.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    table = result["table"]
-    assert len(table) == 3 * 5
-    # E >= 1.0 holds a subset of the band; higher thresholds keep no more episodes
-    for band in (1, 2, 3):
-        ns = [e["n"] for e in table if e["band"] == band]
-        assert ns == sorted(ns, reverse=True) and ns[0] <= table[(band - 1) * 5]["n_band"]
-    assert sum(table[b * 5]["n_band"] for b in range(3)) == 12
+    calibration = _csv(tmp_path / "calibration_episodes.csv")
+    assert {r["strategy"] for r in calibration} == {"none", "planner"}
+    assert all(int(r["seed"]) in SELECTION_SEEDS and int(r["seed"]) not in TABLE_SEEDS for r in calibration)
+    constants = load_constants(tmp_path / "constants.yaml")
+    assert "none, planner" in constants.how["k"] and "selection seeds" in constants.how["beta"]
+    scored = _csv(tmp_path / "scored.csv")
+    assert {r["strategy"] for r in scored} == {"none", "planner"} and len(scored) == 6
+    for r in scored:  # every row's E is eq. 12 with the one set of constants
+        expected = constants.evaluate(float(r["group_return"]), float(r["difficulty"]))
+        assert float(r["E"]) == pytest.approx(expected, rel=1e-12)
+    assert result["constants"] == constants
     report = (tmp_path / "report.md").read_text()
-    assert "# Experiment 1" in report and "rise with E" in report and "| 1 |" in report
-    before = (tmp_path / "episodes.csv").read_text()
+    assert report.count("## The one calibration") == 1 and f"{constants.beta:.6g}" in report
+
+
+def test_calibration_seeds_never_overlap_the_table_seeds() -> None:
+    shipped = load_exp1_config(Path(__file__).parents[3] / "configs" / "experiments" / "exp1.yaml")
+    cal = shipped.calibration_seeds
+    assert cal.start >= SELECTION_SEEDS.start and cal.stop <= SELECTION_SEEDS.stop
+    assert not set(cal) & set(TABLE_SEEDS) and not set(cal) & set(shipped.seeds)
+    for bad in ({"calibration_seed": 150}, {"calibration_seed": 0}, {"calibration_seed": 1_999_998}):
+        with pytest.raises(ExperimentConfigError, match="calibration_seed"):
+            exp1_config_from_dict(bad)
+    with pytest.raises(ExperimentConfigError, match="overlap the experiment's seeds"):
+        exp1_config_from_dict({"seed": 1_000_005})
+    # with a constants file given nothing is calibrated, so its seeds are not checked
+    assert exp1_config_from_dict({"calibration_seed": 0, "constants": "c.yaml"}).calibration_seed == 0
+
+
+def _rows(n: int, seed: int = 0) -> tuple[list[dict], np.ndarray]:
+    rng = np.random.default_rng(seed)
+    rows = [
+        {
+            "strategy": ("none", "greedy")[i % 2],
+            "level": "L1:drawn",
+            "difficulty": float(rng.uniform(0, 7000)),
+            "difficulty_h_120": float(rng.uniform(0, 5000)),
+            "survival_rate": float(rng.uniform(0.3, 1.0)),
+            "global_health": float(rng.uniform(10, 60)),
+        }
+        for i in range(n)
+    ]
+    return rows, rng.uniform(0.6, 1.6, size=n)
+
+
+def test_the_bands_table_counts_add_up_to_the_episodes() -> None:
+    rows, E = _rows(101)
+    edges, thresholds = (2250.0, 2750.0, 3250.0, 3750.0, 4250.0, 4750.0), (1.0, 1.2, 1.4)
+    table = fig5_table(rows, E, ("none", "greedy"), edges, thresholds)
+    sizes = {"all": 101, "none": 51, "greedy": 50}
+    for group, size in sizes.items():
+        for axis in ("h", "h_120"):
+            cells = [e for e in table if e["strategy"] == group and e["axis"] == axis]
+            assert len(cells) == len(band_labels(edges)) * len(thresholds)
+            assert sum(e["n_band"] for e in cells if e["threshold"] == 1.0) == size
+            for band in band_labels(edges):
+                ns = [e["n"] for e in cells if e["band"] == band]
+                n_band = next(e["n_band"] for e in cells if e["band"] == band)
+                assert ns == sorted(ns, reverse=True) and ns[0] <= n_band
+    e_bands = e_band_table(rows, E, ("none", "greedy"), thresholds)
+    for group, size in sizes.items():
+        assert sum(e["n"] for e in e_bands if e["strategy"] == group) == size
+    # every episode with E >= the top threshold is in the top E band
+    top = next(e for e in e_bands if e["strategy"] == "all" and e["e_band"] == "E>=1.4")
+    assert top["n"] == int((E >= 1.4).sum())
+
+
+def test_the_paper_axes_name_the_bands_and_take_each_value_once() -> None:
+    edges = (2250.0, 2750.0, 3250.0, 3750.0, 4250.0, 4750.0)
+    assert band_labels(edges) == ["<2.25K", "HA2.5K", "HA3K", "HA3.5K", "HA4K", "HA4.5K", ">=4.75K"]
+    assert list(band_index(np.array([0.0, 2249.9, 2250.0, 4749.0, 4750.0, 1e9]), edges)) == [0, 0, 1, 5, 6, 6]
+
+
+def test_a_rerun_skips_the_episodes_already_done(small_world: tuple[str, str], tmp_path: Path) -> None:
+    run_exp1(_config(small_world, 2), tmp_path, progress=False)
+    episodes = tmp_path / "episodes.csv"
+    lines = episodes.read_text().splitlines()
+    header = lines[0].split(",")
+    first = lines[1].split(",")
+    column = header.index("global_health")
+    first[column] = "12.345"  # a marker: a replayed episode would not keep it
+    marked = "\n".join([lines[0], ",".join(first), *lines[2:]]) + "\n"
+    episodes.write_text(marked)
     constants = (tmp_path / "constants.yaml").read_text()
-    # rerun with more episodes: the 12 stored rows are kept, the constants reused
-    run_exp1(_config(small_building, 14), tmp_path, progress=False)
-    after = (tmp_path / "episodes.csv").read_text()
-    assert after.startswith(before) and len(after.splitlines()) == 1 + 14
+    calibration = (tmp_path / "calibration_episodes.csv").read_text()
+    result = run_exp1(_config(small_world, 3), tmp_path, progress=False)
+    after = episodes.read_text()
+    assert after.startswith(marked) and len(after.splitlines()) == 1 + 2 * 3
+    assert any(r["global_health"] == 12.345 for r in result["rows"])
     assert (tmp_path / "constants.yaml").read_text() == constants
-    with open(tmp_path / "fig5.csv", newline="") as fh:
-        assert len(list(csv.DictReader(fh))) == 15
-
-
-def test_exp1_with_a_constants_file(small_building: str, tmp_path: Path) -> None:
-    run_exp1(_config(small_building, 6), tmp_path / "a", progress=False)
-    given = tmp_path / "a" / "constants.yaml"
-    result = run_exp1(_config(small_building, 6, constants=str(given)), tmp_path / "b", progress=False)
-    assert not (tmp_path / "b" / "constants.yaml").exists()
-    assert result["constants"].beta > 0
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("format: nope\n")
-    with pytest.raises(ExperimentConfigError, match="format"):
-        run_exp1(_config(small_building, 6, constants=str(bad)), tmp_path / "c", progress=False)
-
-
-def test_difficulty_bands_split_by_quantiles() -> None:
-    import numpy as np
-
-    band, edges = difficulty_bands(np.arange(10.0), 5)
-    assert list(band) == [0, 0, 1, 1, 2, 2, 3, 3, 4, 4] and edges[0] == 0 and edges[-1] == 9
+    assert (tmp_path / "calibration_episodes.csv").read_text() == calibration
 
 
 def test_exp1_config_is_strict_and_the_shipped_file_loads(tmp_path: Path) -> None:
     shipped = Path(__file__).parents[3] / "configs" / "experiments" / "exp1.yaml"
     cfg = load_exp1_config(shipped)
-    assert cfg.episodes == 1000 and cfg.strategy == "greedy" and cfg.thresholds == (1.0, 1.1, 1.2, 1.3, 1.4)
+    assert cfg.episodes == 200 and cfg.strategies == ("none", "greedy", "planner", "rlr", "arlr")
+    assert cfg.levels == ("L1:drawn", "L2:drawn", "L3:drawn", "L4:drawn", "L5:drawn")
+    assert cfg.thresholds == (1.0, 1.1, 1.2, 1.3, 1.4) and cfg.seeds == range(0, 200)
     assert load_exp1_config(shipped, episodes=5).episodes == 5
+    assert exp1_config_from_dict({}) == cfg  # the class defaults are the shipped file's values
     path = tmp_path / "e.yaml"
     path.write_text("experiment: exp1\nepisode: 3\n")
     with pytest.raises(ExperimentConfigError, match="unknown key 'episode'"):
         load_exp1_config(path)
     with pytest.raises(ExperimentConfigError, match="'thresholds'"):
         exp1_config_from_dict({"thresholds": ["high"]})
-    with pytest.raises(ExperimentConfigError, match="'bands'"):
-        exp1_config_from_dict({"bands": 0})
+    with pytest.raises(ExperimentConfigError, match="'difficulty_edges'"):
+        exp1_config_from_dict({"difficulty_edges": [3000, 2000]})
+    with pytest.raises(ExperimentConfigError, match="'strategies'"):
+        exp1_config_from_dict({"strategies": ["none", "none"]})
     path.write_text("experiment: exp2\n")
     with pytest.raises(ExperimentConfigError, match="exp1"):
         load_exp1_config(path)
