@@ -16,6 +16,8 @@ both kept and reused by a rerun), and writes
   of survival (%) and global health of the band's episodes with E >= threshold;
 - ``e_bands.csv``: per strategy (and ``all``) and band of E: the same;
 - ``levels.csv``: per strategy and level: survival, global health, h, h_120 and E (mean ± SEM);
+- ``within_bands.csv``: per strategy (and ``all``), axis and difficulty band: the band's episodes of
+  each level and Spearman's rho of E with survival and with global health;
 - ``scored.csv``: one short row per episode with its E (small enough to commit);
 - ``exp1.png`` (Fig. 5: the strategies pooled, by HA band and E threshold, both difficulty axes),
   ``report.md`` and ``config.yaml``.
@@ -409,6 +411,40 @@ def scored_rows(rows: list[dict[str, Any]], E: np.ndarray) -> list[dict[str, Any
     return [{**{k: r[k] for k in keep}, "E": float(e)} for r, e in zip(rows, E, strict=True)]
 
 
+def within_band_table(
+    rows: list[dict[str, Any]],
+    E: np.ndarray,
+    strategies: tuple[str, ...],
+    edges: tuple[float, ...],
+    levels: tuple[str, ...],
+) -> list[dict[str, Any]]:
+    """Per group (all, each strategy), axis and difficulty band: n, the episodes of each level, and
+    Spearman's rank correlation of E with survival and with global health over the band's episodes
+    (does E order the outcomes at fixed difficulty?; NaN with fewer than 3 or a constant column)."""
+    from scipy.stats import spearmanr
+
+    labels = band_labels(edges)
+    table = []
+    for group, picked in _groups(rows, strategies):
+        for axis, key in AXES.items():
+            band = band_index(np.array([float(rows[i][key]) for i in picked]), edges)
+            for b, label in enumerate(labels):
+                in_band = [picked[j] for j in np.nonzero(band == b)[0]]
+                entry: dict[str, Any] = {"strategy": group, "axis": axis, "band": label, "n": len(in_band)}
+                for level in levels:
+                    entry[f"n_{level}"] = sum(1 for i in in_band if rows[i]["level"] == level)
+                e = E[in_band]
+                for m in ("survival_rate", "global_health"):
+                    y = np.array([float(rows[i][m]) for i in in_band])
+                    ok = np.isfinite(y) & np.isfinite(e)
+                    rho = math.nan
+                    if ok.sum() >= 3 and np.ptp(y[ok]) > 0 and np.ptp(e[ok]) > 0:
+                        rho = float(spearmanr(e[ok], y[ok]).statistic)
+                    entry[f"rho_E_{m}"] = rho
+                table.append(entry)
+    return table
+
+
 def rising(table: list[dict[str, Any]], group: str = POOLED) -> dict[tuple[str, str], dict[str, bool | None]]:
     """Per (axis, band) of ``group``: whether survival and global health never fall as the E
     threshold rises (over the thresholds with episodes; None with fewer than two)."""
@@ -487,8 +523,10 @@ def write_outputs(
     _write_csv(out / "scored.csv", scored_rows(rows, E))
     plot = out / "exp1.png"
     bar_charts(fig5, config, strategies, plot)
+    within = within_band_table(rows, E, strategies, config.difficulty_edges, config.levels)
+    _write_csv(out / "within_bands.csv", within)
     trends = rising(fig5)
-    text = report(config, rows, fig5, e_bands, levels, constants, E, trends, wall_s, building_name)
+    text = report(config, rows, fig5, e_bands, levels, constants, E, trends, wall_s, building_name, within)
     write_text_atomic(out / "report.md", text)
     return {
         "fig5": fig5,
@@ -498,6 +536,7 @@ def write_outputs(
         "E": E,
         "rows": rows,
         "trends": trends,
+        "within": within,
         "wall_s": wall_s,
         "plot": plot,
     }
@@ -601,6 +640,7 @@ def report(
     trends: dict[tuple[str, str], dict[str, bool | None]],
     wall_s: float,
     building_name: str,
+    within: list[dict[str, Any]] | None = None,
 ) -> str:
     """A readable Markdown report of the experiment."""
     strategies = [s for s in config.strategies if any(r["strategy"] == s for r in rows)]
@@ -648,6 +688,31 @@ def report(
             "",
             *fig5_markdown(fig5, config, axis),
         ]
+    if within:
+        lines += [
+            "",
+            "## Within each difficulty band: the levels it holds and how E ranks the outcomes",
+            "",
+            "Spearman's rho of E with survival and with global health over the band's episodes, "
+            "the strategies pooled and each strategy alone.",
+            "",
+            "| strategy | axis | band | n | "
+            + " | ".join(f"n {level}" for level in config.levels)
+            + " | rho(E, survival) | rho(E, global health) |",
+            "|---|---|---|---|" + "---|" * len(config.levels) + "---|---|",
+        ]
+        for e in within:
+            if e["n"] == 0:
+                continue
+            counts = " | ".join(str(e[f"n_{level}"]) for level in config.levels)
+            rho_s, rho_g = (
+                "n/a" if not math.isfinite(e[k]) else f"{e[k]:+.2f}"
+                for k in ("rho_E_survival_rate", "rho_E_global_health")
+            )
+            lines.append(
+                f"| {strategy_label(e['strategy'])} | {e['axis']} | {e['band']} | {e['n']} | {counts} | "
+                f"{rho_s} | {rho_g} |"
+            )
     lines += [
         "",
         "## By band of E (mean ± SEM)",
