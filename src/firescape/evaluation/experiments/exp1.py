@@ -20,6 +20,7 @@ both kept and reused by a rerun), and writes
   each level and Spearman's rho of E with survival and with global health;
 - ``scored.csv``: one short row per episode with its E (small enough to commit);
 - ``exp1.png`` (Fig. 5: the strategies pooled, by HA band and E threshold, both difficulty axes),
+  ``exp1_e_bands.png`` (by band of E, a line per strategy),
   ``report.md`` and ``config.yaml``.
 
 The difficulty bands are the paper's fixed axes: HA2.5K is h in [2,250, 2,750), ..., HA4.5K is
@@ -523,6 +524,7 @@ def write_outputs(
     _write_csv(out / "scored.csv", scored_rows(rows, E))
     plot = out / "exp1.png"
     bar_charts(fig5, config, strategies, plot)
+    e_band_chart(e_bands, config, strategies, out / "exp1_e_bands.png")
     within = within_band_table(rows, E, strategies, config.difficulty_edges, config.levels)
     _write_csv(out / "within_bands.csv", within)
     trends = rising(fig5)
@@ -593,6 +595,39 @@ def bar_charts(
         f"{', '.join(config.levels)}; outcomes by difficulty band and E threshold (n above each bar)",
         fontsize=10,
     )
+    image = io.BytesIO()
+    fig.savefig(image, format="png", dpi=90)
+    plt.close(fig)
+    write_bytes_atomic(path, image.getvalue())
+
+
+def e_band_chart(
+    table: list[dict[str, Any]], config: Exp1Config, strategies: tuple[str, ...], path: Path
+) -> None:
+    """Survival and global health by band of E, a line per strategy and one for them pooled (n >= 5
+    per point; fewer are left out)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = e_band_labels(config.thresholds)
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2), constrained_layout=True)
+    x = np.arange(len(labels))
+    for ax, (m, title) in zip(
+        axes, (("survival_rate", "survival (%)"), ("global_health", "global health")), strict=True
+    ):
+        for group in (POOLED, *strategies):
+            cells = [next(e for e in table if e["strategy"] == group and e["e_band"] == b) for b in labels]
+            y = np.array([c[f"{m}_mean"] if c["n"] >= 5 else np.nan for c in cells])
+            style = {"color": "black", "linewidth": 2.5} if group == POOLED else {"linewidth": 1.2}
+            ax.plot(x, y, marker="o", label=strategy_label(group), **style)
+        ax.set_xticks(x, labels, fontsize=8)
+        ax.set_xlabel("band of E")
+        ax.set_title(f"{title} by band of E", fontsize=10)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"Experiment 1 on {', '.join(config.levels)} (points with n >= 5)", fontsize=10)
     image = io.BytesIO()
     fig.savefig(image, format="png", dpi=90)
     plt.close(fig)
@@ -742,5 +777,5 @@ def report(
     )
     lines += ["", f"Summary: {verdict}.", "", "## The paper's figures (§V-B-2 a)", ""]
     lines += [f"- {note}" for note in PAPER_NOTES]
-    lines += ["", "![Fig. 5](exp1.png)", ""]
+    lines += ["", "![Fig. 5](exp1.png)", "", "![By band of E](exp1_e_bands.png)", ""]
     return "\n".join(lines)
