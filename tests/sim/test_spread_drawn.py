@@ -61,3 +61,17 @@ def test_the_spread_mode_is_part_of_the_level_name_and_its_fingerprint() -> None
     assert level_digest(pinned) == level_digest(explicit) != level_digest(drawn)
     with pytest.raises(LevelError, match="L4:sideways"):
         FireScenario.from_name("L4:sideways")
+
+
+def test_the_runner_plays_and_labels_a_drawn_level_beside_the_pinned_one() -> None:
+    from firescape.evaluation.runner import run_episodes
+
+    rows = run_episodes(
+        default_building(), "none", ["L2", "L2:drawn"], [1_000_005, 1_000_006], progress=False
+    )
+    pinned = [r for r in rows if r["level"] == "L2"]
+    drawn = [r for r in rows if r["level"] == "L2:drawn"]
+    assert len(pinned) == len(drawn) == 2
+    assert pinned[0]["spread_at_120_s"] == pinned[1]["spread_at_120_s"]
+    assert drawn[0]["spread_at_120_s"] != drawn[1]["spread_at_120_s"]
+    assert pinned[0]["inputs"] != drawn[0]["inputs"]  # the fingerprint tells the two apart
