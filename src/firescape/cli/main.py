@@ -225,6 +225,12 @@ def _add_train_parser(sub) -> None:
     tr.add_argument(
         "--summary-freq", type=_positive_int, metavar="N", help="override the steps between summaries"
     )
+    tr.add_argument(
+        "--collection",
+        choices=("sync", "overlapped"),
+        help="override how collection and update take turns: sync (bit-exact, the default) or "
+        "overlapped (the envs collect while the learner updates; a policy lag of one update)",
+    )
     group = tr.add_mutually_exclusive_group()
     group.add_argument(
         "--resume", action="store_true", help="continue an existing run from its newest checkpoint"
@@ -863,6 +869,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
             num_envs=args.num_envs,
             workers=args.workers,
             summary_freq=args.summary_freq,
+            collection=args.collection,
             resume=args.resume,
             force=args.force,
             progress=not args.no_progress,

@@ -17,6 +17,7 @@ and the key path)::
     seed: 0
     torch_threads: 1           # torch threads while collecting (the env workers use the other cores)
     update_threads: 1          # torch threads during an update
+    collection: sync           # sync | overlapped (Collection)
 
 Values the paper's Table II gives are the defaults here; everything else is ours, with its reason in
 docs/design.md §4 and docs/learning.md. ``TrainConfig.to_dict()`` is what is saved as
@@ -26,6 +27,7 @@ docs/design.md §4 and docs/learning.md. ``TrainConfig.to_dict()`` is what is sa
 from __future__ import annotations
 
 import dataclasses
+import enum
 import os
 from dataclasses import dataclass, field
 from typing import Any
@@ -38,12 +40,28 @@ from firescape.seeds import MAX_TRAINING_ENVS
 from firescape.sim.config import ConfigError
 
 __all__ = [
+    "Collection",
     "BehavioralCloningSettings",
     "TrainerSettings",
     "AdversarialSettings",
     "TrainConfig",
     "load_train_config",
 ]
+
+
+class Collection(enum.Enum):
+    """How collection and update take turns (``collection`` in the train config).
+
+    ``sync``: the env workers wait while the learner updates; the run is bit-exact from (config,
+    seed) and across ``--resume``. ``overlapped`` (ours): the env workers collect the next buffer
+    with the previous weights while the learner updates on the last one, so every update but those
+    that end in a checkpoint learns from experience one update old (a policy lag of exactly one
+    update, logged as ``Policy/Lag``); still deterministic from (config, seed) and across
+    ``--resume``, but not the same run as ``sync``.
+    """
+
+    SYNC = "sync"
+    OVERLAPPED = "overlapped"
 
 
 @dataclass(frozen=True)
@@ -200,6 +218,7 @@ class TrainConfig:
     seed: int = 0
     torch_threads: int = 1
     update_threads: int = 1  # (ours) torch threads during updates (2 can use the idle workers' core)
+    collection: Collection = Collection.SYNC  # (ours) see Collection
 
     @property
     def adversary(self) -> bool:
@@ -239,6 +258,15 @@ class TrainConfig:
             raise ConfigError(f"{where}: env.render_mode: training does not render; leave it unset")
         if self.fire.behavioral_cloning is not None:
             raise ConfigError(f"{where}: fire.behavioral_cloning: only the robots clone demonstrations")
+        if not isinstance(self.collection, Collection):
+            allowed = ", ".join(repr(c.value) for c in Collection)
+            raise ConfigError(f"{where}: collection: expected one of {allowed}, got {self.collection!r}")
+        if self.collection is Collection.OVERLAPPED and self.update_threads != self.torch_threads:
+            raise ConfigError(
+                f"{where}: update_threads: with collection 'overlapped' the learner updates while the "
+                f"rollouts run, and torch's thread count is one for the whole process: set "
+                f"update_threads to torch_threads ({self.torch_threads}), got {self.update_threads}"
+            )
 
     def replace(self, **changes: Any) -> TrainConfig:
         cfg = dataclasses.replace(self, **changes)
@@ -262,6 +290,7 @@ class TrainConfig:
             "seed": self.seed,
             "torch_threads": self.torch_threads,
             "update_threads": self.update_threads,
+            "collection": self.collection.value,
         }
 
     @classmethod

@@ -29,6 +29,7 @@ end, so a run shorter than ``summary_freq`` has its TensorBoard logs too.
 from __future__ import annotations
 
 import contextlib
+import copy
 import shutil
 import signal
 import sys
@@ -36,6 +37,7 @@ import threading
 import time
 from collections import defaultdict
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -47,8 +49,8 @@ from tqdm import tqdm
 
 from firescape._atomic import write_text_atomic
 from firescape.env.vector import VectorEnv, vector_env
-from firescape.rl.buffer import DecisionLog, GroupSegment, RobotBuffer
-from firescape.rl.config import TrainConfig, load_train_config
+from firescape.rl.buffer import DecisionLog, FireBatch, GroupSegment, RobotBuffer
+from firescape.rl.config import Collection, TrainConfig, load_train_config
 from firescape.rl.demos import BehavioralCloning
 from firescape.rl.export import export_onnx
 from firescape.rl.models import (
@@ -70,6 +72,7 @@ from firescape.sim.config import ConfigError
 __all__ = ["Trainer", "train", "RunFolderError", "run_report", "epoch_seed"]
 
 _EPOCH_SEED_STRIDE = 104_729
+_UPDATE_SEED_OFFSET = 7_919  # collection: overlapped: the learner's generator is seeded seed + this
 
 
 def epoch_seed(run_seed: int, env_epoch: int) -> int:
@@ -81,6 +84,22 @@ def epoch_seed(run_seed: int, env_epoch: int) -> int:
 
 class RunFolderError(ValueError):
     """The run folder cannot be used as asked (exists without --resume/--force, or is damaged)."""
+
+
+@dataclass
+class _UpdateJob:
+    """One update's inputs, fixed when its buffer is full, and its results once learned."""
+
+    buffer: RobotBuffer
+    step: int
+    fire_batch: FireBatch | None
+    boundary: bool  # a generator update is due (always True without the adversary)
+    checkpoint: bool  # a checkpoint follows the update (then it runs while the envs wait)
+    final: bool
+    lag: int  # updates the learner is ahead of the policy that collected the buffer
+    return_scale: float
+    stats: UpdateStats | None = None
+    fire_stats: UpdateStats | None = None
 
 
 def _policy_env(cfg: TrainConfig) -> dict[str, Any]:
@@ -139,6 +158,26 @@ class Trainer:
             self.fire_model.eval()
             self.ppo = PPOOptimizer(self.fire_model, cfg.fire, cfg.max_steps)
         self.generator = torch.Generator().manual_seed(cfg.seed)
+        # collection: overlapped: the rollouts act with copies of the networks (the weights of the
+        # update before) and draw from their own generator, so that collection and update never
+        # share a tensor or a random stream; sync: one set of networks, one generator, as ever
+        self.overlapped = cfg.collection is Collection.OVERLAPPED
+        self.acting_actor, self.acting_critic = self.actor, self.critic
+        self.acting_fire: FireActorCritic | None = self.fire_model
+        self.update_generator = self.generator
+        if self.overlapped:
+            self.acting_actor = copy.deepcopy(self.actor)
+            self.acting_critic = copy.deepcopy(self.critic)
+            self.acting_fire = copy.deepcopy(self.fire_model)
+            self.update_generator = torch.Generator().manual_seed(cfg.seed + _UPDATE_SEED_OFFSET)
+        self.acting_version = 0  # updates behind the weights the rollouts act with
+        self.buffer_version = 0  # acting_version when the buffer's first segment was collected
+        self.last_policy_lag = 0  # of the last update booked
+        self.max_policy_lag = 0
+        self.lagged_updates = 0
+        self._job: _UpdateJob | None = None  # the update in flight (overlapped)
+        self._learner: threading.Thread | None = None
+        self._learner_error: BaseException | None = None
         self.robot_scaler = ReturnScaler(cfg.num_envs * self.n_robots, cfg.robots.gamma)
         self.fire_scaler = ReturnScaler(cfg.num_envs, cfg.fire.gamma)
         self.bc = None
@@ -193,14 +232,14 @@ class Trainer:
 
     def _group_value(self, grid: np.ndarray, vector: np.ndarray, present: np.ndarray) -> np.ndarray:
         with torch.no_grad():
-            v = self.critic.value(self._group_tensors(grid, vector), torch.from_numpy(present))
+            v = self.acting_critic.value(self._group_tensors(grid, vector), torch.from_numpy(present))
         return v.numpy().astype(np.float64)
 
     def _fire_value(self, grid: np.ndarray, vector: np.ndarray) -> np.ndarray:
-        assert self.fire_model is not None
+        assert self.acting_fire is not None
         with torch.no_grad():
             obs = {"grid": torch.from_numpy(grid.astype(np.float32)), "vector": torch.from_numpy(vector)}
-            return self.fire_model.value(obs).numpy().astype(np.float64)
+            return self.acting_fire.value(obs).numpy().astype(np.float64)
 
     # ------------------------------------------------------------------ collection
     def _collect(self) -> GroupSegment:
@@ -225,15 +264,15 @@ class Trainer:
                     keep = (~starts).to(torch.float32).unsqueeze(-1)
                     seg.h[t] *= keep.reshape(n, a, 1).numpy()
                     seg.c[t] *= keep.reshape(n, a, 1).numpy()
-                dist, self.memory = self.actor.forward_group(
+                dist, self.memory = self.acting_actor.forward_group(
                     group["grid"], group["vector"], self.memory, starts
                 )
                 action = dist.sample(self.generator)
                 logp = dist.log_prob(action)
                 act = HybridAction(action.continuous.reshape(n, a, 2), action.discrete.reshape(n, a, 1))
                 present = torch.from_numpy(alive)
-                scale = self.actor.action_scale
-                value, baseline = self.critic.value_and_baseline(
+                scale = self.acting_actor.action_scale
+                value, baseline = self.acting_critic.value_and_baseline(
                     group, robot_action_vector(act, scale), present
                 )
             seg.grid[t] = grid
@@ -301,7 +340,7 @@ class Trainer:
         return seg
 
     def _fire_actions(self) -> dict[str, np.ndarray]:
-        assert self.fire_model is not None
+        assert self.acting_fire is not None
         n = self.cfg.num_envs
         floors = np.zeros(n, dtype=np.int64)
         position = np.zeros((n, 2), dtype=np.float32)
@@ -315,7 +354,7 @@ class Trainer:
         for j, i in enumerate(need):  # a decision waiting for its reward ends where the next one starts
             self.fire_log.close(int(i), float(value[j]), done=False, cut=False)
         with torch.no_grad():
-            dist, _ = self.fire_model(
+            dist, _ = self.acting_fire(
                 {"grid": torch.from_numpy(grid.astype(np.float32)), "vector": torch.from_numpy(vector)}
             )
             action = dist.sample(self.generator)
@@ -323,7 +362,7 @@ class Trainer:
         cont, disc = action.continuous.numpy(), action.discrete.numpy()
         for j, i in enumerate(need):
             self.fire_log.start(int(i), grid[j], vector[j], cont[j], disc[j], float(logp[j]), float(value[j]))
-        position[need] = env_action(torch.from_numpy(cont), self.fire_model.action_scale).numpy()
+        position[need] = env_action(torch.from_numpy(cont), self.acting_fire.action_scale).numpy()
         floors[need] = disc[:, 0]
         return {"floor": floors, "position": position}
 
@@ -368,11 +407,14 @@ class Trainer:
             if self.bc is not None and self.updates == 0 and self.step == 0:
                 torch.set_num_threads(cfg.update_threads)
                 try:
-                    self.bc.warm_start(self.generator, self.log)
+                    self.bc.warm_start(self.update_generator, self.log)
                 finally:
                     torch.set_num_threads(cfg.torch_threads)
+                self._sync_acting(force=True)
             while self.step < cfg.max_steps:
                 before = self.step
+                if not self.buffer.segments:
+                    self.buffer_version = self.acting_version
                 seg = self._collect()
                 self.buffer.add(seg)
                 bar.update(min(self.step, cfg.max_steps) - min(before, cfg.max_steps))
@@ -382,17 +424,21 @@ class Trainer:
                     self._summarise(bar)
             if self.buffer.segments:  # what is left past max_steps still teaches
                 self._update(final=True)
+            self._wait_learner()
             self._summarise(bar, final=True)
             self.save_checkpoint()
             self.export()
         except KeyboardInterrupt:
-            # Ctrl-C: keep what was learned; the next run resets every env (a new env epoch)
+            # Ctrl-C: keep what was learned (an update in flight is finished first); the next run
+            # resets every env (a new env epoch)
+            self._wait_learner(finish=True)
             self.buffer.clear()
             self.env_epoch += 1
             self.save_checkpoint()
             self.export()
             raise
         finally:
+            self._join_learner()  # an error elsewhere: let an update in flight end before closing
             bar.close()
             for w in self._writers.values():
                 w.close()
@@ -413,41 +459,123 @@ class Trainer:
             )
 
     def _update(self, final: bool = False) -> None:
+        """The buffer is full (or the run is over): update on it.
+
+        ``sync``: the update runs now, while the envs wait. ``overlapped``: the update before is
+        waited for, the rollouts take its weights, and this update starts in the learner thread
+        while collection goes on, except an update that ends in a checkpoint or the run (it runs
+        now, so that the checkpoint holds one set of weights and ``--resume`` continues exactly)."""
         cfg = self.cfg
-        torch.set_num_threads(cfg.update_threads)
-        try:
-            self.last_stats = self.poca.update(self.buffer, self.step, self.generator)
-            if self.bc is not None:
-                self.last_stats.bc_loss, self.last_stats.bc_strength = self.bc.update(
-                    self.step, self.generator
-                )
-        finally:
-            torch.set_num_threads(cfg.torch_threads)
-        self.buffer.clear()
-        self.updates += 1
-        self._write_update_stats("robots", self.last_stats)
+        self._wait_learner()
+        self._sync_acting()
+        updates = self.updates + 1
         boundary = True
+        fire_batch = None
         if self.ppo is not None:
-            boundary = self.updates % cfg.adversarial.solver_updates_per_generator_update == 0 or final
+            boundary = updates % cfg.adversarial.solver_updates_per_generator_update == 0 or final
             if boundary:
                 scaler = self.fire_scaler if cfg.fire.reward_normalization else None
-                batch = self.fire_log.batch(cfg.fire.gamma, cfg.fire.lambd, cfg.fire.strength, scaler)
-                if batch is not None:
-                    torch.set_num_threads(cfg.update_threads)
-                    try:
-                        self.last_fire_stats = self.ppo.update(batch, self.step, self.generator)
-                    finally:
-                        torch.set_num_threads(cfg.torch_threads)
-                    self.fire_updates += 1
-                    self._write_update_stats("fire", self.last_fire_stats)
+                fire_batch = self.fire_log.batch(cfg.fire.gamma, cfg.fire.lambd, cfg.fire.strength, scaler)
                 self.fire_log.clear_closed()
-        if self.on_update is not None:
-            self.on_update(self)
         # the first boundary of a run checkpoints too (env_epoch 0: none taken yet), so even a short
         # run can be continued; against the adversary boundaries are its generator updates
-        if boundary and not final and (self.step >= self.next_checkpoint or self.env_epoch == 0):
+        checkpoint = boundary and not final and (self.step >= self.next_checkpoint or self.env_epoch == 0)
+        buffer = RobotBuffer(self.buffer.sequence_length)
+        buffer.segments = list(self.buffer.segments)
+        self.buffer.clear()
+        job = _UpdateJob(
+            buffer=buffer,
+            step=self.step,
+            fire_batch=fire_batch,
+            boundary=boundary,
+            checkpoint=checkpoint,
+            final=final,
+            lag=self.updates - self.buffer_version,
+            return_scale=self.robot_scaler.std,
+        )
+        if self.overlapped and not checkpoint and not final:
+            self._job = job
+            self._learner_error = None
+            self._learner = threading.Thread(target=self._learn_in_thread, name="firescape-learner")
+            self._learner.start()
+            return
+        self._learn(job)
+        self._finish(job)
+        self._sync_acting()
+
+    def _learn(self, job: _UpdateJob) -> None:
+        """The update proper: MA-POCA on the robots' buffer (and BC), then PPO on the fire's
+        decisions when a generator update is due. Touches only the learner's networks and
+        generator."""
+        cfg = self.cfg
+        threads = cfg.torch_threads if self.overlapped else cfg.update_threads
+        if not self.overlapped:  # the thread count is the whole process's: overlapped keeps one
+            torch.set_num_threads(threads)
+        try:
+            job.stats = self.poca.update(job.buffer, job.step, self.update_generator)
+            if self.bc is not None:
+                job.stats.bc_loss, job.stats.bc_strength = self.bc.update(job.step, self.update_generator)
+            if job.fire_batch is not None:
+                assert self.ppo is not None
+                job.fire_stats = self.ppo.update(job.fire_batch, job.step, self.update_generator)
+        finally:
+            if not self.overlapped:
+                torch.set_num_threads(cfg.torch_threads)
+
+    def _learn_in_thread(self) -> None:
+        assert self._job is not None
+        try:
+            self._learn(self._job)
+        except BaseException as exc:  # noqa: BLE001 - raised again in the main thread
+            self._learner_error = exc
+
+    def _join_learner(self) -> None:
+        if self._learner is not None:
+            self._learner.join()
+            self._learner = None
+
+    def _wait_learner(self, finish: bool = True) -> None:
+        """Wait for the update in flight (if any), raise its error, and book it (``finish``)."""
+        if self._job is None:
+            return
+        self._join_learner()
+        job, self._job = self._job, None
+        if self._learner_error is not None:
+            error, self._learner_error = self._learner_error, None
+            raise error
+        if finish:
+            self._finish(job)
+
+    def _sync_acting(self, force: bool = False) -> None:
+        """The rollouts take the learner's weights (and normalisers) when they are behind (or
+        ``force``); in sync mode they are the learner's networks, and only the count moves."""
+        if self.overlapped and (force or self.acting_version != self.updates):
+            self.acting_actor.load_state_dict(self.actor.state_dict())
+            self.acting_critic.load_state_dict(self.critic.state_dict())
+            if self.acting_fire is not None and self.fire_model is not None:
+                self.acting_fire.load_state_dict(self.fire_model.state_dict())
+        self.acting_version = self.updates
+
+    def _finish(self, job: _UpdateJob) -> None:
+        """Book a learned update: counters, scalars, the callback, and the checkpoint it ends in."""
+        assert job.stats is not None
+        self.last_stats = job.stats
+        self.updates += 1
+        self.last_policy_lag = job.lag
+        self.max_policy_lag = max(self.max_policy_lag, job.lag)
+        self.lagged_updates += int(job.lag > 0)
+        self._write_update_stats("robots", job.stats, job.step, job.return_scale)
+        if self.overlapped:
+            self._writer("robots").add_scalar("Policy/Lag", job.lag, job.step)
+        if job.fire_stats is not None:
+            self.last_fire_stats = job.fire_stats
+            self.fire_updates += 1
+            self._write_update_stats("fire", job.fire_stats, job.step)
+        if self.on_update is not None:
+            self.on_update(self)
+        if job.checkpoint:
             while self.next_checkpoint <= self.step:
-                self.next_checkpoint += cfg.checkpoint_interval
+                self.next_checkpoint += self.cfg.checkpoint_interval
             self.env_epoch += 1
             self.save_checkpoint()
             self._reset_envs()
@@ -459,16 +587,17 @@ class Trainer:
             self._writers[name] = SummaryWriter(str(path), purge_step=self.step or None)
         return self._writers[name]
 
-    def _write_update_stats(self, name: str, stats: UpdateStats) -> None:
+    def _write_update_stats(
+        self, name: str, stats: UpdateStats, step: int, return_scale: float | None = None
+    ) -> None:
         """One update's losses, schedules and critic fit, at the step it was made."""
         sw = self._writer(name)
-        step = self.step
         sw.add_scalar("Losses/Policy Loss", stats.policy_loss, step)
         sw.add_scalar("Losses/Value Loss", stats.value_loss, step)
         if name == "robots":
             sw.add_scalar("Losses/Baseline Loss", stats.baseline_loss, step)
             sw.add_scalar("Policy/Baseline Explained Variance", stats.baseline_explained_variance, step)
-            sw.add_scalar("Policy/Return Scale", self.robot_scaler.std, step)
+            sw.add_scalar("Policy/Return Scale", return_scale, step)
             if self.bc is not None:
                 sw.add_scalar("Losses/Pretraining Loss", stats.bc_loss, step)
                 sw.add_scalar("Policy/BC Strength", stats.bc_strength, step)
@@ -535,6 +664,11 @@ class Trainer:
         if self.fire_model is not None and self.ppo is not None:
             out["fire_model"] = self.fire_model.state_dict()
             out["ppo"] = self.ppo.state_dict()
+        if self.overlapped:  # taken between updates: the rollouts act with the weights above
+            out["collection"] = self.cfg.collection.value
+            out["update_generator"] = self.update_generator.get_state()
+            out["max_policy_lag"] = self.max_policy_lag
+            out["lagged_updates"] = self.lagged_updates
         return out
 
     def save_checkpoint(self) -> Path:
@@ -569,12 +703,17 @@ class Trainer:
                 self.fire_model.load_state_dict(data["fire_model"])
                 self.ppo.load_state_dict(data["ppo"])
             self.generator.set_state(data["generator"])
+            if self.overlapped:
+                self.update_generator.set_state(data["update_generator"])
+                self.max_policy_lag = int(data["max_policy_lag"])
+                self.lagged_updates = int(data["lagged_updates"])
             for key in ("step", "updates", "fire_updates", "env_epoch", "next_checkpoint", "next_summary"):
                 setattr(self, key, int(data[key]))
             # wall time up to the checkpoint; checkpoints written before it was recorded count 0
             self.wall_time_s = float(data.get("wall_time_s", 0.0))
         except (KeyError, RuntimeError, ValueError) as exc:
             raise RunFolderError(f"{path}: checkpoint does not match this run's config ({exc})") from None
+        self._sync_acting(force=True)
 
     def export(self) -> None:
         """Write ``policy.pt`` and, when ONNX export is installed, ``policy.onnx``."""
@@ -611,7 +750,26 @@ def run_report(run_dir: str | Path, interrupted: bool = False) -> str:
         lines.append(f"newest checkpoint: {ckpt}")
     if logs.is_dir() and any(logs.rglob("events.out.tfevents.*")):
         lines.append(f"TensorBoard: tensorboard --logdir {logs}")
+    if ckpt is not None:
+        lag = _policy_lag_line(ckpt)
+        if lag:
+            lines.append(lag)
     return "\n".join(lines) if lines else f"{run_dir}: no policy, checkpoint or logs were written"
+
+
+def _policy_lag_line(ckpt: Path) -> str:
+    """What an overlapped run's newest checkpoint says of its policy lag ('' for a sync run)."""
+    try:
+        data = torch.load(ckpt, map_location="cpu", weights_only=True)
+    except Exception:  # noqa: BLE001 - a damaged checkpoint says nothing here
+        return ""
+    if not isinstance(data, dict) or data.get("collection") != Collection.OVERLAPPED.value:
+        return ""
+    return (
+        f"collection overlapped: policy lag at most {int(data['max_policy_lag'])} update "
+        f"({int(data['lagged_updates'])} of {int(data['updates'])} updates learned from the weights "
+        "before; Policy/Lag in TensorBoard)"
+    )
 
 
 def _step_of(path: Path) -> int:
@@ -653,6 +811,7 @@ def train(
     num_envs: int | None = None,
     workers: int | None = None,
     summary_freq: int | None = None,
+    collection: str | Collection | None = None,
     resume: bool = False,
     force: bool = False,
     progress: bool = True,
@@ -660,7 +819,8 @@ def train(
 ) -> Path:
     """Train from ``config`` (a YAML path or a :class:`TrainConfig`) into ``run_dir``; returns it.
 
-    ``seed``, ``max_steps``, ``num_envs``, ``workers`` and ``summary_freq`` override the config. An
+    ``seed``, ``max_steps``, ``num_envs``, ``workers``, ``summary_freq`` and ``collection`` ('sync' or
+    'overlapped') override the config. An
     existing run folder needs ``resume`` (continue from its newest checkpoint, with its saved config; only
     ``max_steps`` may change) or ``force`` (start again, deleting it).
     """
@@ -692,6 +852,12 @@ def train(
         ):
             if value is not None:
                 changes[key] = int(value)
+        if collection is not None:
+            try:
+                changes["collection"] = Collection(collection)
+            except ValueError:
+                allowed = ", ".join(repr(c.value) for c in Collection)
+                raise ConfigError(f"collection: expected one of {allowed}, got {collection!r}") from None
         if changes:
             if "num_envs" in changes and "workers" not in changes:
                 changes["workers"] = min(cfg.workers, changes["num_envs"])
