@@ -53,6 +53,17 @@ def test_each_shipped_config_trains_resumes_exports_and_runs(tmp_path, capsys, n
     assert (tmp_path / "curves.png").stat().st_size > 0
 
 
+def test_train_collection_overlapped_is_saved_with_the_run_and_its_report_names_the_lag(tmp_path, capsys):
+    from firescape.rl.config import Collection, load_train_config
+
+    results = tmp_path / "results"
+    args = ["train", str(CONFIGS / "rlr_basic.yaml"), "--run-id", "o", "--results", str(results)]
+    args += ["--num-envs", "2", "--workers", "0", "--max-steps", "64", "--collection", "overlapped"]
+    assert main([*args, "--no-progress"]) == 0
+    assert load_train_config(results / "o" / "config.yaml").collection is Collection.OVERLAPPED
+    assert "collection overlapped: the policy lag was at most 0 updates" in capsys.readouterr().out
+
+
 def test_a_bad_training_config_is_a_one_line_error(tmp_path, capsys):
     bad = tmp_path / "bad.yaml"
     bad.write_text("robots:\n  batch_sise: 12\n")

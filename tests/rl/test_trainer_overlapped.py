@@ -105,7 +105,7 @@ def test_the_policy_lag_is_one_update_except_after_a_checkpoint_and_is_logged(tm
     logged = [v for _, v in _scalars(run, "Policy/Lag")]
     assert logged == [float(x) for x in lags]
     report = run_report(run)
-    assert "policy lag at most 1 update" in report
+    assert "policy lag was at most 1 update" in report
     assert f"of {len(lags)} updates" in report
 
 

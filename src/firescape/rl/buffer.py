@@ -92,6 +92,7 @@ class SequenceBatch:
     advantages: torch.Tensor
     h0: torch.Tensor
     c0: torch.Tensor
+    prox_logp: torch.Tensor | None = None  # the learner's log-probs at the update's start (decoupled)
 
 
 _SEQ_FIELDS = ("grid", "vector", "alive", "starts", "cont", "disc", "logp", "value", "baseline")
@@ -146,18 +147,22 @@ class RobotBuffer:
         """The columns shuffled (with ``generator``) into batches of ``sequences_per_batch`` sequences."""
         total = columns["alive"].shape[1]
         order = torch.randperm(total, generator=generator).numpy()
-        batches = []
-        for start in range(0, total, sequences_per_batch):
-            idx = order[start : start + sequences_per_batch]
-            parts: dict[str, Any] = {}
-            for name, arr in columns.items():
-                picked = arr[idx] if name in ("h0", "c0") else arr[:, idx]
-                t = torch.from_numpy(np.ascontiguousarray(picked))
-                if name == "grid":
-                    t = t.to(torch.float32)
-                parts[name] = t
-            batches.append(SequenceBatch(**parts))
-        return batches
+        return [
+            RobotBuffer.batch(columns, order[start : start + sequences_per_batch])
+            for start in range(0, total, sequences_per_batch)
+        ]
+
+    @staticmethod
+    def batch(columns: dict[str, np.ndarray], idx: np.ndarray) -> SequenceBatch:
+        """The sequences ``idx`` of the columns as tensors."""
+        parts: dict[str, Any] = {}
+        for name, arr in columns.items():
+            picked = arr[idx] if name in ("h0", "c0") else arr[:, idx]
+            t = torch.from_numpy(np.ascontiguousarray(picked))
+            if name == "grid":
+                t = t.to(torch.float32)
+            parts[name] = t
+        return SequenceBatch(**parts)
 
 
 @dataclass

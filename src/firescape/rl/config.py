@@ -56,8 +56,11 @@ class Collection(enum.Enum):
     seed) and across ``--resume``. ``overlapped`` (ours): the env workers collect the next buffer
     with the previous weights while the learner updates on the last one, so every update but those
     that end in a checkpoint learns from experience one update old (a policy lag of exactly one
-    update, logged as ``Policy/Lag``); still deterministic from (config, seed) and across
-    ``--resume``, but not the same run as ``sync``.
+    update, logged as ``Policy/Lag``); the PPO clip is then taken around the learner's policy at
+    the update's start, each experience weighed by ``pi_learner / pi_behaviour`` (decoupled PPO,
+    Hilton et al. 2021; docs/measured/throughput.md: the plain clip around the older policy learned
+    slower). Deterministic from (config, seed) and across ``--resume``, but not the same run as
+    ``sync``.
     """
 
     SYNC = "sync"

@@ -92,7 +92,12 @@ class POCAOptimizer:
             if encoder.normalizer is not None:
                 encoder.normalizer.update(data)
 
-    def update(self, buffer: RobotBuffer, step: int, generator: torch.Generator) -> UpdateStats:
+    def update(
+        self, buffer: RobotBuffer, step: int, generator: torch.Generator, decoupled: bool = False
+    ) -> UpdateStats:
+        """The epochs on ``buffer``. ``decoupled`` (for a buffer an older policy collected): the
+        clip is taken around the learner's policy at the update's start (the proximal policy), and
+        each experience weighs ``pi_prox / pi_behaviour`` (Hilton et al. 2021, decoupled PPO)."""
         s = self.settings
         lr, beta, eps = self.lr(step), self.beta(step), self.epsilon(step)
         for group in self.optimizer.param_groups:
@@ -108,6 +113,8 @@ class POCAOptimizer:
         totals = np.zeros(4)
         count = 0
         ev = self._explained_variance(columns)
+        if decoupled:
+            columns["prox_logp"] = self._proximal_logp(columns, per_batch)
         for _ in range(s.num_epoch):
             for batch in RobotBuffer.minibatches(columns, per_batch, generator):
                 losses = self._losses(batch, eps)
@@ -122,6 +129,24 @@ class POCAOptimizer:
                 count += 1
         p, v, b, e = totals / max(1, count)
         return UpdateStats(p, v, b, e, lr, beta, eps, *ev)
+
+    @torch.no_grad()
+    def _proximal_logp(self, columns: dict[str, np.ndarray], per_batch: int) -> np.ndarray:
+        """The learner's log-probability of every buffered action, ``(L, C, A)``, before any step."""
+        total = columns["alive"].shape[1]
+        parts = []
+        for start in range(0, total, per_batch):
+            idx = np.arange(start, min(total, start + per_batch))
+            batch = RobotBuffer.batch(columns, idx)
+            seq, b, a = batch.alive.shape
+            starts = batch.starts.unsqueeze(-1).expand(seq, b, a).reshape(seq, b * a)
+            state = None
+            if self.actor.policy.memory is not None:
+                state = MemoryState(batch.h0.reshape(b * a, -1), batch.c0.reshape(b * a, -1))
+            dist, _ = self.actor.forward_group(batch.grid, batch.vector, state, starts)
+            action = HybridAction(batch.cont.reshape(seq, b * a, 2), batch.disc.reshape(seq, b * a, 1))
+            parts.append(dist.log_prob(action).reshape(seq, b, a).numpy())
+        return np.concatenate(parts, axis=1).astype(np.float32)
 
     @staticmethod
     def _explained_variance(columns: dict[str, np.ndarray]) -> tuple[float, float, float]:
@@ -150,7 +175,11 @@ class POCAOptimizer:
         logp = dist.log_prob(action).reshape(seq, b, a)
         entropy = dist.entropy().reshape(seq, b, a)
         mask = batch.alive
-        policy = clipped_surrogate(logp, batch.logp, batch.advantages, epsilon, mask)
+        if batch.prox_logp is None:
+            policy = clipped_surrogate(logp, batch.logp, batch.advantages, epsilon, mask)
+        else:  # decoupled: clipped around the proximal policy, weighed by pi_prox / pi_behaviour
+            weight = torch.exp(batch.prox_logp - batch.logp)
+            policy = clipped_surrogate(logp, batch.prox_logp, batch.advantages * weight, epsilon, mask)
         # critic: the group at each step
         obs_group = _obs(batch.grid.reshape(flat, *batch.grid.shape[2:]), batch.vector.reshape(flat, a, -1))
         present = mask.reshape(flat, a)

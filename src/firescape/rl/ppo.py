@@ -33,7 +33,10 @@ class PPOOptimizer:
         self.beta = schedule(settings.beta_schedule, settings.beta, max_steps, final=1e-5)
         self.epsilon = schedule(settings.epsilon_schedule, settings.epsilon, max_steps, final=0.1)
 
-    def update(self, batch: FireBatch, step: int, generator: torch.Generator) -> UpdateStats:
+    def update(
+        self, batch: FireBatch, step: int, generator: torch.Generator, decoupled: bool = False
+    ) -> UpdateStats:
+        """The epochs on the decisions; ``decoupled`` as :meth:`POCAOptimizer.update`."""
         s = self.settings
         lr, beta, eps = self.lr(step), self.beta(step), self.epsilon(step)
         for group in self.optimizer.param_groups:
@@ -45,6 +48,15 @@ class PPOOptimizer:
         adv = (adv - adv.mean()) / (adv.std(unbiased=False) + 1e-8)
         n = adv.shape[0]
         size = min(s.batch_size, n)
+        prox = None
+        if decoupled:  # the learner's log-probs before any step, in minibatch-sized chunks
+            with torch.no_grad():
+                chunks = []
+                for start in range(0, n, size):
+                    sl = slice(start, start + size)
+                    dist, _ = self.model({"grid": batch.grid[sl], "vector": batch.vector[sl]})
+                    chunks.append(dist.log_prob(HybridAction(batch.cont[sl], batch.disc[sl])))
+                prox = torch.cat(chunks)
         totals = torch.zeros(3)
         count = 0
         for _ in range(s.num_epoch):
@@ -55,7 +67,11 @@ class PPOOptimizer:
                 dist, _ = self.model(obs)
                 logp = dist.log_prob(HybridAction(batch.cont[idx], batch.disc[idx]))
                 entropy = dist.entropy().mean()
-                policy = clipped_surrogate(logp, batch.logp[idx], adv[idx], eps)
+                if prox is None:
+                    policy = clipped_surrogate(logp, batch.logp[idx], adv[idx], eps)
+                else:  # clipped around the proximal policy, weighed by pi_prox / pi_behaviour
+                    weight = torch.exp(prox[idx] - batch.logp[idx])
+                    policy = clipped_surrogate(logp, prox[idx], adv[idx] * weight, eps)
                 old = batch.value[idx] if s.value_clipping else None
                 v = value_loss(
                     self.model.value(obs), batch.returns[idx], old, eps if s.value_clipping else None

@@ -512,12 +512,14 @@ class Trainer:
         if not self.overlapped:  # the thread count is the whole process's: overlapped keeps one
             torch.set_num_threads(threads)
         try:
-            job.stats = self.poca.update(job.buffer, job.step, self.update_generator)
+            # a buffer an older policy collected: clip around the learner's policy (decoupled PPO)
+            decoupled = self.overlapped
+            job.stats = self.poca.update(job.buffer, job.step, self.update_generator, decoupled)
             if self.bc is not None:
                 job.stats.bc_loss, job.stats.bc_strength = self.bc.update(job.step, self.update_generator)
             if job.fire_batch is not None:
                 assert self.ppo is not None
-                job.fire_stats = self.ppo.update(job.fire_batch, job.step, self.update_generator)
+                job.fire_stats = self.ppo.update(job.fire_batch, job.step, self.update_generator, decoupled)
         finally:
             if not self.overlapped:
                 torch.set_num_threads(cfg.torch_threads)
@@ -765,10 +767,11 @@ def _policy_lag_line(ckpt: Path) -> str:
         return ""
     if not isinstance(data, dict) or data.get("collection") != Collection.OVERLAPPED.value:
         return ""
+    most, lagged, updates = int(data["max_policy_lag"]), int(data["lagged_updates"]), int(data["updates"])
     return (
-        f"collection overlapped: policy lag at most {int(data['max_policy_lag'])} update "
-        f"({int(data['lagged_updates'])} of {int(data['updates'])} updates learned from the weights "
-        "before; Policy/Lag in TensorBoard)"
+        f"collection overlapped: the policy lag was at most {most} update{'' if most == 1 else 's'} "
+        f"({lagged} of {updates} updates learned from a buffer the weights before collected; "
+        "Policy/Lag in TensorBoard)"
     )
 
 
