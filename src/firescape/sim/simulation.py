@@ -280,6 +280,9 @@ class Simulation:
             or [self.config.stair_flight_length_m]
         )
         self._signs = _sign_grid(b, self.config.sign_reach_cells)
+        self._way_out_in_range = _way_out_in_range(
+            b, self._signs, max(self.config.view_range_m, self.config.sign_range_m)
+        )
         self._floor_has_exit = (b.cells == CellType.EXIT).any(axis=(1, 2))
         self._fire_ok = b.cells == CellType.FLOOR
         self.n_people = int(sum(self.population_per_floor))
@@ -433,6 +436,7 @@ class Simulation:
             cells=self._cells,
             main_area=self._main,
             signs=self._signs,
+            way_out_in_range=self._way_out_in_range,
             floor_has_exit=self._floor_has_exit,
             burning=self._burning,
             floor_on_fire=self._floor_on_fire,
@@ -1113,6 +1117,30 @@ def _landing_cell(b: Building, floor: int, row: int, col: int) -> tuple[int, int
             f"stair door at floor {floor + 1}, row {row + 1}, column {col + 1} has no walkable neighbour"
         )
     return best
+
+
+def _way_out_in_range(b: Building, signs: np.ndarray, range_m: float) -> np.ndarray:
+    """Per cell (floors, rows, cols), whether a ray cast from a point in it may report an exit (its
+    cell or its sign) or, on an upper floor, a stair door down (its cell or its sign): whether such
+    a cell lies within the rays' reach, ``range_m`` (``kernels.march_ray`` reports only cells it
+    enters within that distance of the ray's start, which lies in the cell). Taken with a cell's
+    margin, so it errs only towards True. Where it is False, ``kernels.keeps_course`` lets a person
+    walk on without casting rays."""
+    cs = b.cell_size_m
+    limit = range_m / cs  # in cells, as march_ray's limit
+    reach = int(math.ceil(limit)) + 2
+    gap = np.maximum(np.abs(np.arange(-reach, reach + 1)) - 1, 0)  # cells between two cells' edges
+    disc = gap[:, None] ** 2 + gap[None, :] ** 2 <= (limit + 1.0) ** 2
+    out = np.zeros(b.cells.shape, dtype=np.bool_)
+    for f in range(b.n_floors):
+        way_out = (b.cells[f] == CellType.EXIT) | (signs[f, :, :, 2] >= 0)
+        if f > 0:
+            way_out |= (b.cells[f] == CellType.STAIR_DOWN) | (signs[f, :, :, 0] >= 0)
+        for r, c in zip(*np.nonzero(way_out), strict=True):
+            r0, r1 = max(0, r - reach), min(b.rows, r + reach + 1)
+            c0, c1 = max(0, c - reach), min(b.cols, c + reach + 1)
+            out[f, r0:r1, c0:c1] |= disc[r0 - r + reach : r1 - r + reach, c0 - c + reach : c1 - c + reach]
+    return out
 
 
 def _sign_grid(b: Building, reach: int) -> np.ndarray:

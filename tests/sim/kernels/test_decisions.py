@@ -9,11 +9,14 @@ import numpy as np
 import pytest
 
 from firescape.building import CellType, default_building, generate_building
+from firescape.building.loader import building_from_data
+from firescape.sim import kernels as K
 from firescape.sim.fire import FireMode, FireScenario
 from firescape.sim.kernels.decisions import steer_to_door
 from firescape.sim.kernels.sight import line_of_sight
 from firescape.sim.simulation import Simulation
 from firescape.sim.stalls import StallWatch
+from firescape.sim.start import positions_in_rect
 
 
 def _walk_by_steering(cells_f, x, y, door, max_ratio=2.0, step_m=0.4, max_steps=200):
@@ -108,3 +111,70 @@ def test_nobody_is_pinned_beside_the_default_buildings_stairwells_without_fire()
         stalls, result = _stalls(sim, seed)
         assert result.evacuated >= 50
         assert stalls == [], f"seed {seed}: {stalls}"
+
+
+def _open_room(width_m: int, depth_m: int, exit_m: int):
+    """One walled room of 1 m cells with an exit mid-way along its east wall."""
+    rows = ["#" * (width_m + 2)] + ["#" + "." * width_m + "#" for _ in range(depth_m)] + ["#" * (width_m + 2)]
+    mid = (depth_m + 2) // 2
+    for r in range(mid - exit_m // 2, mid - exit_m // 2 + exit_m):
+        rows[r] = rows[r][:-1] + "E"
+    data = {
+        "firescape_building": 1,
+        "name": "open room",
+        "cell_size_m": 1.0,
+        "floors": [{"name": "Room", "population": 1, "map": "\n".join(rows) + "\n"}],
+    }
+    return building_from_data(data, file="<open room>")
+
+
+def _run_to(sim: Simulation, seed: int, ticks: int, rays_everywhere: bool) -> Simulation:
+    if rays_everywhere:
+        sim._way_out_in_range[:] = True  # every person due to think casts its rays, as before
+    sim.reset(seed)
+    while not sim.done and sim.tick < ticks:
+        sim.advance(max_ticks=ticks - sim.tick)
+    return sim
+
+
+@pytest.mark.parametrize("case", ["open room", "generated building"])
+def test_walking_on_without_rays_where_no_way_out_is_in_range_changes_no_result(case) -> None:
+    def make() -> Simulation:
+        if case == "open room":
+            room = _open_room(70, 40, 2)
+            start = positions_in_rect(300, (1.25, 70.75), (1.25, 40.75), min_distance_m=0.5, seed=3)
+            return Simulation(room, fire=FireScenario(FireMode.NONE), robots=False, start_positions=start)
+        building = generate_building(0, n_floors=3, population_per_floor=80)
+        return Simulation(building, fire=FireScenario(FireMode.RANDOM), robots=True)
+
+    skipping = _run_to(make(), 1, 900, rays_everywhere=False)
+    casting = _run_to(make(), 1, 900, rays_everywhere=True)
+    assert (~skipping._way_out_in_range).any()  # somewhere the rays are skipped
+    assert skipping.tick == casting.tick
+    state = ("_pos", "_status", "_mode", "_heading", "_target", "_target_kind", "_target_cell", "_memory")
+    for name in (*state, "_progress_t", "_event_time", "_burning", "_robot_pos", "_active_ticks"):
+        np.testing.assert_array_equal(getattr(skipping, name), getattr(casting, name), err_msg=name)
+
+
+def test_no_ray_from_a_cell_without_a_way_out_in_range_reports_an_exit_or_a_stair_door_down() -> None:
+    building = generate_building(0, n_floors=3, population_per_floor=50)
+    for b in (building, _open_room(100, 60, 2)):
+        sim = Simulation(b)
+        reach_m = max(sim.config.view_range_m, sim.config.sign_range_m)
+        blind = ~sim._way_out_in_range & (b.cells != CellType.WALL)
+        assert blind.any()
+        burning = np.zeros(b.cells.shape, dtype=np.bool_)
+        hits = np.empty((6, 2))
+        rng = np.random.default_rng(8)
+        cs = b.cell_size_m
+        ff, rr, cc = np.nonzero(blind)
+        for k in rng.choice(len(ff), size=min(400, len(ff)), replace=False):
+            f, r, c = int(ff[k]), int(rr[k]), int(cc[k])
+            for _ in range(8):
+                x0 = (c + rng.uniform(0.0, 1.0)) * cs
+                y0 = (r + rng.uniform(0.0, 1.0)) * cs
+                angle = float(rng.uniform(-math.pi, math.pi))
+                K.cast_ray(b.cells[f], burning[f], sim._signs[f], x0, y0, angle, reach_m, cs, hits)
+                assert hits[CellType.EXIT, 0] < 0, (f, r, c, angle)
+                if f > 0:
+                    assert hits[CellType.STAIR_DOWN, 0] < 0, (f, r, c, angle)

@@ -350,6 +350,32 @@ def look(
     return n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def keeps_course(
+    i, f, x, y, t_s, cs, cols, rows, stuck_time_s, burning_f, way_out_in_range,
+    mode, target_kind, target_cell, progress_t,
+):  # fmt: skip
+    """Whether person ``i`` (at (x, y) on floor f, due to think) keeps its course whatever its rays
+    would show, so that ``look`` can be skipped: an explorer walking to a waypoint or door that is
+    neither burning nor stalled (it then looks ahead only, and keeps that target unless it sees an
+    exit, or on an upper floor a stair door down, or finds a leader, which needs no rays), from a
+    cell with no exit or exit sign (on an upper floor, no stair door down or its sign) within the
+    rays' reach (``way_out_in_range``, ``Simulation``'s ``_way_out_in_range``). ``look`` has no
+    other effect than its scratch arrays, so skipping it leaves every result as it was."""
+    if mode[i] != EXPLORER:
+        return False
+    tk = target_kind[i]
+    if tk != T_WAYPOINT and tk != T_DOOR:
+        return False
+    tc = target_cell[i]
+    patience = stuck_time_s * (3.0 if tk == T_DOOR else 1.0)  # as ``look`` and ``think`` take it
+    if burning_f[tc // cols, tc % cols] or t_s - progress_t[i] >= patience:
+        return False
+    pc = min(cols - 1, max(0, int(math.floor(x / cs))))
+    pr = min(rows - 1, max(0, int(math.floor(y / cs))))
+    return not way_out_in_range[f, pr, pc]
+
+
 @njit(**_PHASE)
 def leader_boxes(state, old_mode, old_team):
     """The cells that hold a possible human leader (a walking member of a robot-led team at the tick's
@@ -465,6 +491,7 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     robot_cmd = state.robot_cmd
     cell_head = state.cell_head
     cell_next = state.cell_next
+    way_out_in_range = state.way_out_in_range
     fov_rad = state.fov_rad
     n_rays = state.n_rays
     view_range_m = state.view_range_m
@@ -516,12 +543,24 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             tc = target_cell[i]
             if not burning_f[tc // cols, tc % cols] and t_s - progress_t[i] < stuck_time_s:
                 continue
-        n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door = look(
-            i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
-            view_range_m, sign_range_m, stuck_time_s, side_glances,
-            mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
-            ray_free, ray_angle,
-        )  # fmt: skip
+        if keeps_course(i, f, x, y, t_s, cs, cols, rows, stuck_time_s, burning_f, way_out_in_range,
+                        mode, target_kind, target_cell, progress_t):  # fmt: skip
+            # walking on to a waypoint or door with no way out in sign range: nothing the rays could
+            # see would change the decision (see ``keeps_course``), so none are cast
+            n_all = 0
+            best_exit = -1
+            best_down = -1
+            best_up = -1
+            best_up_mem = -1
+            best_door = -1
+            best_old_door = -1
+        else:
+            n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door = look(
+                i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
+                view_range_m, sign_range_m, stuck_time_s, side_glances,
+                mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
+                ray_free, ray_angle,
+            )  # fmt: skip
         if mode[i] == FOLLOWER:
             # --- follower: keep sight of the leader, obey the team's command ----------------
             r = team_robot[i]

@@ -55,6 +55,7 @@ class TickState(NamedTuple):
     cells: np.ndarray
     main_area: np.ndarray
     signs: np.ndarray
+    way_out_in_range: np.ndarray  # where rays may see an exit or a stair door down (see keeps_course)
     floor_has_exit: np.ndarray
     # fire (see spread_fire_cells)
     burning: np.ndarray
