@@ -87,13 +87,20 @@ def chain_reaches_robot(old_leader_kind, old_leader_id, j, i):
 @njit(cache=True, error_model="numpy")
 def direction_ok(free, new, angle, heading, bar, tier):
     """Whether a ray is a candidate exploration direction in the given preference tier."""
+    return candidate_ray(free, new, abs(angle_diff(angle, heading)) <= 0.55 * math.pi, bar, tier)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def candidate_ray(free, new, ahead, bar, tier):
+    """``direction_ok`` with its angle test already made: ``ahead``, whether the ray points within
+    0.55 pi of the heading."""
     if free < 1.5 or free < bar:
         return False
     if tier == 2:
         return True
     if not new:
         return False
-    return tier == 1 or abs(angle_diff(angle, heading)) <= 0.55 * math.pi
+    return tier == 1 or ahead
 
 
 @njit(cache=True, error_model="numpy")
@@ -226,12 +233,13 @@ def look(
     i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
     view_range_m, sign_range_m, stuck_time_s, side_glances,
     mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
-    ray_free, ray_angle,
+    ray_free, ray_angle, ray_cos, ray_sin,
 ):  # fmt: skip
     """What person ``i`` sees (think's first phase; its arrays come as arguments: a phase per person
     that read them from the TickState made the simulator about a third slower): rays over its field
     of view (round about, ``looks`` looks, for an explorer at a decision point), their free distances
-    and angles written to ``ray_free`` and ``ray_angle``, and glances to either side for signs.
+    and angles written to ``ray_free`` and ``ray_angle`` (the angles' cosines and sines to ``ray_cos``
+    and ``ray_sin``), and glances to either side for signs.
     Returns (rays cast, the nearest exit, the nearest unremembered stair door down and up, a
     remembered stair door up, the unremembered and the remembered door with the longest view through
     it), cells or -1."""
@@ -279,9 +287,13 @@ def look(
         if n_rays > 1:
             a += -0.5 * fov_rad + fov_rad * kk / (n_rays - 1)
         ray_angle[k] = a
+        ca = math.cos(a)
+        sa = math.sin(a)
+        ray_cos[k] = ca
+        ray_sin[k] = sa
         free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
             kinds_all, burn_all, signs_all, base, rows, cols,
-            gx, gy, gcx, gcy, math.cos(a), math.sin(a), limit, sign_range_m, cs,
+            gx, gy, gcx, gcy, ca, sa, limit, sign_range_m, cs,
         )  # fmt: skip
         if flame_d >= 0 and flame_d < free:
             free = flame_d
@@ -514,12 +526,15 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     # cells' centres share one
     n_look = looks * n_rays
     mem_size = memory.shape[1]
-    fbuf = np.empty(2 * n_look + 2 * mem_size)
+    fbuf = np.empty(4 * n_look + 2 * mem_size)
     ray_free = fbuf[:n_look]
     ray_angle = fbuf[n_look : 2 * n_look]
-    mem_x = fbuf[2 * n_look : 2 * n_look + mem_size]
-    mem_y = fbuf[2 * n_look + mem_size :]
-    ray_new = np.empty(n_look, dtype=np.bool_)
+    ray_cos = fbuf[2 * n_look : 3 * n_look]
+    ray_sin = fbuf[3 * n_look : 4 * n_look]
+    mem_x = fbuf[4 * n_look : 4 * n_look + mem_size]
+    mem_y = fbuf[4 * n_look + mem_size :]
+    ray_new = np.empty(2 * n_look, dtype=np.bool_)
+    ray_ahead = ray_new[n_look:]
     kinds_all = cells.reshape(-1)
     burn_all = burning.reshape(-1)
     signs_all = signs.reshape(-1)
@@ -559,7 +574,7 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
                 i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
                 view_range_m, sign_range_m, stuck_time_s, side_glances,
                 mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
-                ray_free, ray_angle,
+                ray_free, ray_angle, ray_cos, ray_sin,
             )  # fmt: skip
         if mode[i] == FOLLOWER:
             # --- follower: keep sight of the leader, obey the team's command ----------------
@@ -765,23 +780,22 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
                 ray_new[k] = False
                 continue
             d = ray_free[k] - 0.7
-            ex = x + d * math.cos(ray_angle[k])
-            ey = y + d * math.sin(ray_angle[k])
+            ex = x + d * ray_cos[k]
+            ey = y + d * ray_sin[k]
             near = False
             for q in range(n_mem):
                 if (mem_x[q] - ex) ** 2 + (mem_y[q] - ey) ** 2 < mem_r2:
                     near = True
                     break
             ray_new[k] = not near
+            # pointing ahead: the angle test of ``direction_ok``, made once per ray
+            ray_ahead[k] = abs(angle_diff(ray_angle[k], heading[i])) <= 0.55 * math.pi
             if ray_free[k] > longest:
                 longest = ray_free[k]
             if ray_new[k]:
                 if ray_free[k] > longest_new:
                     longest_new = ray_free[k]
-                if (
-                    abs(angle_diff(ray_angle[k], heading[i])) <= 0.55 * math.pi
-                    and ray_free[k] > longest_new_ahead
-                ):
+                if ray_ahead[k] and ray_free[k] > longest_new_ahead:
                     longest_new_ahead = ray_free[k]
         # 0: ahead and new, 1: new, 2: anything open
         tier = 0 if longest_new_ahead > 0.0 else (1 if longest_new > 0.0 else 2)
@@ -790,11 +804,11 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
         if longest > 0.0:
             n_ok = 0
             for k in range(n_all):
-                if direction_ok(ray_free[k], ray_new[k], ray_angle[k], heading[i], bar, tier):
+                if candidate_ray(ray_free[k], ray_new[k], ray_ahead[k], bar, tier):
                     n_ok += 1
             pick = int(uniform(seed, tick_index, i, P_DIRECTION) * n_ok)
             for k in range(n_all):
-                if direction_ok(ray_free[k], ray_new[k], ray_angle[k], heading[i], bar, tier):
+                if candidate_ray(ray_free[k], ray_new[k], ray_ahead[k], bar, tier):
                     if pick == 0:
                         chosen = k
                         break
@@ -820,8 +834,8 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             continue
         if chosen >= 0:
             d = ray_free[chosen] - 0.7
-            ex = x + d * math.cos(ray_angle[chosen])
-            ey = y + d * math.sin(ray_angle[chosen])
+            ex = x + d * ray_cos[chosen]
+            ey = y + d * ray_sin[chosen]
             target_kind[i] = T_WAYPOINT
             target[i, 0] = ex
             target[i, 1] = ey

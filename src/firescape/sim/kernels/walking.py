@@ -399,14 +399,16 @@ def gap_ahead(nbr, k_n, ex, ey, want, x, y, gx, gy, dist, l2):
         along = nbr[q, 0] * ex + nbr[q, 1] * ey
         if along < 0.0:
             continue
-        if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
-            continue  # right of way: one farther from the goal gives way (see ``nearer_goal``)
         side = nbr[q, 0] * ey - nbr[q, 1] * ex
         if abs(side) > l2:
             continue
         s = nbr[q, 2] - l2
-        if s < gap:
-            gap = s
+        if s >= gap:
+            continue  # no nearer than one already found: it cannot lower the gap
+        # (the tests are filters, so their order does not change the result: the cheap ones first)
+        if want and not nearer_goal(nbr[q, 0], nbr[q, 1], x, y, gx, gy, dist):
+            continue  # right of way: one farther from the goal gives way (see ``nearer_goal``)
+        gap = s
     return gap
 
 
