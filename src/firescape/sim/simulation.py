@@ -280,9 +280,9 @@ class Simulation:
             or [self.config.stair_flight_length_m]
         )
         self._signs = _sign_grid(b, self.config.sign_reach_cells)
-        self._way_out_in_range = _way_out_in_range(
-            b, self._signs, max(self.config.view_range_m, self.config.sign_range_m)
-        )
+        reach_m = max(self.config.view_range_m, self.config.sign_range_m)  # the rays' reach
+        self._way_out_in_range = _way_out_in_range(b, self._signs, reach_m)
+        self._sign_in_range = _in_range(b, _sign_cells(b, self._signs), reach_m)
         self._floor_has_exit = (b.cells == CellType.EXIT).any(axis=(1, 2))
         self._fire_ok = b.cells == CellType.FLOOR
         self.n_people = int(sum(self.population_per_floor))
@@ -437,6 +437,7 @@ class Simulation:
             main_area=self._main,
             signs=self._signs,
             way_out_in_range=self._way_out_in_range,
+            sign_in_range=self._sign_in_range,
             floor_has_exit=self._floor_has_exit,
             burning=self._burning,
             floor_on_fire=self._floor_on_fire,
@@ -1119,28 +1120,37 @@ def _landing_cell(b: Building, floor: int, row: int, col: int) -> tuple[int, int
     return best
 
 
-def _way_out_in_range(b: Building, signs: np.ndarray, range_m: float) -> np.ndarray:
-    """Per cell (floors, rows, cols), whether a ray cast from a point in it may report an exit (its
-    cell or its sign) or, on an upper floor, a stair door down (its cell or its sign): whether such
-    a cell lies within the rays' reach, ``range_m`` (``kernels.march_ray`` reports only cells it
-    enters within that distance of the ray's start, which lies in the cell). Taken with a cell's
-    margin, so it errs only towards True. Where it is False, ``kernels.keeps_course`` lets a person
-    walk on without casting rays."""
+def _in_range(b: Building, marked: np.ndarray, range_m: float) -> np.ndarray:
+    """Per cell (floors, rows, cols), whether one of the ``marked`` cells of its floor lies within
+    the rays' reach, ``range_m``, of a point in it (``kernels.march_ray`` reports only cells it
+    enters within that distance of the ray's start). Taken with a cell's margin, so it errs only
+    towards True."""
     cs = b.cell_size_m
     limit = range_m / cs  # in cells, as march_ray's limit
     reach = int(math.ceil(limit)) + 2
     gap = np.maximum(np.abs(np.arange(-reach, reach + 1)) - 1, 0)  # cells between two cells' edges
     disc = gap[:, None] ** 2 + gap[None, :] ** 2 <= (limit + 1.0) ** 2
     out = np.zeros(b.cells.shape, dtype=np.bool_)
-    for f in range(b.n_floors):
-        way_out = (b.cells[f] == CellType.EXIT) | (signs[f, :, :, 2] >= 0)
-        if f > 0:
-            way_out |= (b.cells[f] == CellType.STAIR_DOWN) | (signs[f, :, :, 0] >= 0)
-        for r, c in zip(*np.nonzero(way_out), strict=True):
-            r0, r1 = max(0, r - reach), min(b.rows, r + reach + 1)
-            c0, c1 = max(0, c - reach), min(b.cols, c + reach + 1)
-            out[f, r0:r1, c0:c1] |= disc[r0 - r + reach : r1 - r + reach, c0 - c + reach : c1 - c + reach]
+    for f, r, c in zip(*np.nonzero(marked), strict=True):
+        r0, r1 = max(0, r - reach), min(b.rows, r + reach + 1)
+        c0, c1 = max(0, c - reach), min(b.cols, c + reach + 1)
+        out[f, r0:r1, c0:c1] |= disc[r0 - r + reach : r1 - r + reach, c0 - c + reach : c1 - c + reach]
     return out
+
+
+def _way_out_in_range(b: Building, signs: np.ndarray, range_m: float) -> np.ndarray:
+    """Per cell, whether a ray cast from a point in it may report an exit (its cell or its sign) or,
+    on an upper floor, a stair door down (its cell or its sign) (``_in_range``). Where it is False,
+    ``kernels.keeps_course`` lets a person walk on without casting rays."""
+    way_out = (b.cells == CellType.EXIT) | (signs[..., 2] >= 0)
+    way_out[1:] |= (b.cells[1:] == CellType.STAIR_DOWN) | (signs[1:, :, :, 0] >= 0)
+    return _in_range(b, way_out, range_m)
+
+
+def _sign_cells(b: Building, signs: np.ndarray) -> np.ndarray:
+    """The cells where a ray reports an exit or a stair door: those doors' cells and their signs'."""
+    doors = (b.cells == CellType.EXIT) | (b.cells == CellType.STAIR_DOWN) | (b.cells == CellType.STAIR_UP)
+    return doors | (signs[..., :3] >= 0).any(axis=-1)
 
 
 def _sign_grid(b: Building, reach: int) -> np.ndarray:

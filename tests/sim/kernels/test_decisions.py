@@ -129,8 +129,9 @@ def _open_room(width_m: int, depth_m: int, exit_m: int):
 
 
 def _run_to(sim: Simulation, seed: int, ticks: int, rays_everywhere: bool) -> Simulation:
-    if rays_everywhere:
-        sim._way_out_in_range[:] = True  # every person due to think casts its rays, as before
+    if rays_everywhere:  # every person due to think casts its rays, as far as they reach, as before
+        sim._way_out_in_range[:] = True
+        sim._sign_in_range[:] = True
     sim.reset(seed)
     while not sim.done and sim.tick < ticks:
         sim.advance(max_ticks=ticks - sim.tick)
@@ -138,7 +139,7 @@ def _run_to(sim: Simulation, seed: int, ticks: int, rays_everywhere: bool) -> Si
 
 
 @pytest.mark.parametrize("case", ["open room", "generated building"])
-def test_walking_on_without_rays_where_no_way_out_is_in_range_changes_no_result(case) -> None:
+def test_rays_skipped_or_cut_short_where_no_way_out_or_sign_is_in_range_change_no_result(case) -> None:
     def make() -> Simulation:
         if case == "open room":
             room = _open_room(70, 40, 2)
@@ -150,31 +151,37 @@ def test_walking_on_without_rays_where_no_way_out_is_in_range_changes_no_result(
     skipping = _run_to(make(), 1, 900, rays_everywhere=False)
     casting = _run_to(make(), 1, 900, rays_everywhere=True)
     assert (~skipping._way_out_in_range).any()  # somewhere the rays are skipped
+    assert (~skipping._sign_in_range).any()  # and somewhere they stop a cell past the view range
     assert skipping.tick == casting.tick
     state = ("_pos", "_status", "_mode", "_heading", "_target", "_target_kind", "_target_cell", "_memory")
     for name in (*state, "_progress_t", "_event_time", "_burning", "_robot_pos", "_active_ticks"):
         np.testing.assert_array_equal(getattr(skipping, name), getattr(casting, name), err_msg=name)
 
 
-def test_no_ray_from_a_cell_without_a_way_out_in_range_reports_an_exit_or_a_stair_door_down() -> None:
+def test_no_ray_from_a_cell_without_a_way_out_or_sign_in_range_reports_one() -> None:
     building = generate_building(0, n_floors=3, population_per_floor=50)
     for b in (building, _open_room(100, 60, 2)):
         sim = Simulation(b)
         reach_m = max(sim.config.view_range_m, sim.config.sign_range_m)
         blind = ~sim._way_out_in_range & (b.cells != CellType.WALL)
-        assert blind.any()
+        unsigned = ~sim._sign_in_range & (b.cells != CellType.WALL)
+        assert blind.any() and unsigned.any()
+        assert not (unsigned & ~blind).any()  # no sign in range: no way out either
         burning = np.zeros(b.cells.shape, dtype=np.bool_)
         hits = np.empty((6, 2))
         rng = np.random.default_rng(8)
         cs = b.cell_size_m
-        ff, rr, cc = np.nonzero(blind)
-        for k in rng.choice(len(ff), size=min(400, len(ff)), replace=False):
-            f, r, c = int(ff[k]), int(rr[k]), int(cc[k])
-            for _ in range(8):
-                x0 = (c + rng.uniform(0.0, 1.0)) * cs
-                y0 = (r + rng.uniform(0.0, 1.0)) * cs
-                angle = float(rng.uniform(-math.pi, math.pi))
-                K.cast_ray(b.cells[f], burning[f], sim._signs[f], x0, y0, angle, reach_m, cs, hits)
-                assert hits[CellType.EXIT, 0] < 0, (f, r, c, angle)
-                if f > 0:
-                    assert hits[CellType.STAIR_DOWN, 0] < 0, (f, r, c, angle)
+        for where in (blind, unsigned):
+            ff, rr, cc = np.nonzero(where)
+            for k in rng.choice(len(ff), size=min(300, len(ff)), replace=False):
+                f, r, c = int(ff[k]), int(rr[k]), int(cc[k])
+                for _ in range(8):
+                    x0 = (c + rng.uniform(0.0, 1.0)) * cs
+                    y0 = (r + rng.uniform(0.0, 1.0)) * cs
+                    angle = float(rng.uniform(-math.pi, math.pi))
+                    K.cast_ray(b.cells[f], burning[f], sim._signs[f], x0, y0, angle, reach_m, cs, hits)
+                    assert hits[CellType.EXIT, 0] < 0, (f, r, c, angle)
+                    if f > 0 or where is unsigned:
+                        assert hits[CellType.STAIR_DOWN, 0] < 0, (f, r, c, angle)
+                    if where is unsigned:
+                        assert hits[CellType.STAIR_UP, 0] < 0, (f, r, c, angle)

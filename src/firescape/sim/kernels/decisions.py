@@ -231,7 +231,7 @@ _PHASE = dict(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc
 @njit(cache=True, error_model="numpy")
 def look(
     i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
-    view_range_m, sign_range_m, stuck_time_s, side_glances,
+    view_range_m, sign_range_m, stuck_time_s, side_glances, sign_near,
     mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
     ray_free, ray_angle, ray_cos, ray_sin,
 ):  # fmt: skip
@@ -239,7 +239,10 @@ def look(
     that read them from the TickState made the simulator about a third slower): rays over its field
     of view (round about, ``looks`` looks, for an explorer at a decision point), their free distances
     and angles written to ``ray_free`` and ``ray_angle`` (the angles' cosines and sines to ``ray_cos``
-    and ``ray_sin``), and glances to either side for signs.
+    and ``ray_sin``), and glances to either side for signs. ``sign_near``: whether an exit, a stair
+    door or a sign of one lies within ``sign_range_m`` (``TickState.sign_in_range``); where none does,
+    the rays end a cell past the view range and no glances are taken, which changes nothing they
+    report: beyond the view range only those doors and signs would count.
     Returns (rays cast, the nearest exit, the nearest unremembered stair door down and up, a
     remembered stair door up, the unremembered and the remembered door with the longest view through
     it), cells or -1."""
@@ -274,6 +277,12 @@ def look(
     gcx = int(math.floor(gx))
     gcy = int(math.floor(gy))
     limit = sign_range_m / cs
+    reach_m = sign_range_m
+    if not sign_near and view_range_m / cs + 1.0 < limit:
+        # the free distance is capped at the view range, a door counts only within it, and a
+        # flame only before what it hides: past it a ray here would report nothing that counts
+        limit = view_range_m / cs + 1.0
+        reach_m = view_range_m + cs
     base = f * plane
     # the gaze wanders by up to half a ray's spacing, so that what falls between two rays (a door
     # at a slant in a room's corner) is seen at one look or another
@@ -293,7 +302,7 @@ def look(
         ray_sin[k] = sa
         free, flame_d, _, exit_d, exit_c, down_d, down_c, up_d, up_c, door_d, door_c = march_ray(
             kinds_all, burn_all, signs_all, base, rows, cols,
-            gx, gy, gcx, gcy, ca, sa, limit, sign_range_m, cs,
+            gx, gy, gcx, gcy, ca, sa, limit, reach_m, cs,
         )  # fmt: skip
         if flame_d >= 0 and flame_d < free:
             free = flame_d
@@ -334,7 +343,7 @@ def look(
                     best_old_door_d = beyond
                     best_old_door = cell
 
-    if n_cones == 1 and side_glances:
+    if n_cones == 1 and side_glances and sign_near:
         # glances to either side: exit and stair signs in the corner of one's eye
         for g in range(2):
             a = heading[i] + (0.5 * math.pi if g == 0 else -0.5 * math.pi)
@@ -504,6 +513,7 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
     cell_head = state.cell_head
     cell_next = state.cell_next
     way_out_in_range = state.way_out_in_range
+    sign_in_range = state.sign_in_range
     fov_rad = state.fov_rad
     n_rays = state.n_rays
     view_range_m = state.view_range_m
@@ -570,9 +580,11 @@ def think(tick_index, t_s, state, old_mode, old_team, old_status, old_floor, old
             best_door = -1
             best_old_door = -1
         else:
+            pr = min(rows - 1, max(0, int(math.floor(y / cs))))
+            pc = min(cols - 1, max(0, int(math.floor(x / cs))))
             n_all, best_exit, best_down, best_up, best_up_mem, best_door, best_old_door = look(
                 i, tick_index, t_s, f, x, y, burning_f, seed, cs, cols, rows, plane, looks, n_rays, fov_rad,
-                view_range_m, sign_range_m, stuck_time_s, side_glances,
+                view_range_m, sign_range_m, stuck_time_s, side_glances, sign_in_range[f, pr, pc],
                 mode, target_kind, target_cell, progress_t, heading, memory, kinds_all, burn_all, signs_all,
                 ray_free, ray_angle, ray_cos, ray_sin,
             )  # fmt: skip

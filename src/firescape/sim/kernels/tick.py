@@ -56,6 +56,7 @@ class TickState(NamedTuple):
     main_area: np.ndarray
     signs: np.ndarray
     way_out_in_range: np.ndarray  # where rays may see an exit or a stair door down (see keeps_course)
+    sign_in_range: np.ndarray  # where rays may see an exit or a stair door (see look)
     floor_has_exit: np.ndarray
     # fire (see spread_fire_cells)
     burning: np.ndarray
