@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from firescape.building import generate_building
 from firescape.building.model import Building, CellType, Rect
 from firescape.sim import kernels as K
 from firescape.sim.config import SimConfig
@@ -358,3 +359,24 @@ def test_a_wall_corner_stops_a_step_into_it_but_does_not_throw_the_walker_back()
         assert float(np.dot(new[0] - sim._pos[0], wish)) >= -1e-12
         sim._pos[:] = new
     assert sim._pos[0, 0] > 21.0  # in the exit cell
+
+
+def test_floors_burning_marks_exactly_the_floors_with_a_burning_cell_read_by_word_or_by_cell() -> None:
+    b = generate_building(0, n_floors=4, population_per_floor=10)
+    sim = Simulation(b, fire=FireScenario(FireMode.NONE), robots=False)
+    sim.reset(0)
+    plane = b.rows * b.cols
+    rng = np.random.default_rng(3)
+    for case in range(6):
+        sim._burning[:] = False
+        for f in rng.choice(b.n_floors, size=case % b.n_floors, replace=False):
+            r, c = rng.integers(b.rows), rng.integers(b.cols)
+            sim._burning[f, r, c] = True
+        expected = sim._burning.any(axis=(1, 2))
+        by_word = K.floors_burning(sim._burning, sim._burn_words, b.n_floors, plane)
+        by_cell = K.floors_burning(sim._burning, np.empty(0, np.uint64), b.n_floors, plane)
+        np.testing.assert_array_equal(by_cell, expected)
+        # a word across two floors may count for both; a floor with a flame is never missed
+        assert (by_word >= expected).all()
+        if not expected.any():
+            assert not by_word.any()

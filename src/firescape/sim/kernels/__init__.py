@@ -102,6 +102,7 @@ from firescape.sim.kernels.tick import TickState, advance, tally_events, tick
 from firescape.sim.kernels.walking import (
     build_cell_index,
     exit_directions,
+    floors_burning,
     has_left,
     move_people,
     nearest_cell,
@@ -109,6 +110,7 @@ from firescape.sim.kernels.walking import (
     separate_overlaps,
     spawn_positions,
     walk_people,
+    walk_people_on,
 )
 from firescape.sim.numba_cache import drop_stale_caches
 
@@ -180,6 +182,7 @@ __all__ = [
     "close_round_flame",
     "direction_ok",
     "exit_directions",
+    "floors_burning",
     "has_left",
     "in_memory",
     "leave_by_exits",
@@ -203,6 +206,7 @@ __all__ = [
     "tick",
     "use_stairs",
     "walk_people",
+    "walk_people_on",
 ]
 
 # before any kernel is loaded from its cache (nothing above calls one)

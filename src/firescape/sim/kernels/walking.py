@@ -113,15 +113,38 @@ def build_cell_index(
 def move_people(t_s, state):
     """Walk every active person one tick (``walk_people`` with the ``TickState``'s arrays and
     settings). Reads ``pos``; writes ``new_pos``."""
-    walk_people(
+    n_floors, rows, cols = state.cells.shape
+    walk_people_on(
         state.dt, t_s, state.cs, state.cells, state.burning, state.exit_dir, state.pos, state.floor,
         state.status, state.heading, state.speed_free, state.target, state.target_kind,
         state.target_cell, state.memory, state.memory_head, state.progress_dist, state.progress_t,
         state.cell_head, state.cell_count, state.cell_next, state.near_solid, state.radius,
         state.follow_distance_m, state.flame_radius_m, state.time_gap_s, state.neighbour_repulsion,
         state.neighbour_repulsion_range_m, state.wall_repulsion, state.wall_repulsion_range_m,
-        state.nbr, state.new_pos,
+        state.nbr, state.new_pos, floors_burning(state.burning, state.burn_words, n_floors, rows * cols),
     )  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def floors_burning(burning, burn_words, n_floors, plane):
+    """Per floor, whether a cell of it may burn: False only where none does. ``burn_words``: the
+    burning cells' bytes as uint64 words (``spread_fire_cells``), read eight cells at a time (a word
+    across two floors counts for both); an empty array reads ``burning`` cell by cell."""
+    out = np.zeros(n_floors, dtype=np.bool_)
+    flat = burning.reshape(-1)
+    use_words = burn_words.size * 8 >= n_floors * plane
+    for f in range(n_floors):
+        if use_words:
+            for w in range((f * plane) // 8, ((f + 1) * plane + 7) // 8):
+                if burn_words[w] != 0:
+                    out[f] = True
+                    break
+        else:
+            for k in range(f * plane, (f + 1) * plane):
+                if flat[k]:
+                    out[f] = True
+                    break
+    return out
 
 
 @njit(cache=True, error_model="numpy")
@@ -465,7 +488,84 @@ def walk_people(
 ):
     """One step of the collision-free speed model for every active person. Reads ``pos`` (and the
     cell index built from it); writes ``new_pos``, ``heading`` and the target bookkeeping.
-    ``nbr`` is scratch space (n x 3) for one person's neighbours."""
+    ``nbr`` is scratch space (n x 3) for one person's neighbours. (``walk_people_on``, each
+    floor's flames looked up here.)"""
+    n_floors, rows, cols = cells.shape
+    walk_people_on(
+        dt,
+        t_s,
+        cs,
+        cells,
+        burning,
+        exit_dir,
+        pos,
+        floor,
+        status,
+        heading,
+        speed_free,
+        target,
+        target_kind,
+        target_cell,
+        memory,
+        memory_head,
+        progress_dist,
+        progress_t,
+        cell_head,
+        cell_count,
+        cell_next,
+        near_solid,
+        radius,
+        follow_distance_m,
+        flame_radius_m,
+        time_gap_s,
+        nb_strength,
+        nb_range_m,
+        wall_strength,
+        wall_range_m,
+        nbr,
+        new_pos,
+        floors_burning(burning, np.empty(0, np.uint64), n_floors, rows * cols),
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def walk_people_on(
+    dt,
+    t_s,
+    cs,
+    cells,
+    burning,
+    exit_dir,
+    pos,
+    floor,
+    status,
+    heading,
+    speed_free,
+    target,
+    target_kind,
+    target_cell,
+    memory,
+    memory_head,
+    progress_dist,
+    progress_t,
+    cell_head,
+    cell_count,
+    cell_next,
+    near_solid,
+    radius,
+    follow_distance_m,
+    flame_radius_m,
+    time_gap_s,
+    nb_strength,
+    nb_range_m,
+    wall_strength,
+    wall_range_m,
+    nbr,
+    new_pos,
+    floor_burns,
+):
+    """``walk_people`` given ``floor_burns`` (``floors_burning``): the flames are steered round only
+    on a floor where some may burn (elsewhere ``steer_round_flames`` would find none)."""
     n = pos.shape[0]
     n_floors, rows, cols = cells.shape
     l2 = 2.0 * radius
@@ -486,7 +586,7 @@ def walk_people(
             i, x, y, f, tk, t_s, cs, cells, exit_dir, heading, target, target_kind, target_cell,
             memory, memory_head, progress_dist, progress_t, follow_distance_m,
         )  # fmt: skip
-        if want:
+        if want and floor_burns[f]:
             ux, uy = steer_round_flames(x, y, f, pr, pc, ux, uy, cs, burning, flame_radius_m, flame_far2)
         # --- neighbours within l + v0 T: repulsion, overlap, local density -------------------
         v0 = speed_free[i]
