@@ -1,0 +1,100 @@
+"""A learning curve on the selection seeds as a Markdown table: survival and global health per level.
+
+Reads ``firescape run`` CSVs (one per evaluated checkpoint, plus one holding the scripted
+baselines) and prints one row per strategy and checkpoint, the levels as columns and their mean::
+
+    python scripts/stage1_table.py docs/measured/stage1/*.csv
+    python scripts/stage1_table.py --tensorboard runs/stage1/rlr-o-scratch-s0 [--every 50000]
+
+The second form prints a run's training scalars (survival and global health of the training
+episodes, the critic's explained variance, steps per second) at about every ``--every`` env steps.
+A learned strategy is named by its checkpoint file (``RUN_step-N.pt``); rows are ordered by run and
+env steps, the scripted strategies first.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import re
+from collections import defaultdict
+from pathlib import Path
+
+LEVELS = ("L1", "L2", "L3", "L4", "L5")
+
+
+def label(strategy: str) -> tuple[str, int]:
+    """(run, env steps) of a checkpoint path, (name, -1) of a scripted strategy."""
+    match = re.search(r"([^/]+)_step-(\d+)\.pt$", strategy)
+    if match:
+        return match.group(1), int(match.group(2))
+    return Path(strategy).name, -1
+
+
+def main(paths: list[str]) -> None:
+    Cells = dict[tuple[str, int], dict[str, list[tuple[float, float]]]]
+    cells: Cells = defaultdict(lambda: defaultdict(list))
+    for path in paths:
+        with open(path, newline="", encoding="utf-8") as f:
+            for row in csv.DictReader(f):
+                key = label(row["strategy"])
+                cells[key][row["level"]].append((float(row["survival_rate"]), float(row["global_health"])))
+    scripted = sorted(k for k in cells if k[1] < 0)
+    learned = sorted(k for k in cells if k[1] >= 0)
+    print(
+        "| strategy | env steps | survival L1 / L2 / L3 / L4 / L5 (%) | mean | global health mean "
+        "| n per level |"
+    )
+    print("|---|---|---|---|---|---|")
+    for key in scripted + learned:
+        by_level = cells[key]
+        seen = [lv for lv in LEVELS if by_level[lv]]
+        survival = [100 * sum(s for s, _ in by_level[lv]) / len(by_level[lv]) for lv in seen]
+        health = [sum(h for _, h in by_level[lv]) / len(by_level[lv]) for lv in seen]
+        if len(survival) != len(LEVELS):
+            continue  # an evaluation still running
+        n = min(len(by_level[lv]) for lv in LEVELS)
+        steps = f"{key[1]:,}" if key[1] >= 0 else ""
+        print(
+            f"| {key[0]} | {steps} | {' / '.join(f'{s:.1f}' for s in survival)} | "
+            f"{sum(survival) / len(survival):.1f} | {sum(health) / len(health):.2f} | {n} |"
+        )
+
+
+TRAINING_TAGS = (
+    ("Evacuation/Survival Rate", "training survival (%)", 100.0),
+    ("Evacuation/Global Health", "training global health", 1.0),
+    ("Policy/Value Explained Variance", "value explained variance", 1.0),
+    ("Environment/Steps per Second", "env steps/s", 1.0),
+)
+
+
+def training_table(run_dir: str, every: int) -> None:
+    """The run's TensorBoard scalars nearest each multiple of ``every`` env steps."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    events = EventAccumulator(str(Path(run_dir) / "tensorboard"))
+    events.Reload()
+    series = {tag: events.Scalars(tag) for tag, _, _ in TRAINING_TAGS if tag in events.Tags()["scalars"]}
+    last = max((s[-1].step for s in series.values() if s), default=0)
+    print("| env steps | " + " | ".join(name for _, name, _ in TRAINING_TAGS) + " |")
+    print("|---" * (len(TRAINING_TAGS) + 1) + "|")
+    for mark in list(range(every, last + 1, every)) + ([last] if last % every else []):
+        cells = []
+        for tag, _, scale in TRAINING_TAGS:
+            points = series.get(tag, [])
+            near = min(points, key=lambda e: abs(e.step - mark)) if points else None
+            cells.append(f"{near.value * scale:.2f}" if near is not None else "")
+        print(f"| {mark:,} | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("csv", nargs="*", help="firescape run CSVs")
+    parser.add_argument("--tensorboard", metavar="RUN_DIR", help="print a run's training scalars instead")
+    parser.add_argument("--every", type=int, default=50000)
+    args = parser.parse_args()
+    if args.tensorboard:
+        training_table(args.tensorboard, args.every)
+    else:
+        main(args.csv)
