@@ -5,43 +5,12 @@ from __future__ import annotations
 
 import pytest
 import torch
+from test_trainer import _params, tiny
 
 from firescape.rl.config import Collection, TrainConfig
 from firescape.rl.policy_io import load_policy
 from firescape.rl.trainer import run_report, train
 from firescape.sim.config import ConfigError
-
-
-def tiny(fire: str = "random", **changes) -> TrainConfig:
-    """A config that trains a few updates in seconds (tests/rl/test_trainer.py's)."""
-    data = {
-        "env": {"fire": fire, "population": 12},
-        "robots": {
-            "batch_size": 64,
-            "buffer_size": 192,
-            "time_horizon": 8,
-            "network": {"hidden_units": 32, "num_layers": 1, "memory_size": 16, "sequence_length": 4},
-        },
-        "fire": {"batch_size": 16, "network": {"hidden_units": 16, "num_layers": 1}},
-        "adversarial": {"solver_updates_per_generator_update": 2},
-        "num_envs": 4,
-        "workers": 0,
-        "max_steps": 640,
-        "checkpoint_interval": 100,
-        "summary_freq": 100,
-        "seed": 3,
-    }
-    data.update(changes)
-    return TrainConfig.from_dict(data)
-
-
-def _params(trainer) -> dict[str, torch.Tensor]:
-    """The learner's weights (actor, critic, fire), cloned."""
-    out = {f"actor.{k}": v.clone() for k, v in trainer.actor.state_dict().items()}
-    out.update({f"critic.{k}": v.clone() for k, v in trainer.critic.state_dict().items()})
-    if trainer.fire_model is not None:
-        out.update({f"fire.{k}": v.clone() for k, v in trainer.fire_model.state_dict().items()})
-    return out
 
 
 def overlapped(fire: str = "random", **changes) -> TrainConfig:
