@@ -10,7 +10,7 @@ import pytest
 from firescape.building import CellType, generate_building
 from firescape.building.model import Building, Rect
 from firescape.sim.config import SimConfig
-from firescape.sim.fire import FireMode, FireScenario, PlacementOutcome
+from firescape.sim.fire import FireMode, FireScenario, FireSource, Level, LevelError, PlacementOutcome
 from firescape.sim.simulation import Simulation
 from firescape.sim.state import Command, LeaderKind, PersonMode, PersonStatus, TargetKind
 
@@ -625,3 +625,35 @@ def test_a_person_who_does_not_trust_robots_keeps_to_the_door_from_the_sign() ->
         return s.people_status[0] == PersonStatus.IN_STAIRS
 
     assert run_until(sim, down, 30.0)
+
+
+def _level_on_the_person(x_m: float, y_m: float) -> Level:
+    return Level(
+        name="on-the-person",
+        building="test",
+        spread_rate_per_s=0.0,
+        spread_seed=1,
+        sources=(FireSource(0.1, 0, x_m, y_m), FireSource(0.1, 0, x_m, y_m)),
+        source_file="on_the_person.yaml",
+    )
+
+
+def test_a_level_source_burns_where_it_is_pinned_even_on_a_person() -> None:
+    b = Building.from_maps([PLACE], stairwells=[], population_per_floor=[1], spawn_rects=[[Rect(2, 7, 2, 7)]])
+    level = FireScenario(FireMode.LEVEL, _level_on_the_person(7.5, 2.5))
+    sim = Simulation(b, fire=level, robots=False, start_positions=np.array([[0, 7.5, 2.5]]))
+    sim.reset(0)
+    sim.step()
+    assert not sim.burning.any()
+    sim.step()  # the sources are due at 0.1 s, with the person still on their cell
+    assert tuple(np.floor(sim.people_pos[0]).astype(int)) == (7, 2)
+    first, second = sim.events.placements
+    assert first.outcome == PlacementOutcome.PLACED and (first.x_m, first.y_m) == (7.5, 2.5)
+    assert second.outcome == PlacementOutcome.BURNING  # the same cell: no second source, no relocation
+    assert sim.burning[0, 2, 7] and sim.burning.sum() == 1
+
+
+def test_a_level_source_off_a_floor_cell_is_an_error_naming_the_source() -> None:
+    b = Building.from_maps([PLACE], stairwells=[], population_per_floor=[1], spawn_rects=[[Rect(2, 7, 2, 7)]])
+    with pytest.raises(LevelError, match=r"on_the_person.yaml: sources\[0\] .* door cell \(row 1, column 5\)"):
+        Simulation(b, fire=FireScenario(FireMode.LEVEL, _level_on_the_person(5.5, 1.5)), robots=False)

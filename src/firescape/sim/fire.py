@@ -14,7 +14,7 @@ import yaml
 
 from firescape._strict import check_keys
 from firescape._yaml import read_yaml
-from firescape.building.model import Building
+from firescape.building.model import Building, CellType
 
 LEVEL_NAMES = ("L1", "L2", "L3", "L4", "L5")
 # How a level's spread is drawn: "pinned" (the level's own spread_seed, the paper's Experiment 2) or
@@ -246,4 +246,12 @@ def check_level_fits(level: Level, building: Building) -> None:
                 f"building '{building.name}' ({building.n_floors} floors, {building.width_m} x "
                 f"{building.depth_m} m); level '{level.name}' is made for building '{level.building}'. "
                 "Use --level random, or write a level file for this building."
+            )
+        r, c = int(math.floor(s.y_m / building.cell_size_m)), int(math.floor(s.x_m / building.cell_size_m))
+        kind = CellType(int(building.cells[s.floor, r, c]))
+        if kind != CellType.FLOOR:
+            raise LevelError(
+                f"{level.source_file}: sources[{k}] (floor {s.floor + 1}, x {s.x_m}, y {s.y_m}) is on a "
+                f"{kind.name.lower()} cell (row {r}, column {c}) of building '{building.name}'; a level's "
+                "source must be on a floor cell, where it burns at its time whoever stands there."
             )

@@ -737,8 +737,11 @@ class Simulation:
         relocate = (not self.training) if relocate_invalid is None else relocate_invalid
         return self._place(int(floor), float(x_m), float(y_m), relocate)
 
-    def placement_outcome(self, floor: int, x_m: float, y_m: float) -> PlacementOutcome:
-        """Whether a source could go at (floor, x, y) now, and if not, why."""
+    def placement_outcome(
+        self, floor: int, x_m: float, y_m: float, *, occupied_ok: bool = False
+    ) -> PlacementOutcome:
+        """Whether a source could go at (floor, x, y) now, and if not, why (``occupied_ok``: a
+        level's pinned source burns where it is pinned, whoever stands there)."""
         b = self.building
         if not 0 <= floor < b.n_floors:
             return PlacementOutcome.NO_FLOOR
@@ -755,7 +758,7 @@ class Simulation:
             return PlacementOutcome.DOOR
         if self._burning[floor, r, c]:
             return PlacementOutcome.BURNING
-        if self._occupied(floor, r, c):
+        if not occupied_ok and self._occupied(floor, r, c):
             return PlacementOutcome.OCCUPIED
         return PlacementOutcome.PLACED
 
@@ -772,13 +775,15 @@ class Simulation:
                 return True
         return False
 
-    def _place(self, floor: int, x_m: float, y_m: float, relocate: bool) -> Placement:
+    def _place(
+        self, floor: int, x_m: float, y_m: float, relocate: bool, occupied_ok: bool = False
+    ) -> Placement:
         cs = self.building.cell_size_m
         sx, sy = (
             snap_to_cell_centre(x_m, y_m, cs) if math.isfinite(x_m) and math.isfinite(y_m) else (x_m, y_m)
         )
         requested = (floor, x_m, y_m)
-        outcome = self.placement_outcome(floor, sx, sy)
+        outcome = self.placement_outcome(floor, sx, sy, occupied_ok=occupied_ok)
         if outcome != PlacementOutcome.PLACED and relocate:
             found = self._random_valid_cell()
             if found is not None:
@@ -825,8 +830,10 @@ class Simulation:
             return
         while self.t_s + 1e-9 >= self.next_fire_time():
             if mode == FireMode.LEVEL:
+                # pinned: it burns where the level puts it, a person there or not, and a cell
+                # already burning takes no second source, as in ``fire_alone_spread``
                 s = self.fire.level.sources[self._slots_done]
-                self._place(s.floor, s.x_m, s.y_m, relocate=True)
+                self._place(s.floor, s.x_m, s.y_m, relocate=False, occupied_ok=True)
             else:
                 found = self._random_valid_cell()
                 if found is None:
