@@ -2,7 +2,7 @@
 not a test.
 
     python benchmarks/bench_large.py [--part building|room|all] [--floors 8] [--per-floor 250]
-        [--strategies planner greedy] [--episodes 1] [--people 100 1000 5000] [--rounds 3]
+        [--strategies planner greedy] [--episodes 1] [--profile] [--people 100 1000 5000] [--rounds 3]
 
 (a) ``building``: a generated building (``generate_building``, seed 0, its default 40 x 60 cells,
     which hold 250 people a floor) of ``--floors`` floors x ``--per-floor`` people, played with random
@@ -10,8 +10,9 @@ not a test.
     once with no fire, smoke damage off (otherwise everyone still inside dies at 200 s: 100 health
     at 0.5 per s) and a 1,500 s limit to see that everyone leaves (no gridlock). Printed: the
     real-time factor (simulated s per wall s), us per agent-update (people walking x ticks), peak
-    resident memory (``getrusage``), people out / dead / still inside. A warm-up episode first
-    compiles the kernels; its time is printed and excluded.
+    resident memory (``getrusage``), people out / dead / still inside, and with ``--profile`` the
+    no-fire runs' people inside per floor every 100 simulated s. A warm-up episode first compiles
+    the kernels; its time is printed and excluded.
 (b) ``room``: the issue's protocol beside JuPedSim (``firescape[validation]``): one open 100 x 60 m
     room with a 2 m exit, people placed uniformly (``validation.room_positions``), single thread, each
     simulator at its own default step (firescape 0.1 s, JuPedSim 0.01 s), timed over the first 5
@@ -54,22 +55,51 @@ def peak_rss_mib() -> float:
 
 
 # ------------------------------------------------------------------------------ (a) the building
-def play(sim: Simulation, strategy, seed: int, horizon_s: float | None = None) -> tuple[float, float, int]:
+def play(
+    sim: Simulation,
+    strategy,
+    seed: int,
+    horizon_s: float | None = None,
+    profile: list[tuple[float, np.ndarray]] | None = None,
+    every_s: float = 100.0,
+) -> tuple[float, float, int]:
     """(simulated s, wall s of the loop, agent-updates) of one episode from reset, as ``firescape run``
-    plays it; stops at ``horizon_s`` if given."""
+    plays it; stops at ``horizon_s`` if given. With ``profile``, appends (t, people inside per floor)
+    at t = 0 and every ``every_s`` simulated seconds (the runs of ticks stop there; that changes
+    nothing in the episode) and at the end."""
     sim.reset(seed)
     if strategy is not None:
         strategy.reset(sim)
     walked0 = int(sim.active_ticks_per_floor.sum())
+    dt = sim.config.dt_s
+    mark = 0.0
     t0 = time.perf_counter()
-    while not sim.done and (horizon_s is None or sim.t_s < horizon_s - 1e-9):
+    while True:
+        if profile is not None and sim.t_s >= mark - 1e-9:
+            profile.append((sim.t_s, sim.people_inside_per_floor().copy()))
+            mark += every_s
+        if sim.done or (horizon_s is not None and sim.t_s >= horizon_s - 1e-9):
+            break
+        ticks = 1 << 30
         if strategy is not None:
             strategy.act(sim)
-            sim.advance(max_ticks=strategy.ticks_to_next_act(sim))
-        else:
-            sim.advance()
+            ticks = strategy.ticks_to_next_act(sim)
+        if profile is not None:
+            ticks = min(ticks, max(1, round((mark - sim.t_s) / dt)))
+        sim.advance(max_ticks=ticks)
     wall = time.perf_counter() - t0
+    if profile is not None and profile[-1][0] < sim.t_s:
+        profile.append((sim.t_s, sim.people_inside_per_floor().copy()))
     return sim.t_s, wall, int(sim.active_ticks_per_floor.sum()) - walked0
+
+
+def print_profile(profile: list[tuple[float, np.ndarray]]) -> None:
+    """The people inside per floor (walking or on the stairs, by their current floor) over time."""
+    n_floors = len(profile[0][1])
+    print("      t (s) | " + " ".join(f"{'F' + str(f + 1):>5}" for f in range(n_floors)) + " | inside")
+    for t, per_floor in profile:
+        counts = " ".join(f"{int(k):5d}" for k in per_floor)
+        print(f"    {t:7.1f} | {counts} | {int(per_floor.sum()):6d}")
 
 
 def outcome(sim: Simulation) -> str:
@@ -82,7 +112,9 @@ def outcome(sim: Simulation) -> str:
     return f"{out} out, {dead} dead, {inside} still inside{last}"
 
 
-def bench_building(floors: int, per_floor: int, strategies: list[str], episodes: int) -> None:
+def bench_building(
+    floors: int, per_floor: int, strategies: list[str], episodes: int, per_floor_profile: bool = False
+) -> None:
     t0 = time.perf_counter()
     b = generate_building(0, n_floors=floors, population_per_floor=per_floor)
     print(
@@ -112,12 +144,15 @@ def bench_building(floors: int, per_floor: int, strategies: list[str], episodes:
     for name in strategies[:1] + ["none"]:
         strategy = None if name == "none" else make_strategy(name)
         sim = Simulation(b, config=cfg, fire=FireScenario(FireMode.NONE), robots=strategy is not None)
-        sim_s, wall, updates = play(sim, strategy, 0)
+        profile: list[tuple[float, np.ndarray]] = []
+        sim_s, wall, updates = play(sim, strategy, 0, profile=profile if per_floor_profile else None)
         print(
             f"  {name:>8} robots, no fire, smoke off, {GRIDLOCK_LIMIT_S:.0f} s limit, seed 0: ended at "
             f"{sim_s:.1f} s in {wall:.1f} s wall (x{sim_s / wall:.1f}, "
             f"{wall / max(updates, 1) * 1e6:.2f} us per agent-update); {outcome(sim)}"
         )
+        if per_floor_profile:
+            print_profile(profile)
 
 
 # ------------------------------------------------------------------------------ (b) the room
@@ -185,6 +220,9 @@ def main() -> None:
     ap.add_argument("--strategies", nargs="+", default=["planner", "greedy"])
     ap.add_argument("--episodes", type=int, default=1)
     ap.add_argument(
+        "--profile", action="store_true", help="(a): people inside per floor every 100 s of the no-fire runs"
+    )
+    ap.add_argument(
         "--people", type=int, nargs="+", default=[100, 1000, 5000], help="room sizes (one or more)"
     )
     ap.add_argument("--rounds", type=int, default=3)
@@ -196,7 +234,7 @@ def main() -> None:
     )
     if args.part in ("building", "all"):
         print("\n(a) a large generated building")
-        bench_building(args.floors, args.per_floor, args.strategies, args.episodes)
+        bench_building(args.floors, args.per_floor, args.strategies, args.episodes, args.profile)
     if args.part in ("room", "all"):
         print("\n(b) per agent-update beside JuPedSim: the open room")
         bench_room(args.people, args.rounds)

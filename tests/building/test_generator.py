@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from firescape.building import Building, BuildingError, CellType, generate_building
 from firescape.building.generator import generate_building_data
 from firescape.building.loader import building_from_data, reachable_from_exits
+from firescape.sim.config import SimConfig
 
 SIZES = [(3, 40, 60), (1, 20, 24), (2, 23, 31), (4, 35, 80), (6, 60, 40)]
 
@@ -26,8 +27,8 @@ def check_structure(b: Building, n_floors: int, rows: int, cols: int) -> None:
         assert set(np.unique(wall_ring)) <= {CellType.WALL, CellType.EXIT}
     exits = np.argwhere(b.cells == CellType.EXIT)
     assert len(exits) >= 1 and (exits[:, 0] == 0).all()
-    for _, r, c in exits:
-        assert r in (top, bottom) or c in (0, cols - 1)
+    for _, r, c in exits:  # in the outer wall, or in the side wall of a stairwell's landing
+        assert r in (top, bottom) or c in (0, cols - 1) or any(w.rect.contains(r, c) for w in b.stairwells)
     if n_floors > 1:
         wells = {w.name: w.rect for w in b.stairwells}
         assert set(wells) == {"north", "south"}
@@ -57,6 +58,49 @@ def test_generated_buildings_are_valid_over_several_seeds_and_sizes(n_floors, ro
 )
 def test_any_seed_and_size_gives_a_valid_building(seed, n_floors, rows, cols):
     check_structure(generate_building(seed, n_floors=n_floors, rows=rows, cols=cols), n_floors, rows, cols)
+
+
+def _walk_m(b: Building, f: int, start: tuple[int, int]) -> np.ndarray:
+    """Metres walked (4-neighbour steps of a cell) from ``start`` to every walkable cell of floor
+    ``f``; inf where it cannot be reached."""
+    dist = np.full(b.cells.shape[1:], np.inf)
+    dist[start] = 0.0
+    frontier = [start]
+    while frontier:
+        nxt = []
+        for r, c in frontier:
+            for rr, cc in ((r + 1, c), (r - 1, c), (r, c + 1), (r, c - 1)):
+                if 0 <= rr < b.rows and 0 <= cc < b.cols and b.walkable[f, rr, cc] and dist[rr, cc] == np.inf:
+                    dist[rr, cc] = dist[r, c] + b.cell_size_m
+                    nxt.append((rr, cc))
+        frontier = nxt
+    return dist
+
+
+@pytest.mark.parametrize(("n_floors", "rows", "cols"), [s for s in SIZES if s[0] > 1] + [(8, 40, 60)])
+def test_every_stairwell_lets_out_through_a_wide_exit_in_sign_range_of_its_ground_landing(
+    n_floors: int, rows: int, cols: int
+) -> None:
+    """People coming down to floor 1 see a way out: an exit of two cells or more within the sign
+    range of the cell where they come off the stairs, by a walk no longer than that range."""
+    sign_range_m = SimConfig().sign_range_m
+    for seed in range(6):
+        b = generate_building(seed, n_floors=n_floors, rows=rows, cols=cols)
+        for w, well in enumerate(b.stairwells):
+            (door,) = [d for d in b.stair_doors if d.stairwell == w and d.floor == 0]
+            assert door.kind == CellType.STAIR_UP
+            landing = [
+                (door.row + dr, door.col + dc)
+                for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))
+                if 0 <= door.row + dr < b.rows and b.cells[0, door.row + dr, door.col + dc] == CellType.FLOOR
+            ]
+            assert landing, f"seed {seed}: the {well.name} door on floor 1 has no landing"
+            walk = _walk_m(b, 0, landing[0])
+            near = (b.cells[0] == CellType.EXIT) & (walk <= sign_range_m)
+            assert near.sum() >= 2, f"seed {seed}: under 2 m of exit within {sign_range_m} m of {well.name}"
+            rr, cc = np.nonzero(near)
+            straight = np.hypot(rr - landing[0][0], cc - landing[0][1]) * b.cell_size_m
+            assert straight.min() <= sign_range_m
 
 
 def test_generated_data_passes_the_loader_validation():

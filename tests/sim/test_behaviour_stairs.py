@@ -1,12 +1,15 @@
 """Stairs (docs/design.md §1.2): transit time from the flight's length and each person's own stair speed, the
-stairwell's flow limit, and the up-and-over route of a person a robot sends upstairs."""
+stair doors' flow limit and first-come-first-served queues, descenders passing the floors between in
+the well, and the up-and-over route of a person a robot sends upstairs."""
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
-from firescape.building.model import Building, Rect
+from firescape.building.model import Building, CellType, Rect
 from firescape.sim.config import SimConfig
 from firescape.sim.fire import FireMode, FireScenario
 from firescape.sim.simulation import Simulation
@@ -198,3 +201,149 @@ def test_stairs_are_deterministic() -> None:
     assert a[1] == b[1] and a[2] == b[2]
     np.testing.assert_array_equal(a[0].people_health, b[0].people_health)
     np.testing.assert_array_equal(a[0].people_pos, b[0].people_pos)
+
+
+# --------------------------------------------------------------------------------------------------
+# a tower of floors on one stairwell: each floor's stair door up is at the landing's other end from
+# its stair door down (columns 1 and 5 alternate), the exit is on floor 1
+def tower_maps(n_floors: int) -> list[str]:
+    maps = []
+    for f in range(n_floors):
+        row = list("#:::::###############")
+        if f < n_floors - 1:
+            row[1 if f % 2 == 0 else 5] = "^"
+        if f > 0:
+            row[1 if (f - 1) % 2 == 0 else 5] = "v"
+        last = "#:::::::::::::::::::E" if f == 0 else "#:::::::::::::::::::#"
+        rows = ["#" * 21, "".join(row), "#:::::###############", "###::################", last]
+        maps.append("\n".join([*rows, "#:::::::::::::::::::#", "#" * 21]) + "\n")
+    return maps
+
+
+TOWER_SPAWN = Rect(4, 6, 5, 19)
+
+
+def tower(population_per_floor: list[int]) -> Building:
+    n = len(population_per_floor)
+    return Building.from_maps(
+        tower_maps(n),
+        stairwells=[("west", Rect(1, 1, 2, 5))],
+        population_per_floor=population_per_floor,
+        spawn_rects=[None if k == 0 else [TOWER_SPAWN] for k in population_per_floor],
+    )
+
+
+@dataclass
+class TowerRun:
+    sim: Simulation
+    start_floor: np.ndarray
+    entered: dict[int, float]  # when each person first went onto the stairs
+    came_off: list[tuple[float, int, int]]  # (t, person, floor) of every arrival by stairs
+    door_entries: dict[int, list[float]]  # per floor: when a walker there went onto the stairs
+    at_door: dict[int, int]  # per person: the tick they first stood at floor 2's stair door down
+    passed: dict[int, int]  # per person: the tick they came down past floor 2 in the well
+
+
+def run_tower(
+    population_per_floor: list[int], seed: int = 0, fire_cell: tuple[int, int, int] | None = None
+) -> TowerRun:
+    """Step an episode in ``tower`` with no fire (or one source at ``fire_cell``, floor, row, col,
+    placed at t = 0 and not spreading), recording who goes onto and comes off the stairs where."""
+    b = tower(population_per_floor)
+    cfg = SimConfig(
+        max_duration_s=400.0, smoke_damage_per_s=0.0, spread_rate_per_s=0.0, fire_sources=1, first_fire_s=0.0
+    )
+    mode = FireMode.NONE if fire_cell is None else FireMode.EXTERNAL
+    sim = Simulation(b, config=cfg, fire=FireScenario(mode), robots=False)
+    sim.reset(seed)
+    if fire_cell is not None:
+        f, r, c = fire_cell
+        placed = sim.place_fire(f, c + 0.5, r + 0.5, relocate_invalid=False)
+        assert placed.outcome.name == "PLACED"
+    door_f2 = next(d for d in b.stair_doors if d.floor == 1 and d.kind == CellType.STAIR_DOWN)
+    door_xy = np.array([door_f2.col + 0.5, door_f2.row + 0.5]) * b.cell_size_m
+    run = TowerRun(sim, sim.people_floor.copy(), {}, [], {f: [] for f in range(b.n_floors)}, {}, {})
+    prev_status, prev_floor = sim.people_status.copy(), sim.people_floor.copy()
+    while not sim.done:
+        sim.step()
+        st, fl = sim.people_status, sim.people_floor
+        for i in np.nonzero((st == PersonStatus.IN_STAIRS) & (prev_status == PersonStatus.ACTIVE))[0]:
+            run.entered.setdefault(int(i), sim.t_s)
+            run.door_entries[int(prev_floor[i])].append(sim.t_s)
+        for i in sim.events.arrived_by_stairs:
+            run.came_off.append((sim.t_s, int(i), int(fl[i])))
+        walking = (st == PersonStatus.ACTIVE) | (
+            (st == PersonStatus.IN_STAIRS) & (prev_status == PersonStatus.ACTIVE)
+        )
+        near = walking & (fl == 1)  # (one who went in this tick stands where they went in)
+        near &= np.hypot(*(sim.people_pos - door_xy).T) < 0.75 * b.cell_size_m
+        for i in np.nonzero(near)[0]:
+            run.at_door.setdefault(int(i), sim.tick)
+        down = (st == PersonStatus.IN_STAIRS) & (prev_status == PersonStatus.IN_STAIRS) & (fl == 1)
+        for i in np.nonzero(down & (prev_floor == 2))[0]:
+            run.passed[int(i)] = sim.tick
+        prev_status, prev_floor = st.copy(), fl.copy()
+    return run
+
+
+def test_a_descender_passes_the_floors_between_in_the_well_and_comes_off_only_at_the_foot() -> None:
+    run = run_tower([0, 0, 0, 1])
+    sim, cfg = run.sim, run.sim.config
+    assert [(i, f) for _, i, f in run.came_off] == [(0, 0)], "off the stairs on floor 1 only"
+    assert sim.people_status[0] == PersonStatus.EVACUATED
+    flight_s = cfg.stair_flight_length_m / (sim.people_speed_mps[0] * cfg.stair_down_speed_factor)
+    down_s = run.came_off[0][0] - run.entered[0]
+    assert 3 * flight_s - 1e-6 <= down_s <= 3 * flight_s + 3 * DT + 1e-6  # three flights, no landing walks
+
+
+def test_a_descender_steps_out_where_flames_stand_between_the_landings_doors() -> None:
+    b = tower([0, 0, 1])
+    door = next(d for d in b.stair_doors if d.floor == 1 and d.kind == CellType.STAIR_DOWN)
+    landing = next(
+        (door.row + dr, door.col + dc)
+        for dr, dc in ((0, 1), (0, -1), (1, 0))
+        if b.cells[1, door.row + dr, door.col + dc] == CellType.FLOOR
+    )
+    run = run_tower([0, 0, 1], fire_cell=(1, *landing))
+    assert run.came_off and run.came_off[0][1:] == (0, 1), "off the stairs on floor 2, by the flames"
+    assert run_tower([0, 0, 1]).came_off[0][1:] == (0, 0)  # with no fire, straight to floor 1
+
+
+def test_two_floors_queueing_at_one_stairwell_are_both_served_in_the_order_they_reached_the_door() -> None:
+    run = run_tower([0, 30, 30], seed=0)
+    assert run.sim.result().evacuated == 60
+    foot = [i for _, i, f in sorted(run.came_off) if f == 0]
+    assert len(foot) == 60
+    # neither floor waits for the other to empty (served by index, floor 3 went after floor 2)
+    first_half = run.start_floor[foot[:30]]
+    assert (first_half == 1).sum() >= 5 and (first_half == 2).sum() >= 5, first_half
+    # the bottom flight lets people out in the order they went in: that is the order in which they
+    # reached floor 2's stair door, walking to it or coming down the well (to the tick)
+    reached = [run.at_door.get(i, run.passed.get(i)) for i in foot]
+    assert None not in reached
+    assert (np.diff(reached) >= 0).all(), reached
+
+
+def test_each_stair_door_lets_no_more_than_the_flow_limit_into_its_flight() -> None:
+    run = run_tower([0, 10, 10, 10], seed=1)
+    flow = run.sim.config.stair_flow_per_s
+    assert run.sim.result().evacuated == 30
+    all_entries = []
+    for f in (1, 2, 3):
+        t = np.sort(np.array(run.door_entries[f]))
+        assert len(t) >= 5
+        assert np.diff(t).min() >= 1.0 / flow - 1e-9
+        all_entries += list(t)
+    foot = np.array(sorted(t for t, _, f in run.came_off if f == 0))
+    assert np.diff(foot).min() >= 1.0 / flow - DT - 1e-9  # the bottom flight too, pass-throughs and all
+    # the limit is each door's, not the well's: the doors of different floors let people in together
+    t = np.sort(np.array(all_entries))
+    assert np.diff(t).min() < 1.0 / flow
+
+
+def test_a_queue_at_a_stairwell_is_deterministic() -> None:
+    a = run_tower([0, 8, 8], seed=5)
+    b = run_tower([0, 8, 8], seed=5)
+    assert a.came_off == b.came_off and a.entered == b.entered
+    np.testing.assert_array_equal(a.sim.people_pos, b.sim.people_pos)
+    np.testing.assert_array_equal(a.sim.people_event_time, b.sim.people_event_time)

@@ -1,9 +1,10 @@
 """No gridlock: a crowd with a way out always gets out (issue 29, step 1).
 
 Rooms of 100 to 1,000 people with 1 to 4 exits of 1 to 3 m in long walls, short walls and corners,
-and the default building filled to several hundred people with no fire: everyone leaves, and no exit
-goes 10 s without anyone leaving through it while someone waits within 2 m of it. A few fixed small
-rooms run in the default suite (each a few seconds); the full sweep is marked slow.
+the default building filled to several hundred people and generated buildings of several floors
+(up to 8 floors and 2,000 people) with no fire: everyone leaves, and no exit goes 10 s without anyone
+leaving through it while someone waits within 2 m of it. A few fixed small rooms and a small
+generated building run in the default suite (each a few seconds); the full sweep is marked slow.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
+from firescape.building.generator import generate_building
 from firescape.building.loader import default_building
 from firescape.building.model import Building, CellType
 from firescape.sim.config import SimConfig
@@ -180,6 +182,13 @@ def test_a_room_left_too_soon_fails_the_check() -> None:
         assert_no_gridlock(w)
 
 
+def test_a_generated_four_floor_building_of_240_people_empties_down_its_stairwells() -> None:
+    """Four floors of 60 people on two stairwells: the upper floors' people come down past the
+    floors between and out beside the stairwells' ground landings."""
+    b = generate_building(0, n_floors=4, population_per_floor=60)
+    assert_no_gridlock(watch_egress(b, seed=0, max_s=1500.0))
+
+
 # ---------------------------------------------------------------------------------------------- slow
 SWEEP = [
     # (width, depth, openings, population)
@@ -214,3 +223,12 @@ def test_every_room_of_the_sweep_empties_without_a_stalled_exit(case, seed: int)
 def test_the_default_building_with_hundreds_of_people_and_no_fire_empties(population: int, seed: int) -> None:
     w = watch_egress(default_building(), seed, max_s=1500.0, population=population)
     assert_no_gridlock(w)
+
+
+@pytest.mark.slow
+def test_the_generated_eight_floor_building_of_2000_people_with_no_fire_empties() -> None:
+    """``generate_building(0, n_floors=8, population_per_floor=250)``: with one admission per
+    stairwell for all its floors, index-order service and an exit out of sight of the landings,
+    458 of the 2,000 got out in 1,500 s (docs/measured/large-buildings.md, section (c))."""
+    b = generate_building(0, n_floors=8, population_per_floor=250)
+    assert_no_gridlock(watch_egress(b, seed=0, max_s=1500.0))

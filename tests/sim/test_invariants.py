@@ -178,11 +178,19 @@ def run_episode(b_seed: int, rows: int, cols: int, pop: int, seed: int) -> Recor
         rec.deaths = int(dead_now.sum())
         rec.evacuations = counts[PersonStatus.EVACUATED]
 
-        # 5. a person's floor changes only when the tick reports an arrival by stairs, by one floor
+        # 5. a person's floor changes only when the tick reports an arrival by stairs, or on the
+        # stairs (coming down past a landing to the next flight: down, staying in the well), by one
+        # floor
         changed = np.nonzero(floor != prev_floor)[0]
         arrived = set(ev.arrived_by_stairs.tolist())
-        if not set(changed.tolist()) <= arrived:
-            fail(f"floors of {sorted(set(changed.tolist()) - arrived)} changed without an arrival event")
+        passing = changed[
+            (prev_status[changed] == PersonStatus.IN_STAIRS) & (status[changed] == PersonStatus.IN_STAIRS)
+        ]
+        if np.any(floor[passing] != prev_floor[passing] - 1):
+            fail(f"people {passing.tolist()} passed a landing other than the one below")
+        if not set(changed.tolist()) <= arrived | set(passing.tolist()):
+            odd = sorted(set(changed.tolist()) - arrived - set(passing.tolist()))
+            fail(f"floors of {odd} changed without an arrival event")
         if np.any(np.abs(floor[changed] - prev_floor[changed]) != 1):
             fail("a floor change skipped a floor")
         for i in arrived:

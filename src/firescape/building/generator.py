@@ -12,7 +12,8 @@ side, so the grid is ``(rows + 8) x cols``. Each floor gets its own layout:
   a corridor or through a neighbouring room;
 * floor 1 has small rooms, middle floors larger ones; with three floors or more the top floor is an
   open hall with a few store rooms and pillars;
-* one or more exits (``E``) on floor 1's outer wall.
+* one or more exits (``E``) on floor 1's outer wall, and, with two floors or more, a 2 m exit from
+  each stairwell's ground-floor landing (beside where people come off the stairs).
 
 The output goes through the same validation as a building file (:func:`building_from_data`).
 """
@@ -130,6 +131,8 @@ def generate_building_data(
         if n_floors > 1:
             _stairwells(grid, geo, f, n_floors)
         if f == 0:
+            if n_floors > 1:
+                _landing_exits(grid, geo)
             _exits(rng, grid, geo)
         floors.append(
             {
@@ -387,6 +390,18 @@ def _stairwells(grid: np.ndarray, geo: _Geometry, floor: int, n_floors: int) -> 
             grid[back, ends[floor % 2]] = UP
         if floor > 0:
             grid[back, ends[(floor - 1) % 2]] = DOWN
+
+
+def _landing_exits(grid: np.ndarray, geo: _Geometry) -> None:
+    """A 2 m exit in the west side wall of each stairwell's ground-floor landing, beside the cell
+    where people come off the stairs (the up door is at the landing's west end on floor 1): the
+    stairwell lets out straight into the open, as a building's stairs discharge at ground level.
+    Two cells pass at least the flow a flight delivers (``stair_flow_per_s``, 1.2 p/s, against
+    0.9-1.33 p/s through 1 m by IMO's criterion), with the floor's own people on top."""
+    g = geo.grid_rows
+    for x, rows in ((geo.xn, (1, 2)), (geo.xs, (g - 3, g - 2))):
+        for r in rows:
+            grid[r, x - 2] = EXIT
 
 
 def _exits(rng: np.random.Generator, grid: np.ndarray, geo: _Geometry) -> None:

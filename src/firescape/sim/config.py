@@ -60,7 +60,7 @@ class SimConfig:
     stair_flight_length_m: float = 7.0  # plan length walked per storey, where a stairwell sets none
     stair_down_speed_factor: float = 0.518  # stair speed / flat speed, down (Weidmann 1993: 0.694 / 1.34)
     stair_up_speed_factor: float = 0.455  # stair speed / flat speed, up (Weidmann 1993: 0.610 / 1.34)
-    stair_flow_per_s: float = 1.2
+    stair_flow_per_s: float = 1.2  # people per second each stair door lets into its flight, in arrival order
     trust_probability: float = 1.0  # chance a person trusts robots (drawn once; 1 = unconditional, §III-B)
     # a follower leaves its team for a door matching the command only this near the robot's goal or the robot
     team_release_m: float = 6.0  # (anywhere in view once the robot stands at its goal)

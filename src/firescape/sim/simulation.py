@@ -411,8 +411,11 @@ class Simulation:
         self._nav_event = np.full(n, -1, dtype=np.int32)
         self._nav_paid = np.zeros((n, max(1, self.n_robots)), dtype=np.bool_)  # see kernels.tally_events
         self._arrived = np.zeros(n, dtype=np.bool_)
-        self._well_next_free = np.zeros(max(1, len(b.stairwells)))
+        self._door_next_free = np.zeros(max(1, len(b.stair_doors)))
         self._door_next_arrival = np.zeros(max(1, len(b.stair_doors)))
+        self._door_first = np.full(max(1, len(b.stair_doors)), -1, dtype=np.int32)
+        self._queue_door = np.full(n, -1, dtype=np.int32)
+        self._queue_since = np.zeros(n)
         # fires due at t = 0 come before people, who then keep clear of them
         self._handle_scheduled_fire()
         self._spawn_people()
@@ -468,8 +471,9 @@ class Simulation:
             door_land_col=self._door_land_col,
             door_well=self._door_well,
             well_down_cell=self._well_down_cell,
-            well_next_free=self._well_next_free,
+            door_next_free=self._door_next_free,
             door_next_arrival=self._door_next_arrival,
+            door_first=self._door_first,
             well_flight_m=self._well_flight_m,
             stair_flow_per_s=cfg.stair_flow_per_s,
             stair_down_factor=cfg.stair_down_speed_factor,
@@ -497,6 +501,8 @@ class Simulation:
             nav_robot=self._nav_robot,
             stair_door=self._stair_door,
             stair_arrive_t=self._stair_arrive,
+            queue_door=self._queue_door,
+            queue_since_t=self._queue_since,
             event_time=self._event_time,
             person_event=self._person_event,
             nav_event_robot=self._nav_event,

@@ -1,6 +1,7 @@
-"""Stairs and exits, the ways off a floor: walking out through an exit, entering a stairwell at a
-stair door (one person per ``1 / stair_flow_per_s`` seconds and well), the transit, and the arrival
-on the landing of the floor above or below.
+"""Stairs and exits, the ways off a floor: walking out through an exit, entering a flight at a
+stair door (one person per ``1 / stair_flow_per_s`` seconds and door, first come first served), the
+transit, and the arrival on the landing of the floor above or below, or, coming down a well that
+goes on down, straight on to the queue of the next flight.
 
 A flight takes its plan length (the stairwell's ``flight_length_m``, metres walked per storey,
 flights and landings, measured on the plan) at the person's own stair speed, their free flat speed
@@ -123,125 +124,190 @@ def hold_flight(state, d, t_booked_s):
     they were booked and no faster than the flow limit."""
     dt = state.dt
     for j in range(state.pos.shape[0]):
-        if state.status[j] == IN_STAIRS and state.door_partner[state.stair_door[j]] == d:
+        if (
+            state.status[j] == IN_STAIRS
+            and state.queue_door[j] < 0
+            and state.door_partner[state.stair_door[j]] == d
+        ):
             if state.stair_arrive_t[j] >= t_booked_s:
                 state.stair_arrive_t[j] += dt
     state.door_next_arrival[d] += dt
 
 
 @njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
+def landing_burns(state, d, q):
+    """Whether flames stand on the landing between stair door ``d`` (where a person comes off a
+    flight) and stair door ``q`` (the next flight down): on the landing cell of either."""
+    f = state.door_floor[d]
+    return (
+        state.burning[f, state.door_land_row[d], state.door_land_col[d]]
+        or state.burning[f, state.door_land_row[q], state.door_land_col[q]]
+    )
+
+
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
+def step_off_stairs(tick_index, t_s, state, i, d):
+    """Person ``i`` on the stairs steps out onto the landing of door ``d`` at ``t_s`` (somewhere on
+    the landing cell, and only where no body stands: while the landing is taken they stay on the
+    stairs and try another spot at the next tick, ``hold_flight``). One who came down a well that
+    goes on down makes for its next stair door down. Returns whether they stepped out."""
+    cs = state.cs
+    cols = state.cells.shape[2]
+    seed = state.seed
+    ax = (state.door_land_col[d] + 0.25 + 0.5 * uniform(seed, tick_index, i, P_ARRIVE_X)) * cs
+    ay = (state.door_land_row[d] + 0.25 + 0.5 * uniform(seed, tick_index, i, P_ARRIVE_Y)) * cs
+    if landing_taken(state, state.door_floor[d], ax, ay):
+        hold_flight(state, d, state.stair_arrive_t[i])
+        return False
+    went_down = state.door_floor[d] < state.floor[i] or state.queue_door[i] >= 0
+    state.status[i] = ACTIVE
+    state.queue_door[i] = -1
+    state.floor[i] = state.door_floor[d]
+    state.pos[i, 0] = ax
+    state.pos[i, 1] = ay
+    state.heading[i] = math.atan2(
+        state.door_land_row[d] - state.door_row[d], state.door_land_col[d] - state.door_col[d]
+    )
+    state.mode[i] = EXPLORER
+    state.target_kind[i] = T_NONE
+    push_memory(state.memory, state.memory_head, i, state.door_row[d] * cols + state.door_col[d])
+    nxt = state.well_down_cell[state.door_well[d], state.door_floor[d]]
+    if went_down and nxt >= 0:
+        # the stairs go on down: keep descending
+        state.target_kind[i] = T_STAIR_DOWN
+        state.target_cell[i] = nxt
+        state.target[i, 0] = (nxt % cols + 0.5) * cs
+        state.target[i, 1] = (nxt // cols + 0.5) * cs
+        state.progress_dist[i] = INF
+        state.progress_t[i] = t_s
+    state.arrived[i] = True
+    return True
+
+
+@njit(cache=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def use_stairs(tick_index, t_s, state):
     """Stair arrivals and entries at ``t_s`` (``state``: the ``TickState``).
 
-    A person on the stairs whose transit is over appears on the landing of the door's partner (and
-    keeps descending if the well goes on down; ``arrived``). A walking person close to the centre of
-    the stair door it targets enters the well if the well is free, ending any team membership (a
-    navigator robot is credited, ``nav_event_robot``). People are taken in index order, so the
-    well's queue does not depend on anything else."""
+    Each stair door admits one person into its flight per ``1 / stair_flow_per_s`` seconds
+    (``door_next_free``), and serves its queue in order of arrival (``queue_since_t``; ties by
+    index): the walking people close to the centre of the door they make for, and the people coming
+    down the well who reach its landing. A person on the stairs whose flight is over reaches the
+    landing of the door's partner. Coming down a well that goes on down, they stay in the well and
+    join the queue of the next flight down (passing the floor by), unless flames stand on the
+    landing between the two doors (``landing_burns``): then they step out onto the landing
+    (``step_off_stairs``), as does everyone at the foot of the well or coming up. Entering a flight
+    from a floor ends any team membership (a navigator robot is credited, ``nav_event_robot``)."""
     cs = state.cs
     cells = state.cells
-    seed = state.seed
     door_index = state.door_index
     door_partner = state.door_partner
     door_floor = state.door_floor
     door_row = state.door_row
     door_col = state.door_col
-    door_land_row = state.door_land_row
-    door_land_col = state.door_land_col
     door_well = state.door_well
     well_down_cell = state.well_down_cell
-    well_next_free = state.well_next_free
+    door_next_free = state.door_next_free
     door_next_arrival = state.door_next_arrival
+    door_first = state.door_first
     well_flight_m = state.well_flight_m
     stair_flow_per_s = state.stair_flow_per_s
-    stair_down_factor = state.stair_down_factor
-    stair_up_factor = state.stair_up_factor
-    speed_free = state.speed_free
     pos = state.pos
     floor = state.floor
     status = state.status
-    mode = state.mode
-    heading = state.heading
-    leader_kind = state.leader_kind
-    leader_id = state.leader_id
-    team_robot = state.team_robot
-    target = state.target
     target_kind = state.target_kind
     target_cell = state.target_cell
     memory = state.memory
     memory_head = state.memory_head
-    progress_dist = state.progress_dist
-    progress_t = state.progress_t
     nav_robot = state.nav_robot
     stair_door = state.stair_door
     stair_arrive_t = state.stair_arrive_t
-    nav_event_robot = state.nav_event_robot
-    arrived = state.arrived
+    queue_door = state.queue_door
+    queue_since_t = state.queue_since_t
     n = pos.shape[0]
-    n_floors, rows, cols = cells.shape
+    cols = cells.shape[2]
+    reach = 0.75 * cs
+    # 1. arrivals at the ends of flights, and who joins or leaves which queue
     for i in range(n):
         st = status[i]
-        if st != ACTIVE and st != IN_STAIRS:
-            continue
-        f = floor[i]
         if st == IN_STAIRS:
-            if t_s >= stair_arrive_t[i]:
-                d = door_partner[stair_door[i]]
-                # somewhere on the landing cell, and only where no body stands: a person stays on
-                # the stairs while the landing is taken, and tries another spot at the next tick
-                ax = (door_land_col[d] + 0.25 + 0.5 * uniform(seed, tick_index, i, P_ARRIVE_X)) * cs
-                ay = (door_land_row[d] + 0.25 + 0.5 * uniform(seed, tick_index, i, P_ARRIVE_Y)) * cs
-                if landing_taken(state, door_floor[d], ax, ay):
-                    hold_flight(state, d, stair_arrive_t[i])
+            q = queue_door[i]
+            d = door_partner[stair_door[i]]  # the landing reached (or being reached)
+            if q >= 0:  # waiting in the well for the next flight down
+                if landing_burns(state, d, q):
+                    step_off_stairs(tick_index, t_s, state, i, d)
+                continue
+            if t_s < stair_arrive_t[i]:
+                continue
+            nxt = well_down_cell[door_well[d], door_floor[d]]
+            if door_floor[d] < floor[i] and nxt >= 0:
+                nr = nxt // cols
+                nc = nxt % cols
+                if not landing_burns(state, d, door_index[door_floor[d], nr, nc]):
+                    # the well goes on down: on past this floor, in the queue of the next flight
+                    floor[i] = door_floor[d]
+                    pos[i, 0] = (nc + 0.5) * cs
+                    pos[i, 1] = (nr + 0.5) * cs
+                    push_memory(memory, memory_head, i, door_row[d] * cols + door_col[d])
+                    queue_door[i] = door_index[door_floor[d], nr, nc]
+                    queue_since_t[i] = stair_arrive_t[i]
                     continue
-                went_down = door_floor[d] < f
-                status[i] = ACTIVE
-                floor[i] = door_floor[d]
-                pos[i, 0] = ax
-                pos[i, 1] = ay
-                heading[i] = math.atan2(door_land_row[d] - door_row[d], door_land_col[d] - door_col[d])
-                mode[i] = EXPLORER
-                target_kind[i] = T_NONE
-                push_memory(memory, memory_head, i, door_row[d] * cols + door_col[d])
-                nxt = well_down_cell[door_well[d], door_floor[d]]
-                if went_down and nxt >= 0:
-                    # the stairs go on down: keep descending
-                    target_kind[i] = T_STAIR_DOWN
-                    target_cell[i] = nxt
-                    target[i, 0] = (nxt % cols + 0.5) * cs
-                    target[i, 1] = (nxt // cols + 0.5) * cs
-                    progress_dist[i] = INF
-                    progress_t[i] = t_s
-                arrived[i] = True
+            step_off_stairs(tick_index, t_s, state, i, d)
+        elif st == ACTIVE:
+            tk = target_kind[i]
+            dq = -1
+            if tk == T_STAIR_DOWN or tk == T_STAIR_UP:
+                tc = target_cell[i]
+                dq = door_index[floor[i], tc // cols, tc % cols]
+            if queue_door[i] != dq:
+                queue_door[i] = -1
+            if dq >= 0 and queue_door[i] < 0:
+                cx = (door_col[dq] + 0.5) * cs
+                cy = (door_row[dq] + 0.5) * cs
+                if math.hypot(pos[i, 0] - cx, pos[i, 1] - cy) < reach:
+                    queue_door[i] = dq
+                    queue_since_t[i] = t_s
+    # 2. the first in line at each door: arrived earliest, then lowest index
+    for d in range(door_first.shape[0]):
+        door_first[d] = -1
+    for i in range(n):
+        q = queue_door[i]
+        if q < 0:
             continue
-        tk = target_kind[i]
-        if tk == T_STAIR_DOWN or tk == T_STAIR_UP:
-            tc = target_cell[i]
-            tr = tc // cols
-            tcc = tc % cols
-            cx = (tcc + 0.5) * cs
-            cy = (tr + 0.5) * cs
-            if math.hypot(pos[i, 0] - cx, pos[i, 1] - cy) < 0.75 * cs:
-                d = door_index[f, tr, tcc]
-                if d >= 0:
-                    w = door_well[d]
-                    if t_s >= well_next_free[w]:
-                        well_next_free[w] = t_s + 1.0 / stair_flow_per_s
-                        status[i] = IN_STAIRS
-                        stair_door[i] = d
-                        out = door_partner[d]
-                        down = door_floor[out] < f
-                        transit = stair_transit_s(
-                            well_flight_m[w], speed_free[i], down, stair_down_factor, stair_up_factor
-                        )
-                        stair_arrive_t[i] = book_arrival(
-                            door_next_arrival, out, t_s + transit, stair_flow_per_s
-                        )
-                        push_memory(memory, memory_head, i, tc)
-                        if nav_robot[i] >= 0:
-                            nav_event_robot[i] = nav_robot[i]
-                            nav_robot[i] = -1
-                        mode[i] = EXPLORER
-                        leader_kind[i] = L_NONE
-                        leader_id[i] = -1
-                        team_robot[i] = -1
+        st = status[i]
+        if st == ACTIVE:
+            # a walker holds their place while jostled, but is served only close to the door
+            cx = (door_col[q] + 0.5) * cs
+            cy = (door_row[q] + 0.5) * cs
+            if math.hypot(pos[i, 0] - cx, pos[i, 1] - cy) >= reach:
+                continue
+        elif st != IN_STAIRS:
+            continue
+        j = door_first[q]
+        if j < 0 or queue_since_t[i] < queue_since_t[j]:
+            door_first[q] = i
+    # 3. each free door lets its first in line into the flight
+    for d in range(door_first.shape[0]):
+        i = door_first[d]
+        if i < 0 or t_s < door_next_free[d]:
+            continue
+        door_next_free[d] = t_s + 1.0 / stair_flow_per_s
+        w = door_well[d]
+        out = door_partner[d]
+        walked_in = status[i] == ACTIVE
+        status[i] = IN_STAIRS
+        queue_door[i] = -1
+        stair_door[i] = d
+        down = door_floor[out] < door_floor[d]
+        transit = stair_transit_s(
+            well_flight_m[w], state.speed_free[i], down, state.stair_down_factor, state.stair_up_factor
+        )
+        stair_arrive_t[i] = book_arrival(door_next_arrival, out, t_s + transit, stair_flow_per_s)
+        push_memory(memory, memory_head, i, door_row[d] * cols + door_col[d])
+        if walked_in:
+            if nav_robot[i] >= 0:
+                state.nav_event_robot[i] = nav_robot[i]
+                nav_robot[i] = -1
+            state.mode[i] = EXPLORER
+            state.leader_kind[i] = L_NONE
+            state.leader_id[i] = -1
+            state.team_robot[i] = -1

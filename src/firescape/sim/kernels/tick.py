@@ -81,8 +81,9 @@ class TickState(NamedTuple):
     door_land_col: np.ndarray
     door_well: np.ndarray
     well_down_cell: np.ndarray
-    well_next_free: np.ndarray
+    door_next_free: np.ndarray  # when each stair door next lets someone into its flight
     door_next_arrival: np.ndarray
+    door_first: np.ndarray  # scratch: the first in line at each stair door
     well_flight_m: np.ndarray
     stair_flow_per_s: float
     stair_down_factor: float
@@ -111,6 +112,8 @@ class TickState(NamedTuple):
     nav_robot: np.ndarray
     stair_door: np.ndarray
     stair_arrive_t: np.ndarray
+    queue_door: np.ndarray  # the stair door each person waits to enter, or -1
+    queue_since_t: np.ndarray  # since when they wait there
     event_time: np.ndarray
     person_event: np.ndarray
     nav_event_robot: np.ndarray
