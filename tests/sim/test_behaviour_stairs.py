@@ -309,7 +309,7 @@ def test_a_descender_steps_out_where_flames_stand_between_the_landings_doors() -
     assert run_tower([0, 0, 1]).came_off[0][1:] == (0, 0)  # with no fire, straight to floor 1
 
 
-def test_two_floors_queueing_at_one_stairwell_are_both_served_in_the_order_they_reached_the_door() -> None:
+def test_two_floors_queueing_at_one_stairwell_are_both_served() -> None:
     run = run_tower([0, 30, 30], seed=0)
     assert run.sim.result().evacuated == 60
     foot = [i for _, i, f in sorted(run.came_off) if f == 0]
@@ -317,11 +317,49 @@ def test_two_floors_queueing_at_one_stairwell_are_both_served_in_the_order_they_
     # neither floor waits for the other to empty (served by index, floor 3 went after floor 2)
     first_half = run.start_floor[foot[:30]]
     assert (first_half == 1).sum() >= 5 and (first_half == 2).sum() >= 5, first_half
-    # the bottom flight lets people out in the order they went in: that is the order in which they
-    # reached floor 2's stair door, walking to it or coming down the well (to the tick)
-    reached = [run.at_door.get(i, run.passed.get(i)) for i in foot]
-    assert None not in reached
-    assert (np.diff(reached) >= 0).all(), reached
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_a_stair_door_lets_in_whoever_set_out_for_the_stairs_first_of_those_waiting_at_it(seed: int) -> None:
+    """At floor 2's door down, walkers of floor 2 and people coming down from floor 3 wait together;
+    whoever is let in set out for the stairs (on their own floor) no later than anyone left waiting
+    (ties by index). White-box: the queues are not in the public views."""
+    b = tower([0, 20, 20])
+    cfg = SimConfig(max_duration_s=400.0, smoke_damage_per_s=0.0)
+    sim = Simulation(b, config=cfg, fire=FireScenario(FireMode.NONE), robots=False)
+    sim.reset(seed)
+    d = next(
+        k for k, door in enumerate(b.stair_doors) if door.floor == 1 and door.kind == CellType.STAIR_DOWN
+    )
+    door = b.stair_doors[d]
+    centre = np.array([door.col + 0.5, door.row + 0.5]) * b.cell_size_m
+    in_flight = np.zeros(sim.n_people, dtype=bool)
+    checked = passed_by = 0
+    while not sim.done:
+        sim.step()
+        st = sim.people_status
+        now = (st == PersonStatus.IN_STAIRS) & (sim._stair_door == d) & (sim._queue_door < 0)
+        entrants = np.nonzero(now & ~in_flight)[0]
+        in_flight = now | ((st == PersonStatus.IN_STAIRS) & (sim._stair_door == d))
+        if len(entrants) == 0:
+            continue
+        assert len(entrants) == 1, "one person per tick and door"
+        (i,) = entrants
+        waiting = sim._queue_door == d
+        reach = np.hypot(*(sim.people_pos - centre).T) < 0.75 * b.cell_size_m
+        waiting &= (st == PersonStatus.IN_STAIRS) | ((st == PersonStatus.ACTIVE) & reach)
+        since = sim._queue_since
+        for j in np.nonzero(waiting)[0]:
+            assert (since[i], i) < (since[j], j), f"{i} (since {since[i]}) let in before {j} ({since[j]})"
+        checked += int(waiting.sum())
+        passed_by += int(sim.people_floor[i] == 1 and run_from(b, i) == 2)
+    assert sim.result().evacuated == 40
+    assert checked > 20 and passed_by > 5  # the door had a queue, and people from above in it
+
+
+def run_from(b: Building, i: int) -> int:
+    """The floor (0-based) person ``i`` starts on: people are numbered floor by floor."""
+    return int(np.searchsorted(np.cumsum(b.population_per_floor), i, side="right"))
 
 
 def test_each_stair_door_lets_no_more_than_the_flow_limit_into_its_flight() -> None:
@@ -339,6 +377,24 @@ def test_each_stair_door_lets_no_more_than_the_flow_limit_into_its_flight() -> N
     # the limit is each door's, not the well's: the doors of different floors let people in together
     t = np.sort(np.array(all_entries))
     assert np.diff(t).min() < 1.0 / flow
+
+
+def test_a_full_flight_lets_nobody_else_in_until_someone_leaves_its_foot() -> None:
+    """With room for 4 on a flight, the floor-3 door waits while 4 people are on its flight or
+    waiting at its foot for floor 2's door, which floor 2's people share."""
+    b = tower([0, 15, 15])
+    cfg = SimConfig(max_duration_s=400.0, smoke_damage_per_s=0.0, stair_flight_capacity=4)
+    sim = Simulation(b, config=cfg, fire=FireScenario(FireMode.NONE), robots=False)
+    sim.reset(0)
+    doors = [k for k, door in enumerate(b.stair_doors) if door.kind == CellType.STAIR_DOWN]
+    most = dict.fromkeys(doors, 0)
+    while not sim.done:
+        sim.step()
+        on = sim.people_status == PersonStatus.IN_STAIRS
+        for d in doors:
+            most[d] = max(most[d], int((on & (sim._stair_door == d)).sum()))  # white-box
+    assert sim.result().evacuated == 30
+    assert max(most.values()) == 4
 
 
 def test_a_queue_at_a_stairwell_is_deterministic() -> None:

@@ -9,7 +9,7 @@ generated building run in the default suite (each a few seconds); the full sweep
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -234,10 +234,5 @@ def test_the_generated_eight_floor_building_of_2000_people_with_no_fire_empties(
     458 of the 2,000 got out in 1,500 s (docs/measured/large-buildings.md, section (c))."""
     b = generate_building(0, n_floors=8, population_per_floor=250)
     w = watch_egress(b, seed=0, max_s=1500.0)
-    # All but one leave, the last at 1,343 s. The one left (person 1234) walks to and fro in a 2 m
-    # doorway on floor 5 from about 180 s to the end, an explorer turning between waypoints either
-    # side of it with a full memory: the decisions' wayfinding, not the stairs, which are empty at
-    # the end (docs/measured/stairs.md). When that is mended, this allowance goes.
     assert w.in_stairs_at_end == 0
-    assert w.evacuated >= w.population - 1
-    assert_no_gridlock(replace(w, population=w.evacuated))
+    assert_no_gridlock(w)

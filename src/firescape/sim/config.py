@@ -61,6 +61,9 @@ class SimConfig:
     stair_down_speed_factor: float = 0.518  # stair speed / flat speed, down (Weidmann 1993: 0.694 / 1.34)
     stair_up_speed_factor: float = 0.455  # stair speed / flat speed, up (Weidmann 1993: 0.610 / 1.34)
     stair_flow_per_s: float = 1.2  # people per second each stair door lets into its flight, in arrival order
+    # people one flight holds, on it and waiting at its foot for the next flight down (its door lets
+    # nobody in while it is full): 7 m of plan length x 1.2 m x about 2.5 people per m2
+    stair_flight_capacity: int = 20
     trust_probability: float = 1.0  # chance a person trusts robots (drawn once; 1 = unconditional, §III-B)
     # a follower leaves its team for a door matching the command only this near the robot's goal or the robot
     team_release_m: float = 6.0  # (anywhere in view once the robot stands at its goal)
@@ -116,7 +119,7 @@ class SimConfig:
         for name in ["neighbour_repulsion", "wall_repulsion"]:
             if getattr(self, name) < 0:
                 raise ConfigError(f"sim config key '{name}': expected >= 0, got {getattr(self, name)}")
-        for name in ["n_rays", "memory_size", "spawn_tries", "look_round_looks"]:
+        for name in ["n_rays", "memory_size", "spawn_tries", "look_round_looks", "stair_flight_capacity"]:
             if getattr(self, name) < 1:
                 raise ConfigError(f"sim config key '{name}': expected >= 1, got {getattr(self, name)}")
         for name in ["door_preference", "room_door_preference", "trust_probability"]:

@@ -414,6 +414,7 @@ class Simulation:
         self._door_next_free = np.zeros(max(1, len(b.stair_doors)))
         self._door_next_arrival = np.zeros(max(1, len(b.stair_doors)))
         self._door_first = np.full(max(1, len(b.stair_doors)), -1, dtype=np.int32)
+        self._door_load = np.zeros(max(1, len(b.stair_doors)), dtype=np.int32)
         self._queue_door = np.full(n, -1, dtype=np.int32)
         self._queue_since = np.zeros(n)
         # fires due at t = 0 come before people, who then keep clear of them
@@ -474,8 +475,10 @@ class Simulation:
             door_next_free=self._door_next_free,
             door_next_arrival=self._door_next_arrival,
             door_first=self._door_first,
+            door_load=self._door_load,
             well_flight_m=self._well_flight_m,
             stair_flow_per_s=cfg.stair_flow_per_s,
+            stair_flight_capacity=cfg.stair_flight_capacity,
             stair_down_factor=cfg.stair_down_speed_factor,
             stair_up_factor=cfg.stair_up_speed_factor,
             pos=self._pos,

@@ -189,11 +189,16 @@ def use_stairs(tick_index, t_s, state):
     """Stair arrivals and entries at ``t_s`` (``state``: the ``TickState``).
 
     Each stair door admits one person into its flight per ``1 / stair_flow_per_s`` seconds
-    (``door_next_free``), and serves its queue in order of arrival (``queue_since_t``; ties by
-    index): the walking people close to the centre of the door they make for, and the people coming
-    down the well who reach its landing. A person on the stairs whose flight is over reaches the
-    landing of the door's partner. Coming down a well that goes on down, they stay in the well and
-    join the queue of the next flight down (passing the floor by), unless flames stand on the
+    (``door_next_free``) while the flight holds fewer than ``stair_flight_capacity`` people (on it
+    or waiting at its foot), and serves its queue in order of arrival at the stairs
+    (``queue_since_t``, ties by index): the walking people close to the centre of the door they make
+    for, and the people coming down the well to its landing, each by the time they set out for the
+    stair door of the floor they started down from (kept while they make for it and down the well:
+    a floor's people and those from above are served alike, and no floor waits for another to
+    empty). A person
+    on the stairs whose flight is over reaches the landing of the door's partner. Coming down a
+    well that goes on down, they stay in the well and join the queue of the next flight down
+    (passing the floor by), unless flames stand on the
     landing between the two doors (``landing_burns``): then they step out onto the landing
     (``step_off_stairs``), as does everyone at the foot of the well or coming up. Entering a flight
     from a floor ends any team membership (a navigator robot is credited, ``nav_event_robot``)."""
@@ -209,6 +214,7 @@ def use_stairs(tick_index, t_s, state):
     door_next_free = state.door_next_free
     door_next_arrival = state.door_next_arrival
     door_first = state.door_first
+    door_load = state.door_load
     well_flight_m = state.well_flight_m
     stair_flow_per_s = state.stair_flow_per_s
     pos = state.pos
@@ -248,8 +254,7 @@ def use_stairs(tick_index, t_s, state):
                     pos[i, 0] = (nc + 0.5) * cs
                     pos[i, 1] = (nr + 0.5) * cs
                     push_memory(memory, memory_head, i, door_row[d] * cols + door_col[d])
-                    queue_door[i] = door_index[door_floor[d], nr, nc]
-                    queue_since_t[i] = stair_arrive_t[i]
+                    queue_door[i] = door_index[door_floor[d], nr, nc]  # keeping queue_since_t
                     continue
             step_off_stairs(tick_index, t_s, state, i, d)
         elif st == ACTIVE:
@@ -258,24 +263,22 @@ def use_stairs(tick_index, t_s, state):
             if tk == T_STAIR_DOWN or tk == T_STAIR_UP:
                 tc = target_cell[i]
                 dq = door_index[floor[i], tc // cols, tc % cols]
-            if queue_door[i] != dq:
-                queue_door[i] = -1
-            if dq >= 0 and queue_door[i] < 0:
-                cx = (door_col[dq] + 0.5) * cs
-                cy = (door_row[dq] + 0.5) * cs
-                if math.hypot(pos[i, 0] - cx, pos[i, 1] - cy) < reach:
-                    queue_door[i] = dq
-                    queue_since_t[i] = t_s
-    # 2. the first in line at each door: arrived earliest, then lowest index
+            if queue_door[i] != dq:  # set out for this stair door now (or for none)
+                queue_door[i] = dq
+                queue_since_t[i] = t_s
+    # 2. the first in line at each door: arrived earliest, then lowest index; and each flight's load
     for d in range(door_first.shape[0]):
         door_first[d] = -1
+        door_load[d] = 0
     for i in range(n):
+        if status[i] == IN_STAIRS:
+            door_load[stair_door[i]] += 1
         q = queue_door[i]
         if q < 0:
             continue
         st = status[i]
         if st == ACTIVE:
-            # a walker holds their place while jostled, but is served only close to the door
+            # a walker is served only close to the door's centre
             cx = (door_col[q] + 0.5) * cs
             cy = (door_row[q] + 0.5) * cs
             if math.hypot(pos[i, 0] - cx, pos[i, 1] - cy) >= reach:
@@ -288,7 +291,7 @@ def use_stairs(tick_index, t_s, state):
     # 3. each free door lets its first in line into the flight
     for d in range(door_first.shape[0]):
         i = door_first[d]
-        if i < 0 or t_s < door_next_free[d]:
+        if i < 0 or t_s < door_next_free[d] or door_load[d] >= state.stair_flight_capacity:
             continue
         door_next_free[d] = t_s + 1.0 / stair_flow_per_s
         w = door_well[d]

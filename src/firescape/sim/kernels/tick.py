@@ -84,8 +84,10 @@ class TickState(NamedTuple):
     door_next_free: np.ndarray  # when each stair door next lets someone into its flight
     door_next_arrival: np.ndarray
     door_first: np.ndarray  # scratch: the first in line at each stair door
+    door_load: np.ndarray  # scratch: the people in each stair door's flight (on it or at its foot)
     well_flight_m: np.ndarray
     stair_flow_per_s: float
+    stair_flight_capacity: int
     stair_down_factor: float
     stair_up_factor: float
     # people
