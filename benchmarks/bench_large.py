@@ -60,14 +60,22 @@ def play(
     strategy,
     seed: int,
     horizon_s: float | None = None,
-    profile: list[tuple[float, np.ndarray]] | None = None,
+    profile: list[tuple[float, np.ndarray, np.ndarray]] | None = None,
     every_s: float = 100.0,
 ) -> tuple[float, float, int]:
     """(simulated s, wall s of the loop, agent-updates) of one episode from reset, as ``firescape run``
-    plays it; stops at ``horizon_s`` if given. With ``profile``, appends (t, people inside per floor)
-    at t = 0 and every ``every_s`` simulated seconds (the runs of ticks stop there; that changes
-    nothing in the episode) and at the end."""
+    plays it; stops at ``horizon_s`` if given. With ``profile``, appends (t, people inside per floor
+    they are on, people inside per floor they started on) at t = 0 and every ``every_s`` simulated
+    seconds (the runs of ticks stop there; that changes nothing in the episode) and at the end."""
     sim.reset(seed)
+    start_floor = np.array(sim.people_floor)
+
+    def sample() -> None:
+        st = np.asarray(sim.people_status)
+        inside = (st == PersonStatus.ACTIVE) | (st == PersonStatus.IN_STAIRS)
+        by_start = np.bincount(start_floor[inside], minlength=sim.building.n_floors)
+        profile.append((sim.t_s, sim.people_inside_per_floor().copy(), by_start))
+
     if strategy is not None:
         strategy.reset(sim)
     walked0 = int(sim.active_ticks_per_floor.sum())
@@ -76,7 +84,7 @@ def play(
     t0 = time.perf_counter()
     while True:
         if profile is not None and sim.t_s >= mark - 1e-9:
-            profile.append((sim.t_s, sim.people_inside_per_floor().copy()))
+            sample()
             mark += every_s
         if sim.done or (horizon_s is not None and sim.t_s >= horizon_s - 1e-9):
             break
@@ -89,17 +97,21 @@ def play(
         sim.advance(max_ticks=ticks)
     wall = time.perf_counter() - t0
     if profile is not None and profile[-1][0] < sim.t_s:
-        profile.append((sim.t_s, sim.people_inside_per_floor().copy()))
+        sample()
     return sim.t_s, wall, int(sim.active_ticks_per_floor.sum()) - walked0
 
 
-def print_profile(profile: list[tuple[float, np.ndarray]]) -> None:
-    """The people inside per floor (walking or on the stairs, by their current floor) over time."""
+def print_profile(profile: list[tuple[float, np.ndarray, np.ndarray]]) -> None:
+    """The people inside (walking or on the stairs) per floor over time: by the floor they are on
+    (on the stairs: the floor of the flight's door, or the landing they wait at), and by the floor
+    they started on."""
     n_floors = len(profile[0][1])
-    print("      t (s) | " + " ".join(f"{'F' + str(f + 1):>5}" for f in range(n_floors)) + " | inside")
-    for t, per_floor in profile:
-        counts = " ".join(f"{int(k):5d}" for k in per_floor)
-        print(f"    {t:7.1f} | {counts} | {int(per_floor.sum()):6d}")
+    head = " ".join(f"{'F' + str(f + 1):>4}" for f in range(n_floors))
+    print(f"      t (s) | on floor: {head} | started on: {head} | inside")
+    for t, on, start in profile:
+        a = " ".join(f"{int(k):4d}" for k in on)
+        b = " ".join(f"{int(k):4d}" for k in start)
+        print(f"    {t:7.1f} |           {a} |             {b} | {int(on.sum()):6d}")
 
 
 def outcome(sim: Simulation) -> str:
@@ -144,7 +156,7 @@ def bench_building(
     for name in strategies[:1] + ["none"]:
         strategy = None if name == "none" else make_strategy(name)
         sim = Simulation(b, config=cfg, fire=FireScenario(FireMode.NONE), robots=strategy is not None)
-        profile: list[tuple[float, np.ndarray]] = []
+        profile: list[tuple[float, np.ndarray, np.ndarray]] = []
         sim_s, wall, updates = play(sim, strategy, 0, profile=profile if per_floor_profile else None)
         print(
             f"  {name:>8} robots, no fire, smoke off, {GRIDLOCK_LIMIT_S:.0f} s limit, seed 0: ended at "
