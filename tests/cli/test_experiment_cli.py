@@ -93,6 +93,7 @@ def test_each_experiment_lists_only_its_own_options_in_its_help(capsys) -> None:
         ("exp1", "--constants", "--backend"),
         ("exp2", "--strategies", "--runs"),
         ("rewards", "--runs", "--episodes"),
+        ("robustness", "--gwc-episodes", "--levels"),
     ]:
         with contextlib.suppress(SystemExit):
             main(["experiment", name, "--help"])

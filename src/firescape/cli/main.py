@@ -8,7 +8,7 @@ episode (recorded now or read from ``--trace``) as a GIF or an MP4.
 ``firescape train`` trains the robots from a YAML config; ``firescape ship-policy`` puts a run's
 final policy in the package as ``rlr-b``, ``rlr-o``, ``arlr-b`` or ``arlr-o`` (then a strategy name).
 ``firescape calibrate`` fits the constants of the evaluation function E (eq. 12) and
-``firescape experiment exp1|exp2`` runs the paper's experiments.
+``firescape experiment exp1|exp2|rewards|robustness`` runs the paper's experiments and the robustness test.
 Usage errors and bad inputs (a building file, a level, a strategy name, a population) print one line
 ``firescape: error: ...`` to stderr and exit with status 2.
 """
@@ -524,11 +524,15 @@ def _add_experiment_parser(sub) -> None:
             "already saved there. 'firescape experiment NAME --help' lists that experiment's options."
         ),
     )
-    exp_sub = exp.add_subparsers(dest="name", required=True, metavar="{exp1,exp2,rewards}")
+    exp_sub = exp.add_subparsers(dest="name", required=True, metavar="{exp1,exp2,rewards,robustness}")
     exp_help = {
         "exp1": "the paper's Experiment 1: E against survival and global health by difficulty band",
         "exp2": "the paper's Experiment 2: strategies x levels, mean ± SEM, ANOVA, bar charts, report.md",
         "rewards": "the reward-function comparison of Fig. 4: N training runs per method, mean curves ± SEM",
+        "robustness": (
+            "the robustness test: strategies x fire sources (random, levels, fire agents, each strategy's "
+            "own greedy worst case), drops paired by seed, ARLR's drop against RLR's"
+        ),
     }
     every_key = ("episodes", "workers", "building", *(k for keys in _EXP_ONLY.values() for k in keys))
     for name, text in exp_help.items():
@@ -540,7 +544,7 @@ def _add_experiment_parser(sub) -> None:
         )
         e.add_argument("--out", required=True, metavar="DIR", help="output folder")
         e.add_argument("--seed", type=_non_negative_int, metavar="S", help="first seed")
-        if name in ("exp1", "exp2"):
+        if name in ("exp1", "exp2", "robustness"):
             e.add_argument(
                 "--episodes", type=_positive_int, metavar="N", help="episodes per strategy and level"
             )
@@ -565,6 +569,21 @@ def _add_experiment_parser(sub) -> None:
             )
             e.add_argument("--backend", choices=["local", "ray"], help="local process pool (default) or Ray")
             e.add_argument("--address", metavar="ADDR", help="Ray cluster address (with --backend ray)")
+        if name == "robustness":
+            e.add_argument("--strategies", nargs="+", metavar="S", help="strategies (default: the config's)")
+            e.add_argument(
+                "--sources",
+                nargs="+",
+                metavar="F",
+                help="fire sources: random, L1..L5[:drawn], a level file, fire-agent:NAME[:deterministic], "
+                "gwc[:K]",
+            )
+            e.add_argument(
+                "--gwc-episodes",
+                type=_positive_int,
+                metavar="N",
+                help="seeds of the gwc sources (from --seed)",
+            )
         if name == "rewards":
             e.add_argument("--runs", type=_positive_int, metavar="N", help="training runs per method")
             e.add_argument("--max-steps", type=_positive_int, metavar="N", help="training steps per run")
@@ -829,6 +848,7 @@ _EXP_ONLY = {
     "exp1": ("strategies", "levels", "constants", "candidates"),
     "exp2": ("strategies", "levels", "backend", "address"),
     "rewards": ("runs", "max_steps", "methods", "num_envs", "summary_freq"),
+    "robustness": ("strategies", "sources", "gwc_episodes"),
 }
 
 
@@ -858,6 +878,14 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
             )
 
             load, from_dict, run = load_exp1_config, exp1_config_from_dict, run_exp1
+        elif args.name == "robustness":
+            from firescape.evaluation.experiments.robustness import (
+                load_robustness_config,
+                robustness_config_from_dict,
+                run_robustness,
+            )
+
+            load, from_dict, run = load_robustness_config, robustness_config_from_dict, run_robustness
         else:
             load, from_dict, run = load_exp2_config, exp2_config_from_dict, run_exp2
         # without --config: the defaults of configs/experiments/<name>.yaml (the config class defaults)
@@ -884,7 +912,14 @@ def _cmd_experiment_rewards(args: argparse.Namespace) -> int:
         run_rewards,
     )
 
-    others = ("episodes", "workers", "building", *_EXP_ONLY["exp1"], *_EXP_ONLY["exp2"])
+    others = (
+        "episodes",
+        "workers",
+        "building",
+        *_EXP_ONLY["exp1"],
+        *_EXP_ONLY["exp2"],
+        *_EXP_ONLY["robustness"],
+    )
     wrong = [key for key in others if getattr(args, key) is not None]
     if wrong:
         raise UsageError(f"--{wrong[0]} is not an option of rewards")

@@ -9,6 +9,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from firescape.building.model import Building
 from firescape.env.rewards import group_reward, resolved_weights
 from firescape.policies import make_strategy
@@ -38,7 +40,12 @@ class Episode:
 def level_scenario(level: str) -> FireScenario:
     """``FireScenario.from_name`` with an unreadable shipped level reported as a LevelError; a
     ``fire-agent:NAME`` level (:mod:`firescape.policies.fire_agents`) is external fire placed by that
-    trained fire agent."""
+    trained fire agent; ``gwc`` / ``gwc:K`` is external fire placed by the greedy worst-case search
+    against the episode's strategy (:mod:`firescape.evaluation.worst_case`)."""
+    from firescape.evaluation.worst_case import gwc_scenario, is_gwc_level
+
+    if is_gwc_level(level):
+        return gwc_scenario(level)
     if is_fire_agent_level(level):
         from firescape.policies.fire_agents import fire_agent_scenario  # brings torch
 
@@ -79,7 +86,12 @@ def new_simulation(
     """The ``Simulation`` a scripted strategy's episodes run on, or, for a learned strategy, its
     ``LearnedEpisodes`` (the policy bound to a ``FirescapeEnv`` of this run; checks its shapes); against
     a fire agent (a ``fire-agent:NAME`` level) a scripted strategy's ``FireAgentEpisodes`` (the env with
-    the strategy as its robot driver and the fire agent as its only agent)."""
+    the strategy as its robot driver and the fire agent as its only agent); on a ``gwc`` level, for
+    any strategy, its ``GwcEpisodes`` (each episode the seed's searched worst case)."""
+    from firescape.evaluation.worst_case import GwcEpisodes, is_gwc_level
+
+    if is_gwc_level(level):
+        return GwcEpisodes(strategy, building, level, population=population, config=config, reward=reward)
     made = make_strategy(strategy)
     if hasattr(made, "bind"):  # a learned strategy plays through FirescapeEnv
         level_scenario(level)  # a bad level is reported as for the scripted strategies
@@ -124,4 +136,17 @@ def play_episode(sim: Any, episode: Episode, building_name: str) -> dict[str, An
     row["building"] = building_name
     row["group_return"] = group_return
     row["inputs"] = episode.inputs
+    # beyond the CSV's columns (the runner keeps only those): everyone's health and status at the end
+    health, status = people_at_end(sim)
+    row["people_health"], row["people_status"] = health, status
     return row
+
+
+def people_at_end(sim: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Copies of every person's health and status (``PersonStatus``) at the end of the episode just
+    played on ``sim`` (a ``Simulation``, or what ``new_simulation`` gave for a learned strategy, a
+    fire agent or a worst-case search)."""
+    if hasattr(sim, "people_at_end"):
+        return sim.people_at_end()
+    inner = sim if isinstance(sim, Simulation) else sim.env.sim
+    return np.array(inner.people_health, dtype=float), np.array(inner.people_status, dtype=np.int64)

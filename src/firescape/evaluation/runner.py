@@ -25,7 +25,7 @@ import math
 import multiprocessing
 import os
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -244,8 +244,10 @@ class EpisodeRun:
         backend: str = "local",
         address: str | None = None,
         reward: str = "optimized",
+        on_row: Callable[[dict[str, Any]], None] | None = None,
     ) -> None:
         strategies = _as_list(strategy_name, "strategies")
+        self.on_row = on_row
         if reward not in ("optimized", "basic"):
             raise ValueError(f"reward must be 'optimized' or 'basic', got {reward!r}")
         self.reward = reward
@@ -422,6 +424,8 @@ class EpisodeRun:
     def _finish(
         self, episode: Episode, row: dict[str, Any], results: dict, sink: _CsvSink | None, bar: tqdm
     ) -> None:
+        if self.on_row is not None:  # before the CSV: a row in the file has had its callback
+            self.on_row(row)
         row = {column: row[column] for column in COLUMNS}
         results[episode.index] = row
         self.done[episode.key] = row
@@ -496,6 +500,7 @@ def run_episodes(
     backend: str = "local",
     address: str | None = None,
     reward: str = "optimized",
+    on_row: Callable[[dict[str, Any]], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Run every strategy on every level for every seed and return one row per episode.
 
@@ -503,7 +508,8 @@ def run_episodes(
         building: the building to simulate.
         strategy_name: a strategy name ('none', 'greedy', 'planner', ..., or the path of a learned policy: a
             policy.pt, a checkpoint, a run folder or an .onnx export) or a list of them.
-        level_name: a level ('L1'..'L5', 'random', 'none' or a level-file path) or a list of them.
+        level_name: a level ('L1'..'L5', 'random', 'none', a level-file path, 'fire-agent:NAME' or
+            'gwc' / 'gwc:K', the greedy worst case searched against each strategy) or a list of them.
         seeds: episode seeds; each (strategy, level) pair runs every seed.
         population: total head count overriding the building's own.
         config: simulator settings (default ``SimConfig()``).
@@ -518,6 +524,9 @@ def run_episodes(
             an existing cluster, else a local Ray with ``workers`` CPUs is started); same rows.
         reward: the weights of the ``group_return`` column: "optimized" (ARLR-O, the default) or
             "basic" (ARLR-B). Resuming does not recompute the stored rows' column.
+        on_row: called with each newly played episode's full row before it is written: the
+            columns and ``people_health`` / ``people_status``, every person's health and
+            ``PersonStatus`` at the end (arrays; not in the CSV).
 
     Returns:
         The rows (dicts with the keys of :data:`COLUMNS`) in requested order: strategy, then level,
@@ -538,6 +547,7 @@ def run_episodes(
         backend=backend,
         address=address,
         reward=reward,
+        on_row=on_row,
     ).run()
 
 

@@ -116,9 +116,20 @@ class LearnedStrategy:
         population: int | None = None,
         config: SimConfig | None = None,
         reward: str = "optimized",
+        fire_player: Any = None,
     ) -> LearnedEpisodes:
-        """The env of a run (see the module docstring), its observation shapes checked."""
-        return LearnedEpisodes(self, building, level, population=population, config=config, reward=reward)
+        """The env of a run (see the module docstring), its observation shapes checked; with
+        ``fire_player`` (``reset(seed)``, ``act(fire observation)`` giving a fire action) the sources
+        are placed by it (fire="adversary"), ``level`` being only the fire's name."""
+        return LearnedEpisodes(
+            self,
+            building,
+            level,
+            population=population,
+            config=config,
+            reward=reward,
+            fire_player=fire_player,
+        )
 
 
 def _trained_people(policy: Any) -> int | None:
@@ -144,16 +155,19 @@ class LearnedEpisodes:
         population: int | None,
         config: SimConfig | None,
         reward: str,
+        fire_player: Any = None,
     ) -> None:
         self.strategy = strategy
         policy = strategy.policy
         self.fire_agent = None
-        if is_fire_agent_level(level):
+        if fire_player is not None:  # the sources come from the caller's player (e.g. a worst-case search)
+            fire: dict[str, Any] = {"fire": "adversary"}
+        elif is_fire_agent_level(level):
             # a trained fire agent places the sources (firescape.policies.fire_agents)
             from firescape.policies.fire_agents import _load, fire_env_kwargs
 
             self.fire_agent, fire_deterministic = _load(level)
-            fire: dict[str, Any] = fire_env_kwargs(self.fire_agent)
+            fire = fire_env_kwargs(self.fire_agent)
             if "grid_size" in fire and policy.env.get("grid_size") not in (None, fire["grid_size"]):
                 raise LearnedStrategyError(
                     f"{policy.path}: grid size {policy.env.get('grid_size')} differs from the fire agent's "
@@ -210,7 +224,7 @@ class LearnedEpisodes:
                 f"(the policy was trained with {trained})"
             )
         self.n_people = sim.n_people
-        self.fire_player = None
+        self.fire_player = fire_player
         if self.fire_agent is not None:
             from firescape.policies.fire_agents import check_fire_shape
             from firescape.rl.fire_agent import FireAgentPlayer

@@ -6,7 +6,7 @@ from firescape.building.model import Building
 from firescape.policies import make_strategy
 from firescape.policies.fire_agent_names import is_fire_agent_level
 from firescape.sim.config import SimConfig
-from firescape.sim.fire import FireScenario
+from firescape.sim.fire import FireScenario, LevelError
 from firescape.sim.recorder import Trace, TraceRecorder
 from firescape.sim.simulation import Simulation
 
@@ -25,6 +25,11 @@ def record_episode(
     ``fire-agent:NAME``, a trained fire agent) with ``seed``
     to the end of the episode and return its trace (the same episode the evaluation runner plays; a
     learned strategy, a policy path or a shipped policy's name, plays it through ``FirescapeEnv``)."""
+    if level_name == "gwc" or level_name.startswith("gwc:"):
+        raise LevelError(
+            f"level '{level_name}': the greedy worst case is a search of many episodes; it plays in "
+            "'firescape run' and the experiments, not in replay or render"
+        )
     strategy = make_strategy(strategy_name)
     meta = {"strategy": strategy_name, "level": level_name, "seed": int(seed), "building": building.name}
     if hasattr(strategy, "bind"):  # a learned strategy plays through FirescapeEnv, as the runner does

@@ -10,11 +10,11 @@ R is an episode's cumulative group reward (the runner's ``group_return``), h its
   speed, as in the simulator) at their own free walking speed from t = 0, losing health to smoke the whole
   way; R_b = Σ_people (health left + evacuation bonus) under the weights of R (a person whose health
   would run out counts the death penalty), averaged over several spawns.
-- R_w, the greedy worst case (Oikarinen et al.'s GWC): with the fire placed from outside, for each
-  fire slot in turn K random candidate cells are tried with the chosen prefix fixed and the later
-  slots filled with seeded random cells; the episode is replayed from ``reset(seed)`` each time (the
-  simulator is deterministic) and the candidate giving the lowest R is kept. R_w is the R of the final
-  greedy sequence, averaged over a few seeds.
+- R_w, the greedy worst case (Oikarinen et al.'s GWC, :mod:`firescape.evaluation.worst_case`): with
+  the fire placed from outside, for each fire slot in turn K random candidate cells are tried with the
+  chosen prefix fixed and the later slots filled with seeded random cells; the episode is replayed
+  from ``reset(seed)`` each time (the simulator is deterministic) and the candidate giving the lowest
+  R is kept. R_w is the R of the final greedy sequence, averaged over a few seeds.
 - b and c from the two key points y(R_w) = y_worst and y(R_b) = y_best, given α; α defaults to
   (R_b - R_w) / 10 (ours).
 - k from pairs of episodes judged equally good: high R / low h against low R / high h (the top
@@ -43,8 +43,9 @@ from firescape._atomic import write_text_atomic
 from firescape._strict import check_keys
 from firescape._yaml import read_yaml
 from firescape.building.model import CellType
-from firescape.env.rewards import group_reward, resolved_weights
+from firescape.env.rewards import resolved_weights
 from firescape.evaluation.runner import run_episodes
+from firescape.evaluation.worst_case import greedy_worst_case, play_with_fires  # noqa: F401 (re-exported)
 from firescape.policies import make_strategy
 from firescape.sim.fire import FireMode, FireScenario
 from firescape.sim.simulation import Simulation, _landing_cell
@@ -257,53 +258,6 @@ def best_case_reward(sim: Any, seeds: range | list[int], weights: Any) -> tuple[
 
 # --------------------------------------------------------------------------------------------------
 # the greedy worst case (GWC)
-
-
-def play_with_fires(sim: Any, strategy_name: str, seed: int, placements: list, weights: Any) -> float:
-    """R of one episode whose fire sources go, in turn, to ``placements`` [(floor, x_m, y_m), ...]
-    (``sim`` in FireMode.EXTERNAL, not training: an invalid cell is relocated by the simulator)."""
-    strategy = make_strategy(strategy_name)
-    sim.reset(int(seed))
-    strategy.reset(sim)
-    slot = 0
-    R = 0.0
-    while not sim.done:
-        while sim.fire_due:
-            floor, x, y = placements[slot]
-            sim.place_fire(floor, x, y)
-            slot += 1
-        strategy.act(sim)
-        sim.step()
-        if sim.had_events:
-            R += group_reward(sim.events, sim.people_health, weights)
-    return R
-
-
-def greedy_worst_case(
-    sim: Any, strategy_name: str, seed: int, weights: Any, *, candidates: int = 6
-) -> tuple[float, list[tuple[int, float, float]]]:
-    """GWC on one seed: the R of the greedily worst fire sequence, and that sequence."""
-    b = sim.building
-    cs = b.cell_size_m
-    ff, rr, cc = np.nonzero(np.asarray(b.cells) == 1)  # CellType.FLOOR: where a source may go
-    if len(ff) == 0:
-        raise ValueError(f"building '{b.name}' has no floor cell for a fire source")
-    rng = np.random.default_rng([int(seed), 0x6C3C])
-    slots = sim.fire_slots
-
-    def cell(k: int) -> tuple[int, float, float]:
-        return int(ff[k]), float((cc[k] + 0.5) * cs), float((rr[k] + 0.5) * cs)
-
-    chosen = [cell(k) for k in rng.integers(len(ff), size=slots)]  # the random filling
-    best = play_with_fires(sim, strategy_name, seed, chosen, weights)
-    for slot in range(slots):
-        # the incumbent (this slot's current cell) stays a candidate, so R never rises
-        for k in rng.integers(len(ff), size=candidates):
-            trial = chosen[:slot] + [cell(int(k))] + chosen[slot + 1 :]
-            R = play_with_fires(sim, strategy_name, seed, trial, weights)
-            if best > R:
-                best, chosen = R, trial
-    return best, chosen
 
 
 # --------------------------------------------------------------------------------------------------

@@ -53,11 +53,11 @@ from firescape.evaluation.experiments.efficiency import (
     load_constants,
     save_constants,
 )
-from firescape.evaluation.experiments.exp2 import (
+from firescape.evaluation.experiments.files import (
     ExperimentConfigError,
-    _write_csv,
     read_experiment_file,
     strategy_label,
+    write_csv,
 )
 from firescape.evaluation.experiments.statistics import mean_sem
 from firescape.evaluation.runner import run_episodes
@@ -518,15 +518,15 @@ def write_outputs(
     fig5 = fig5_table(rows, E, strategies, config.difficulty_edges, config.thresholds)
     e_bands = e_band_table(rows, E, strategies, config.thresholds)
     levels = level_table(rows, E, strategies, config.levels)
-    _write_csv(out / "fig5.csv", fig5)
-    _write_csv(out / "e_bands.csv", e_bands)
-    _write_csv(out / "levels.csv", levels)
-    _write_csv(out / "scored.csv", scored_rows(rows, E))
+    write_csv(out / "fig5.csv", fig5)
+    write_csv(out / "e_bands.csv", e_bands)
+    write_csv(out / "levels.csv", levels)
+    write_csv(out / "scored.csv", scored_rows(rows, E))
     plot = out / "exp1.png"
     bar_charts(fig5, config, strategies, plot)
     e_band_chart(e_bands, config, strategies, out / "exp1_e_bands.png")
     within = within_band_table(rows, E, strategies, config.difficulty_edges, config.levels)
-    _write_csv(out / "within_bands.csv", within)
+    write_csv(out / "within_bands.csv", within)
     trends = rising(fig5)
     text = report(config, rows, fig5, e_bands, levels, constants, E, trends, wall_s, building_name, within)
     write_text_atomic(out / "report.md", text)

@@ -8,7 +8,6 @@ plus ``config.yaml``, the resolved configuration.
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import functools
 import io
@@ -23,11 +22,15 @@ import yaml
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape._strict import load_dataclass
-from firescape._yaml import read_yaml
 from firescape.building import default_building, load_building
+from firescape.evaluation.experiments.files import (
+    ExperimentConfigError,
+    read_experiment_file,
+    strategy_label,
+    write_csv,
+)
 from firescape.evaluation.experiments.statistics import AnovaResult, anova_by_level, mean_sem
 from firescape.evaluation.runner import METRICS, run_episodes
-from firescape.policies.shipped import is_shipped_name
 
 ANOVA_METRICS = ("survival_rate", "global_health", "remaining_health", "evacuation_time_s")
 METRIC_TITLES = {
@@ -46,23 +49,6 @@ PAPER_NOTES = (
     "ANOVA (40 episodes per strategy) survival F: L1 11.56, L2 14.98, L3 23.55, L4 25.24, L5 36.71; "
     "global health F: 23.79, 20.28, 24.67, 42.74, 35.48 (all p < .001).",
 )
-
-
-def strategy_label(name: str) -> str:
-    """How reports name a strategy: a scripted one or a shipped policy (``rlr-b``) by its name, a
-    learned one given by path by its run id
-    (``results/ID/policy.pt``, a run folder ``results/ID``), its run id and checkpoint
-    (``ID step-N``) or its file's stem, never by a path of the machine that ran it."""
-    if name in ("none", "greedy", "planner") or is_shipped_name(name):
-        return name
-    path = Path(name)
-    if path.parent.name == "checkpoints" and path.parent.parent.name:
-        return f"{path.parent.parent.name} {path.stem}"
-    if path.name == "policy.pt" and path.parent.name:
-        return path.parent.name
-    if path.suffix:
-        return path.stem
-    return path.name or name
 
 
 def linear_twins(rows: list[dict[str, Any]], metrics: tuple[str, ...]) -> dict[str, tuple[str, float, float]]:
@@ -90,10 +76,6 @@ def linear_twins(rows: list[dict[str, Any]], metrics: tuple[str, ...]) -> dict[s
     return twins
 
 
-class ExperimentConfigError(ValueError):
-    """A malformed experiment file; the message names the file and key."""
-
-
 @dataclass(frozen=True)
 class Exp2Config:
     """Experiment 2's settings (``configs/experiments/exp2.yaml``)."""
@@ -114,20 +96,6 @@ class Exp2Config:
     def to_dict(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
-
-
-def read_experiment_file(
-    path: str | os.PathLike[str], name: str, overrides: dict[str, Any]
-) -> dict[str, Any]:
-    """The settings of experiment file ``path`` (yaml.safe_load), which must say ``experiment: name``,
-    with the ``overrides`` that are not None on top."""
-    path = Path(path)
-    data = read_yaml(path, ExperimentConfigError) or {}
-    if not isinstance(data, dict) or data.get("experiment") != name:
-        raise ExperimentConfigError(f"{path}: expected a mapping with 'experiment: {name}'")
-    data = {k: v for k, v in data.items() if k != "experiment"}
-    data.update({k: v for k, v in overrides.items() if v is not None})
-    return data
 
 
 def load_exp2_config(path: str | os.PathLike[str], **overrides: Any) -> Exp2Config:
@@ -221,8 +189,8 @@ def run_exp2(config: Exp2Config, out_dir: str | os.PathLike[str], *, progress: b
     twins = linear_twins(rows, config.metrics)
     tested = tuple(m for m in config.metrics if m not in twins)
     anova = anova_by_level(rows, tested, sample_per_strategy=config.anova_sample, seed=config.anova_seed)
-    _write_csv(out / "aggregates.csv", table)
-    _write_csv(out / "anova.csv", [dataclasses.asdict(a) for a in anova])
+    write_csv(out / "aggregates.csv", table)
+    write_csv(out / "anova.csv", [dataclasses.asdict(a) for a in anova])
     plot = out / "exp2_bars.png"
     bar_charts(table, config.strategies, levels, plot)
     _write_atomic(out / "report.md", report(config, table, anova, wall_s, building.name, levels, twins))
@@ -234,16 +202,6 @@ def run_exp2(config: Exp2Config, out_dir: str | os.PathLike[str], *, progress: b
         "plot": plot,
         "twins": twins,
     }
-
-
-def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
-    buffer = io.StringIO()
-    if rows:
-        writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
-        writer.writeheader()
-        for r in rows:
-            writer.writerow({k: (list(v) if isinstance(v, tuple) else v) for k, v in r.items()})
-    write_text_atomic(path, buffer.getvalue())
 
 
 def bars_title(table: list[dict[str, Any]], strategies: tuple[str, ...], levels: list[str]) -> str:

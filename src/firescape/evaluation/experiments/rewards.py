@@ -43,7 +43,7 @@ from tensorboard.backend.event_processing import event_accumulator as ea
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape._strict import load_dataclass
-from firescape.evaluation.experiments.exp2 import ExperimentConfigError, read_experiment_file
+from firescape.evaluation.experiments.files import ExperimentConfigError, read_experiment_file
 from firescape.rl.trainer import train
 
 GROUP_REWARD = "Environment/Group Cumulative Reward"

@@ -1,0 +1,301 @@
+"""The robustness experiment on a small building: strict config errors, cross-play rows paired by
+seed, resume after an interruption, the greedy worst case against a learned strategy, the paired-drop
+statistics on a hand-made table, and the report and figures."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from firescape.building import generate_building, load_building, save_building
+from firescape.building.model import CellType
+from firescape.cli.main import main
+from firescape.env.config import EnvConfig
+from firescape.env.firescape_env import FirescapeEnv
+from firescape.env.rewards import resolved_weights
+from firescape.evaluation.experiments.files import ExperimentConfigError
+from firescape.evaluation.experiments.robustness import (
+    RobustnessConfig,
+    by_source,
+    compare_table,
+    drop_table,
+    load_robustness_config,
+    robustness_config_from_dict,
+)
+from firescape.evaluation.runner import read_results
+from firescape.evaluation.worst_case import GwcEpisodes, greedy_worst_case
+from firescape.rl.fire_agent import fire_agent_dict, fire_env_settings, save_fire_agent
+from firescape.rl.models import FireActorCritic, NetworkSettings, ObsSpec, RobotActor
+from firescape.rl.policy_io import policy_dict, save_torch
+from firescape.sim.fire import FireMode, FireScenario
+from firescape.sim.simulation import Simulation
+
+SEEDS = 2  # seeds per strategy and source (0, 1); gwc plays seed 0 only
+
+
+def _tiny_fire_agent(building_path: Path, path: Path) -> Path:
+    cfg = EnvConfig.from_kwargs(building=str(building_path), fire="adversary")
+    space = FirescapeEnv(cfg).observation_space("fire")
+    torch.manual_seed(0)
+    model = FireActorCritic(
+        ObsSpec(tuple(space["grid"].shape), int(space["vector"].shape[0])),
+        NetworkSettings(hidden_units=16, num_layers=1, normalize=False, memory_size=0),
+    )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return save_fire_agent(fire_agent_dict(model, fire_env_settings(cfg), 5, trained_against="greedy"), path)
+
+
+def _tiny_policy(building_path: Path, path: Path) -> Path:
+    space = FirescapeEnv(building=str(building_path), fire="random").observation_space("robot_0")
+    torch.manual_seed(3)
+    actor = RobotActor(
+        ObsSpec(tuple(space["grid"].shape), int(space["vector"].shape[0])),
+        NetworkSettings(32, 1, memory_size=8),
+    )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    env = {"building": str(building_path), "robot_command": "learned"}
+    save_torch(policy_dict(actor.eval(), env, 1), path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def world(tmp_path_factory) -> dict[str, str]:
+    """A small generated building (18 people), a level for it, an untrained policy and fire agent for it."""
+    folder = tmp_path_factory.mktemp("robust")
+    building = generate_building(2, rows=20, cols=24, population_per_floor=6)
+    path = folder / "small.yaml"
+    save_building(building, path)
+    sources = []
+    for k, floor in enumerate((0, 1, 0)):
+        rr, cc = np.nonzero(np.asarray(building.cells[floor]) == CellType.FLOOR)
+        i = (len(rr) * (k + 1)) // 4
+        sources.append(
+            {"time_s": 10 * k, "floor": floor + 1, "x": float(cc[i]) + 0.5, "y": float(rr[i]) + 0.5}
+        )
+    level = {
+        "firescape_level": 1,
+        "name": "small",
+        "building": "small",
+        "spread_rate_per_s": 0.08,
+        "spread_seed": 7,
+        "sources": sources,
+    }
+    level_path = folder / "small_level.yaml"
+    level_path.write_text(yaml.safe_dump(level))
+    policy = _tiny_policy(path, folder / "arlr-tiny" / "policy.pt")
+    agent = _tiny_fire_agent(path, folder / "fire-tiny" / "fire_agent.pt")
+    return {
+        "building": str(path),
+        "level": f"{level_path}:drawn",
+        "policy": str(policy),
+        "agent": f"fire-agent:{agent}",
+        "folder": str(folder),
+    }
+
+
+def _settings(world: dict[str, str], **extra) -> dict:
+    return {
+        "strategies": ["none", "greedy", world["policy"]],
+        "sources": ["random", world["level"], world["agent"], "gwc:1"],
+        "episodes": SEEDS,
+        "gwc_episodes": 1,
+        "compare": [[world["policy"], "greedy"]],
+        "building": world["building"],
+        "bootstrap_samples": 200,
+        **extra,
+    }
+
+
+@pytest.fixture(scope="module")
+def ran(world, tmp_path_factory) -> Path:
+    """The experiment run once through the CLI, from an experiment file."""
+    folder = tmp_path_factory.mktemp("run")
+    config = folder / "robustness.yaml"
+    config.write_text(yaml.safe_dump({"experiment": "robustness", **_settings(world)}))
+    out = folder / "out"
+    assert (
+        main(["experiment", "robustness", "--config", str(config), "--out", str(out), "--no-progress"]) == 0
+    )
+    return out
+
+
+def _key(row: dict) -> tuple:
+    return (row["seed"], row["strategy"], row["level"])
+
+
+def _same(a: dict, b: dict) -> bool:
+    return all((isinstance(a[k], float) and math.isnan(a[k]) and math.isnan(b[k])) or a[k] == b[k] for k in a)
+
+
+# --------------------------------------------------------------------------------------------------
+
+
+def test_an_unknown_key_strategy_source_or_missing_fire_agent_file_is_refused_naming_the_file_and_key(
+    world, tmp_path
+):
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump({"experiment": "robustness", **_settings(world), "episdoes": 3}))
+    with pytest.raises(ExperimentConfigError, match=r"bad\.yaml: unknown key 'episdoes'"):
+        load_robustness_config(path)
+    path.write_text(
+        yaml.safe_dump({"experiment": "robustness", **_settings(world, strategies=["none", "nope"])})
+    )
+    with pytest.raises(ExperimentConfigError, match=r"bad\.yaml: key 'strategies': unknown strategy 'nope'"):
+        load_robustness_config(path)
+    missing = tmp_path / "gone" / "fire_agent.pt"
+    sources = ["random", f"fire-agent:{missing}"]
+    path.write_text(yaml.safe_dump({"experiment": "robustness", **_settings(world, sources=sources)}))
+    with pytest.raises(ExperimentConfigError, match=r"bad\.yaml: key 'sources': .*gone/fire_agent\.pt"):
+        load_robustness_config(path)
+    with pytest.raises(ExperimentConfigError, match="key 'sources'.*gwc:K"):
+        robustness_config_from_dict(_settings(world, sources=["random", "gwc:many"]))
+    with pytest.raises(ExperimentConfigError, match="key 'baseline'.*not one of the sources"):
+        robustness_config_from_dict(_settings(world, sources=["gwc:1"]))
+    with pytest.raises(ExperimentConfigError, match="key 'compare'.*'rlr' is not one of the strategies"):
+        robustness_config_from_dict(_settings(world, compare=[["rlr", "greedy"]]))
+    with pytest.raises(ExperimentConfigError, match="key 'gwc_episodes'"):
+        robustness_config_from_dict(_settings(world, gwc_episodes=SEEDS + 1))
+    code = main(
+        ["experiment", "robustness", "--sources", "random", "fire-agent:nope", "--out", str(tmp_path)]
+    )
+    assert code == 2
+
+
+def test_cross_play_rows_pair_by_seed_across_strategies_and_sources(world, ran):
+    config = robustness_config_from_dict(_settings(world))
+    rows = by_source(read_results(ran / "episodes.csv"), config)  # a level file's rows: its level's name
+    assert {r["level"] for r in rows} == set(config.sources)
+    assert len(rows) == len(config.strategies) * (3 * SEEDS + 1)
+    assert len({_key(r) for r in rows}) == len(rows)  # no episode twice
+    for s in config.strategies:
+        for src in config.sources:
+            seeds = sorted(r["seed"] for r in rows if r["strategy"] == s and r["level"] == src)
+            assert seeds == ([0] if src == "gwc:1" else list(range(SEEDS)))
+    # random and drawn fire are the seed's, whatever the robots: the fire alone gives the same h_120
+    for src in ("random", world["level"]):
+        for seed in range(SEEDS):
+            h = {r["difficulty_h_120"] for r in rows if r["level"] == src and r["seed"] == seed}
+            assert len(h) == 1
+    drops = drop_table(rows, config)
+    assert {(d["source"], d["n"]) for d in drops} == {(world["level"], 2), (world["agent"], 2), ("gwc:1", 1)}
+    people = (ran / "people.csv").read_text().splitlines()
+    assert len(people) == 1 + len(rows)
+    n = load_building(world["building"]).population
+    assert all(len(line.split(",")[-1]) == n for line in people[1:])  # a status digit per person
+
+
+def test_a_rerun_after_an_interruption_gives_the_same_rows(world, ran, tmp_path):
+    out = tmp_path / "again"
+    out.mkdir()
+    lines = (ran / "episodes.csv").read_text().splitlines(keepends=True)
+    cut = 1 + len(lines) // 2
+    # an interrupted run: half the rows, the last one cut short while being written
+    (out / "episodes.csv").write_text("".join(lines[:cut]) + lines[cut][:25])
+    people = (ran / "people.csv").read_text().splitlines(keepends=True)
+    (out / "people.csv").write_text("".join(people[: cut + 1]) + people[cut + 1][:30])
+    config = robustness_config_from_dict(_settings(world))
+    from firescape.evaluation.experiments.robustness import run_robustness
+
+    result = run_robustness(config, out, progress=False)
+    first = {_key(r): r for r in read_results(ran / "episodes.csv")}
+    again = {_key(r): r for r in read_results(out / "episodes.csv")}
+    assert first.keys() == again.keys()
+    assert all(_same(first[k], again[k]) for k in first)
+    assert len(result["rows"]) == len(first)
+    assert (out / "health.csv").read_text() == (ran / "health.csv").read_text()
+    assert (out / "crossplay.csv").read_text() == (ran / "crossplay.csv").read_text()
+
+
+def test_gwc_against_a_learned_strategy_runs_and_is_no_better_than_its_random_start(world):
+    building = load_building(world["building"])
+    start = GwcEpisodes(world["policy"], building, "gwc:0")  # no candidates: the random filling
+    searched = GwcEpisodes(world["policy"], building, "gwc:1")
+    assert searched.episodes_per_search == 8 * 1 + 2
+    result, worst = searched.play(0)
+    _, random_start = start.play(0)
+    assert worst <= random_start
+    assert len(searched.placements) == 8
+    assert result.population == building.population
+    again, worst_again = searched.play(0)
+    assert worst_again == worst and again == result  # the same seed gives the same worst case
+    health, status = searched.people_at_end()
+    assert len(health) == len(status) == building.population
+
+
+def test_the_scripted_gwc_episode_is_the_calibrations_worst_case(world):
+    building = load_building(world["building"])
+    sim = Simulation(building, fire=FireScenario(FireMode.EXTERNAL))
+    calibration, fires = greedy_worst_case(sim, "greedy", 1, resolved_weights("optimized"), candidates=1)
+    gwc = GwcEpisodes("greedy", building, "gwc:1")
+    _, worst = gwc.play(1)
+    assert worst == calibration
+    assert gwc.placements == fires
+
+
+def _hand_rows() -> list[dict]:
+    """Strategies a and b on 'random' and 'adv' for seeds 0-5, b alone also on seed 6: a's survival
+    drops by 10 points per seed, b's by 10 + seed + 1 points; global health by 2 and 2 + 2 (seed + 1)."""
+    rows = []
+    for seed in range(7):
+        for s in ("a", "b"):
+            if s == "a" and seed == 6:
+                continue
+            extra = 0.0 if s == "a" else (seed + 1)
+            for level, survival, health in (
+                ("random", 0.8, 50.0),
+                ("adv", 0.7 - extra / 100, 48.0 - 2 * extra),
+            ):
+                rows.append(
+                    {
+                        "seed": seed,
+                        "strategy": s,
+                        "level": level,
+                        "survival_rate": survival,
+                        "global_health": health,
+                    }
+                )
+    return rows
+
+
+def test_the_paired_drop_statistics_on_a_hand_made_table_give_known_values():
+    # a hand-made table: the config is built directly (its loader would refuse strategies 'a', 'b')
+    config = RobustnessConfig(
+        strategies=("a", "b"), sources=("random", "adv"), compare=(("a", "b"),), bootstrap_samples=2000
+    )
+    rows = _hand_rows()
+    drops = {d["strategy"]: d for d in drop_table(rows, config)}
+    assert drops["a"]["n"] == 6 and drops["b"]["n"] == 7
+    assert drops["a"]["survival_rate_drop"] == pytest.approx(10.0)
+    assert drops["a"]["survival_rate_drop_ci95"] == pytest.approx(0.0, abs=1e-9)
+    assert drops["b"]["survival_rate_drop"] == pytest.approx(10.0 + 4.0)  # 10 + mean of 1..7
+    assert drops["b"]["global_health_drop"] == pytest.approx(2.0 + 8.0)
+    table = {e["metric"]: e for e in compare_table(rows, config)}
+    survival = table["survival_rate"]
+    assert survival["n"] == 6  # seed 6 has no pair
+    assert survival["mean_difference"] == pytest.approx(-3.5)  # -(1..6) points, mean -3.5
+    assert -6.0 <= survival["bootstrap_lo"] < -3.5 < survival["bootstrap_hi"] <= -1.0
+    assert survival["wilcoxon_p"] == pytest.approx(2 / 2**6)  # exact: all six differences negative
+    assert survival["verdict"] == "a loses less (more robust)"
+    assert table["global_health"]["mean_difference"] == pytest.approx(-7.0)
+
+
+def test_the_report_and_figures_are_written_naming_files_by_relative_path(world, ran):
+    report = (ran / "report.md").read_text()
+    assert "Commit " in report
+    assert "| arlr-tiny |" in report  # the learned strategy by its run id
+    assert hashlib.sha256(Path(world["policy"]).read_bytes()).hexdigest() in report
+    assert "fire-tiny/fire_agent.pt" in report
+    assert world["folder"] not in report  # no absolute path of the machine that ran it
+    assert "## The claim" in report
+    for name in ("robustness_crossplay.png", "robustness_health.png"):
+        assert (ran / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    for name in ("crossplay.csv", "drops.csv", "compare.csv", "health.csv", "config.yaml"):
+        assert (ran / name).stat().st_size > 0
+    health = (ran / "health.csv").read_text().splitlines()
+    assert len(health) == 1 + 3 * 4 * 2  # strategies x sources x (evacuated, everyone)
