@@ -27,6 +27,7 @@ from firescape.evaluation.experiments.robustness import (
     drop_table,
     load_robustness_config,
     robustness_config_from_dict,
+    verdict,
 )
 from firescape.evaluation.runner import read_results
 from firescape.evaluation.worst_case import GwcEpisodes, greedy_worst_case
@@ -282,6 +283,10 @@ def test_the_paired_drop_statistics_on_a_hand_made_table_give_known_values():
     assert -6.0 <= survival["bootstrap_lo"] < -3.5 < survival["bootstrap_hi"] <= -1.0
     assert survival["wilcoxon_p"] == pytest.approx(2 / 2**6)  # exact: all six differences negative
     assert survival["verdict"] == "a loses less (more robust)"
+    assert survival["a_drop"] == pytest.approx(10.0) and survival["b_drop"] == pytest.approx(13.5)
+    # on a source easier than the baseline for both, a smaller drop is a larger gain, not robustness
+    assert verdict(-1.0, -2.0, -0.5, 0.01, "a", "b", easier=True).startswith("a gains more")
+    assert verdict(-1.0, -2.0, 0.5, 0.01, "a", "b") == "no difference shown"
     assert table["global_health"]["mean_difference"] == pytest.approx(-7.0)
 
 

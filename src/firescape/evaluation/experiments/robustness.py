@@ -410,9 +410,10 @@ def drop_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[dic
 
 def paired_drops(
     rows: list[dict[str, Any]], a: str, b: str, baseline: str, source: str, metric: str, scale: float = 1.0
-) -> tuple[list[int], np.ndarray]:
+) -> tuple[list[int], np.ndarray, np.ndarray, np.ndarray]:
     """Per seed that both strategies played on both sources: a's drop minus b's drop, where a drop
-    is the outcome on ``baseline`` minus the outcome on ``source`` (negative: a lost less than b)."""
+    is the outcome on ``baseline`` minus the outcome on ``source`` (negative: a lost less than b);
+    with the seeds, and a's and b's drops on them."""
     drop = {}
     for s in (a, b):
         seeds, base, other = paired(
@@ -420,18 +421,24 @@ def paired_drops(
         )
         drop[s] = dict(zip(seeds, base - other, strict=True))
     seeds, da, db = paired(drop[a], drop[b])
-    return seeds, da - db
+    return seeds, da - db, da, db
 
 
-def verdict(mean: float, lo: float, hi: float, p: float, a: str, b: str) -> str:
-    """What the paired difference of drops (a − b) says: a more robust, b more robust, or neither."""
+def verdict(mean: float, lo: float, hi: float, p: float, a: str, b: str, *, easier: bool = False) -> str:
+    """What the paired difference of drops (a − b) says: a more robust, b more robust, or neither;
+    ``easier``: both strategies did better on the source than on the baseline (negative drops), where
+    a smaller drop means a larger gain, not robustness."""
     if not all(math.isfinite(v) for v in (mean, lo, hi)):
         return "not enough pairs"
     significant = math.isfinite(p) and p < 0.05
     if hi < 0 and significant:
-        return f"{a} loses less (more robust)"
+        return (
+            f"{a} gains more (the source is easier for both)" if easier else f"{a} loses less (more robust)"
+        )
     if lo > 0 and significant:
-        return f"{a} loses more (less robust)"
+        return (
+            f"{a} gains less (the source is easier for both)" if easier else f"{a} loses more (less robust)"
+        )
     return "no difference shown"
 
 
@@ -445,10 +452,13 @@ def compare_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[
             if src == config.baseline:
                 continue
             for m, _, scale in DROP_METRICS:
-                seeds, diff = paired_drops(rows, a, b, config.baseline, src, m, scale)
+                seeds, diff, drop_a, drop_b = paired_drops(rows, a, b, config.baseline, src, m, scale)
                 lo, hi = bootstrap_ci(diff, samples=config.bootstrap_samples, seed=config.bootstrap_seed)
                 w, p = wilcoxon_signed_rank(diff)
                 mean = float(diff.mean()) if len(diff) else math.nan
+                mean_a = float(drop_a.mean()) if len(diff) else math.nan
+                mean_b = float(drop_b.mean()) if len(diff) else math.nan
+                easier = mean_a < 0 and mean_b < 0
                 table.append(
                     {
                         "a": a,
@@ -457,12 +467,16 @@ def compare_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[
                         "baseline": config.baseline,
                         "metric": m,
                         "n": len(seeds),
+                        "a_drop": mean_a,
+                        "b_drop": mean_b,
                         "mean_difference": mean,
                         "bootstrap_lo": lo,
                         "bootstrap_hi": hi,
                         "wilcoxon_statistic": w,
                         "wilcoxon_p": p,
-                        "verdict": verdict(mean, lo, hi, p, strategy_label(a), strategy_label(b)),
+                        "verdict": verdict(
+                            mean, lo, hi, p, strategy_label(a), strategy_label(b), easier=easier
+                        ),
                     }
                 )
     return table
@@ -878,10 +892,13 @@ def report(
             "Per seed: (a's drop) − (b's drop); negative: a lost less to the source than b. Mean, "
             f"percentile bootstrap 95 % interval ({config.bootstrap_samples} resamples, seed "
             f"{config.bootstrap_seed}) and the two-sided Wilcoxon signed-rank p (SciPy; zero differences "
-            "dropped). A verdict needs the interval and p < 0.05 to agree.",
+            "dropped). A verdict needs the interval and p < 0.05 to agree; where both strategies did "
+            "better on the source than on the baseline (negative drops) a smaller drop is a larger gain, "
+            "not robustness. Each row is one test: with several rows, mind multiple comparisons.",
             "",
-            "| a − b | source | metric | pairs | mean difference | bootstrap 95 % | Wilcoxon p | verdict |",
-            "|---|---|---|---|---|---|---|---|",
+            "| a − b | source | metric | pairs | drop of a / of b | mean difference | bootstrap 95 % | "
+            "Wilcoxon p | verdict |",
+            "|---|---|---|---|---|---|---|---|---|",
         ]
         titles = {m: t for m, t, _ in DROP_METRICS}
         for e in compare:
@@ -889,6 +906,7 @@ def report(
             lines.append(
                 f"| {label(e['a'])} − {label(e['b'])} | `{source_label(e['source'])}` | "
                 f"{titles[e['metric']]} | {e['n']} | "
+                f"{_signed(e['a_drop'], math.nan, 2)} / {_signed(e['b_drop'], math.nan, 2)} | "
                 f"{_signed(e['mean_difference'], math.nan, 2)} | "
                 f"[{e['bootstrap_lo']:+.2f}, {e['bootstrap_hi']:+.2f}] | "
                 f"{'n/a' if not math.isfinite(p) else f'{p:.3g}'} | {e['verdict']} |"
