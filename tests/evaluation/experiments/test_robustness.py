@@ -160,6 +160,10 @@ def test_an_unknown_key_strategy_source_or_missing_fire_agent_file_is_refused_na
         robustness_config_from_dict(_settings(world, sources=["gwc:1"]))
     with pytest.raises(ExperimentConfigError, match="key 'compare'.*'rlr' is not one of the strategies"):
         robustness_config_from_dict(_settings(world, compare=[["rlr", "greedy"]]))
+    # the default pair [arlr, rlr] is left out when they are not run; a pair given is checked
+    assert (
+        robustness_config_from_dict({"strategies": ["none", "greedy"], "sources": ["random"]}).compare == ()
+    )
     with pytest.raises(ExperimentConfigError, match="key 'gwc_episodes'"):
         robustness_config_from_dict(_settings(world, gwc_episodes=SEEDS + 1))
     code = main(

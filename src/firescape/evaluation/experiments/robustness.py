@@ -210,6 +210,9 @@ def robustness_config_from_dict(
 
     convert = {f.name: functools.partial(checked, f.name) for f in dataclasses.fields(RobustnessConfig)}
     config = load_dataclass(RobustnessConfig, data, where=where, error=ExperimentConfigError, convert=convert)
+    if "compare" not in data:  # the default pairs that the strategies run; a given pair is checked below
+        pairs = tuple(p for p in config.compare if set(p) <= set(config.strategies))
+        config = dataclasses.replace(config, compare=pairs)
     if config.baseline not in config.sources:
         raise ExperimentConfigError(
             f"{where}: key 'baseline': '{config.baseline}' is not one of the sources {list(config.sources)}"
