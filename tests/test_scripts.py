@@ -48,3 +48,22 @@ def test_the_lookahead_probe_pairs_the_oracle_with_the_planner_and_resumes_its_c
         assert len(list(csv.DictReader(fh))) == 1  # the episode on record is not played again
     assert "seed 0" in first.stderr and "seed 0" not in again.stderr
     assert again.stdout.splitlines()[1].split()[:2] == ["L3", "1"]
+
+
+def test_exp2_tables_pairs_gains_by_seed_on_a_hand_made_table(tmp_path: Path) -> None:
+    cols = ["seed", "strategy", "level", "survival_rate", "global_health", "fire_deaths", "smoke_deaths",
+            "difficulty", "difficulty_h_120"]
+    rows = []
+    for seed, (base, robots) in enumerate(((0.5, 0.7), (0.6, 0.7))):  # gains 20 and 10 points
+        for level in ("L1", "L2"):
+            rows.append([seed, "none", level, base, 40.0, 1, 2, 100, 50])
+            rows.append([seed, "robots", level, robots, 43.0, 0, 1, 90, 50])
+    path = tmp_path / "episodes.csv"
+    with path.open("w", newline="") as fh:
+        csv.writer(fh).writerows([cols, *rows])
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "exp2_tables.py"), str(path)],
+        capture_output=True, text=True, check=True, timeout=60,
+    ).stdout
+    assert "| none | L1 | 2 | 55.0 ± 5.0 | 40.00 ± 0.00 | 1.00 / 2.00 | 100 ± 0 | 50 |" in out
+    assert "| robots | +15.0 / +15.0 | +15.0 ± 5.0 | +3.00 ± 0.00 |" in out

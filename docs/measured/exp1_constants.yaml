@@ -1,11 +1,11 @@
 format: firescape-efficiency-constants
-alpha: 2337.3576052005956
+alpha: 2335.8336052005952
 b: 1.3492828476735632
-c: 7.972238262049343
-k: 9.485341627705862
-beta: 1.031117490994513
+c: 7.9830435804953455
+k: 9.540391273210629
+beta: 0.9822788355090677
 r_best: 16197.286052005986
-r_worst: -7176.289999999969
+r_worst: -7161.049999999969
 y_worst: 0.05
 y_best: 1.0
 how:
@@ -13,7 +13,7 @@ how:
     79.1 m, 60.1 s, 30.05 health lost to smoke), mean of 5 spawns (seeds 1000000..1000004),
     optimized weights'
   r_worst: 'greedy worst case (GWC): 8 fire slots x 6 random candidate cells, none
-    robots, mean of 5 seeds (-1937.2, -5638.9, 210.5, -15130.2, -13385.5)'
+    robots, mean of 5 seeds (-1927.3, -5586.3, 220.5, -15130.2, -13381.8)'
   alpha: (R_b - R_w) / 10 (ours)
   b: 'key points: y(R_w) = y_worst and y(R_b) = y_best'
   c: 'key points: y(R_w) = y_worst and y(R_b) = y_best'

@@ -655,5 +655,6 @@ def test_a_level_source_burns_where_it_is_pinned_even_on_a_person() -> None:
 
 def test_a_level_source_off_a_floor_cell_is_an_error_naming_the_source() -> None:
     b = Building.from_maps([PLACE], stairwells=[], population_per_floor=[1], spawn_rects=[[Rect(2, 7, 2, 7)]])
-    with pytest.raises(LevelError, match=r"on_the_person.yaml: sources\[0\] .* door cell \(row 1, column 5\)"):
+    expected = r"on_the_person.yaml: sources\[0\] .* door cell \(row 1, column 5\)"
+    with pytest.raises(LevelError, match=expected):
         Simulation(b, fire=FireScenario(FireMode.LEVEL, _level_on_the_person(5.5, 1.5)), robots=False)
