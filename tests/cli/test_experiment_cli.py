@@ -14,7 +14,7 @@ from firescape.cli.main import main
 @pytest.fixture(scope="module")
 def building_file(tmp_path_factory) -> str:
     path = tmp_path_factory.mktemp("b") / "small.yaml"
-    save_building(generate_building(5, rows=20, cols=24, population_per_floor=4), path)
+    save_building(generate_building(0, rows=20, cols=24, population_per_floor=4), path)
     return str(path)
 
 

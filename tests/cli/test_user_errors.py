@@ -7,13 +7,14 @@ import csv
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "policies"))
 from policytools import save_policy, tiny_actor  # noqa: E402
 
-from firescape.building import generate_building, save_building  # noqa: E402
+from firescape.building import CellType, generate_building, load_building, save_building  # noqa: E402
 from firescape.cli.main import main  # noqa: E402
 
 CONFIGS = Path(__file__).resolve().parents[2] / "configs" / "train"
@@ -243,10 +244,11 @@ def test_a_yaml_file_given_as_a_policy_is_one_line_without_torch_advice(capsys, 
 
 def test_a_level_made_for_another_building_is_one_line_naming_both(capsys, tmp_path):
     b = building_file(tmp_path / "office.yaml", 5)
+    r, c = np.argwhere(load_building(b).cells[0] == CellType.FLOOR)[0]  # a level's source is on a floor cell
     level = tmp_path / "mine.yaml"
     level.write_text(
         "firescape_level: 1\nname: mine\nbuilding: warehouse\nspread_rate_per_s: 0.1\nspread_seed: 1\n"
-        "sources: [{time_s: 0, floor: 1, x: 2.5, y: 2.5}]\n"
+        f"sources: [{{time_s: 0, floor: 1, x: {c + 0.5}, y: {r + 0.5}}}]\n"
     )
     line = one_line_error(capsys, "run", "--building", str(b), "--level", str(level), "--no-progress")
     assert "mine.yaml" in line and "'warehouse'" in line and "'Office'" in line and "'office'" in line

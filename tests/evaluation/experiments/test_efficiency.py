@@ -27,7 +27,9 @@ from firescape.sim.simulation import Simulation
 
 @pytest.fixture(scope="module")
 def small_constants() -> EfficiencyConstants:
-    building = generate_building(3, rows=20, cols=24, population_per_floor=5)
+    # seed 0: a building where fire matters (in some small ones the exits beside the stairs' landings
+    # leave the worst case nearly as good as the best)
+    building = generate_building(0, rows=20, cols=24, population_per_floor=5)
     return calibrate(building, "greedy", episodes=12, candidates=2, worst_seeds=1, best_seeds=2)
 
 

@@ -10,6 +10,7 @@ import pytest
 
 from firescape.building import generate_building, save_building
 from firescape.evaluation.experiments.exp2 import (
+    METRIC_TITLES,
     ExperimentConfigError,
     exp2_config_from_dict,
     load_exp2_config,
@@ -49,14 +50,22 @@ def test_exp2_writes_rows_aggregates_anova_plot_and_report(small_building: str, 
     assert len(_rows(tmp_path / "episodes.csv")) == 8
     assert {(e["strategy"], e["n"]) for e in result["aggregates"]} == {("none", 4), ("greedy", 4)}
     # a metric that is a linear function of another in these rows (evacuation time of remaining
-    # health, unless radiant heat touched someone who got out) is tested once
+    # health, unless radiant heat touched someone who got out; global health of remaining health
+    # when everyone got out) is tested once, and the relation recorded holds on every row
     twins = result["twins"]
-    assert set(twins) <= {"evacuation_time_s"}
-    assert all(of[0] == "remaining_health" for of in twins.values())
+    rows = _rows(tmp_path / "episodes.csv")
+    for twin, (of, slope, intercept) in twins.items():
+        assert twin != of and {twin, of} <= set(METRIC_TITLES)
+        for r in rows:
+            if r[twin] not in ("", "nan") and r[of] not in ("", "nan"):
+                tol = 1e-6 * (1 + abs(float(r[twin])))
+                assert float(r[twin]) == pytest.approx(slope * float(r[of]) + intercept, abs=tol)
     assert len(result["anova"]) == 4 - len(twins) and all(a.group_sizes == (3, 3) for a in result["anova"])
     report = (tmp_path / "report.md").read_text()
     assert "| greedy | random | 4 |" in report and "One-way ANOVA (3 random episodes per strategy" in report
-    assert ("Evacuation time (s) has no test of its own" in report) == bool(twins)
+    for twin in twins:
+        assert f"{METRIC_TITLES[twin]} has no test of its own" in report
+    assert report.count("has no test of its own") == len(twins)
     assert (tmp_path / "exp2_bars.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

@@ -182,8 +182,9 @@ def test_cross_play_rows_pair_by_seed_across_strategies_and_sources(world, ran):
         for src in config.sources:
             seeds = sorted(r["seed"] for r in rows if r["strategy"] == s and r["level"] == src)
             assert seeds == ([0] if src == "gwc:1" else list(range(SEEDS)))
-    # random and drawn fire are the seed's, whatever the robots: the fire alone gives the same h_120
-    for src in ("random", world["level"]):
+    # a level's fire (drawn spread, pinned sources) is the seed's, whatever the robots: the fire
+    # alone gives the same h_120 (random fire is not: a random cell someone stands on is passed over)
+    for src in (world["level"],):
         for seed in range(SEEDS):
             h = {r["difficulty_h_120"] for r in rows if r["level"] == src and r["seed"] == seed}
             assert len(h) == 1
