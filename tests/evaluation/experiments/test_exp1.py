@@ -8,10 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
-from firescape.building import generate_building, save_building
-from firescape.building.model import CellType
 from firescape.evaluation.experiments.efficiency import load_constants
 from firescape.evaluation.experiments.exp1 import (
     band_index,
@@ -27,29 +24,9 @@ from firescape.seeds import SELECTION_SEEDS, TABLE_SEEDS
 
 
 @pytest.fixture(scope="module")
-def small_world(tmp_path_factory) -> tuple[str, str]:
+def small_world(small_level_world) -> tuple[str, str]:
     """A small building and a level for it (three sources on floor cells)."""
-    folder = tmp_path_factory.mktemp("b")
-    building = generate_building(2, rows=20, cols=24, population_per_floor=6)
-    path = folder / "small.yaml"
-    save_building(building, path)
-    sources = []
-    for k, floor in enumerate((0, 1, 0)):
-        rr, cc = np.nonzero(np.asarray(building.cells[floor]) == CellType.FLOOR)
-        i = (len(rr) * (k + 1)) // 4
-        sources.append(
-            {"time_s": 10 * k, "floor": floor + 1, "x": float(cc[i]) + 0.5, "y": float(rr[i]) + 0.5}
-        )
-    level = {
-        "firescape_level": 1,
-        "name": "small",
-        "building": "small",
-        "spread_rate_per_s": 0.08,
-        "spread_seed": 7,
-        "sources": sources,
-    }
-    level_path = folder / "small_level.yaml"
-    level_path.write_text(yaml.safe_dump(level))
+    path, level_path = small_level_world
     return str(path), f"{level_path}:drawn"
 
 

@@ -8,13 +8,11 @@ import hashlib
 import math
 from pathlib import Path
 
-import numpy as np
 import pytest
 import torch
 import yaml
 
-from firescape.building import generate_building, load_building, save_building
-from firescape.building.model import CellType
+from firescape.building import load_building
 from firescape.cli.main import main
 from firescape.env.config import EnvConfig
 from firescape.env.firescape_env import FirescapeEnv
@@ -66,29 +64,10 @@ def _tiny_policy(building_path: Path, path: Path) -> Path:
 
 
 @pytest.fixture(scope="module")
-def world(tmp_path_factory) -> dict[str, str]:
+def world(small_level_world) -> dict[str, str]:
     """A small generated building (18 people), a level for it, an untrained policy and fire agent for it."""
-    folder = tmp_path_factory.mktemp("robust")
-    building = generate_building(2, rows=20, cols=24, population_per_floor=6)
-    path = folder / "small.yaml"
-    save_building(building, path)
-    sources = []
-    for k, floor in enumerate((0, 1, 0)):
-        rr, cc = np.nonzero(np.asarray(building.cells[floor]) == CellType.FLOOR)
-        i = (len(rr) * (k + 1)) // 4
-        sources.append(
-            {"time_s": 10 * k, "floor": floor + 1, "x": float(cc[i]) + 0.5, "y": float(rr[i]) + 0.5}
-        )
-    level = {
-        "firescape_level": 1,
-        "name": "small",
-        "building": "small",
-        "spread_rate_per_s": 0.08,
-        "spread_seed": 7,
-        "sources": sources,
-    }
-    level_path = folder / "small_level.yaml"
-    level_path.write_text(yaml.safe_dump(level))
+    path, level_path = small_level_world
+    folder = path.parent
     policy = _tiny_policy(path, folder / "arlr-tiny" / "policy.pt")
     agent = _tiny_fire_agent(path, folder / "fire-tiny" / "fire_agent.pt")
     return {
