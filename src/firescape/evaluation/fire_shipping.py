@@ -18,6 +18,7 @@ file atomically. It is then usable as ``--level fire-agent:<name>``.
                         ``config`` (the run's ``config.yaml``, embedded)
 ``reward_curve``        rows ``step``, ``fire_reward`` (mean episode return of eq. 10), ``survival_pct``,
                         ``global_health`` of the training episodes between TensorBoard summaries
+``plateau``             whether that curve is flat over the last fifth of the run (:func:`plateau`)
 ``commit``, ``evaluated_at_commit``, ``machine``, ``shipped_at``   as in ``firescape ship-policy``
 ``evaluation``          ``episodes`` per cell, ``seed`` (the first), ``strategies``, ``fires``, ``rows``:
                         ``strategy``, ``fire``, ``n``, ``survival_pct`` (+ ``_sem``), ``global_health``
@@ -54,7 +55,17 @@ from firescape.seeds import SELECTION_SEEDS
 CARD_FORMAT = "firescape-fire-agent-card v1"
 DEFAULT_STRATEGIES: tuple[str, ...] = ("none", "greedy", "planner")
 
-__all__ = ["CARD_FORMAT", "ShipFireAgentError", "reward_curve", "ship_fire_agent", "card_markdown"]
+PLATEAU_FRACTION = 0.2  # the last fifth of the run
+PLATEAU_TOLERANCE = 0.1  # of the run's rise
+
+__all__ = [
+    "CARD_FORMAT",
+    "ShipFireAgentError",
+    "card_markdown",
+    "plateau",
+    "reward_curve",
+    "ship_fire_agent",
+]
 
 
 class ShipFireAgentError(ValueError):
@@ -106,6 +117,49 @@ def reward_curve(run_dir: str | Path) -> list[dict[str, Any]]:
             row[key] = None if value is None else round(float(value) * scale, 2)
         rows.append(row)
     return rows
+
+
+def plateau(
+    rows: Sequence[dict[str, Any]],
+    key: str = "fire_reward",
+    fraction: float = PLATEAU_FRACTION,
+    tolerance: float = PLATEAU_TOLERANCE,
+) -> dict[str, Any]:
+    """Is the curve ``rows[*][key]`` (against ``step``) flat over the last ``fraction`` of the run?
+
+    A least-squares line (SciPy's ``linregress``) through the summaries in the window gives the change
+    across the window with its 95 % interval (Student's t). The run's rise is the window's mean less
+    the first summary. The curve is flat when the whole interval of the change lies within
+    ``tolerance`` of the rise either way: an equivalence test, so a short or noisy window is not
+    called flat for want of evidence. ``flat`` is None with fewer than 3 summaries in the window.
+    """
+    from scipy import stats
+
+    points = [(float(r["step"]), float(r[key])) for r in rows if r.get(key) is not None]
+    out: dict[str, Any] = {"key": key, "fraction": fraction, "tolerance": tolerance, "flat": None}
+    if not points:
+        return out
+    last = points[-1][0]
+    start = last * (1.0 - fraction)
+    window = [(x, y) for x, y in points if x >= start]
+    out.update(window_start_step=int(start), window_end_step=int(last), summaries=len(window))
+    if len(window) < 3:
+        return out
+    x = np.array([p[0] for p in window])
+    y = np.array([p[1] for p in window])
+    fit = stats.linregress(x, y)
+    span = float(x[-1] - x[0])
+    half = float(stats.t.ppf(0.975, len(window) - 2) * fit.stderr * span)
+    change = float(fit.slope * span)
+    rise = float(y.mean() - points[0][1])
+    bound = tolerance * abs(rise)
+    out.update(
+        change=_number(change),
+        change_ci95=[_number(change - half), _number(change + half)],
+        rise=_number(rise),
+        flat=bool(abs(change) + half <= bound),
+    )
+    return out
 
 
 def _evaluate(
@@ -169,6 +223,17 @@ def card_markdown(card: dict[str, Any]) -> str:
         lines.append(
             f"| {r['step']:,} | {r['fire_reward']} | {r.get('survival_pct')} | {r.get('global_health')} |"
         )
+    flat = card.get("plateau") or {}
+    if flat.get("flat") is not None:
+        verdict = "flat" if flat["flat"] else "not flat"
+        lo, hi = flat["change_ci95"]
+        lines += [
+            "",
+            f"Over the last fifth of the run (env steps {flat['window_start_step']:,}-"
+            f"{flat['window_end_step']:,}, {flat['summaries']} summaries) the fire reward changed by "
+            f"{flat['change']} (95 % interval {lo} to {hi}) against a rise of {flat['rise']} over the "
+            f"run: **{verdict}** (flat: the interval within {flat['tolerance']:.0%} of the rise).",
+        ]
     e = card["evaluation"]
     last = e["seed"] + e["episodes"] - 1
     lines += [
@@ -230,6 +295,7 @@ def ship_fire_agent(
         wall, _, _ = training_wall_time(run_dir)
     _, _, hosts = training_wall_time(run_dir)
     evaluated_at = git_commit()
+    curve = reward_curve(run_dir)
     card = {
         "format": CARD_FORMAT,
         "name": name,
@@ -252,7 +318,8 @@ def ship_fire_agent(
             "wall_time_s": wall,
             "config": config,
         },
-        "reward_curve": reward_curve(run_dir),
+        "reward_curve": curve,
+        "plateau": plateau(curve),
         "commit": commit or evaluated_at,
         "evaluated_at_commit": evaluated_at,
         "machine": _machine(hosts),
