@@ -1,10 +1,20 @@
 """The trained robot policies shipped in the package, by name.
 
-``rlr-b``, ``rlr-o``, ``arlr-b`` and ``arlr-o`` are the paper's four learned strategies: RLR (robots
-trained against random fire) and ARLR (robots trained against the adversarial fire agent), each with
-the basic (``-b``) or the optimized (``-o``) reward. The paper's RLR and ARLR use the optimized reward,
-so the aliases ``rlr`` and ``arlr`` name ``rlr-o`` and ``arlr-o``. Each name is a folder
-``<shipped_policy_dir()>/<name>/`` holding ``policy.pt`` (a policy file,
+``rlr-b``, ``rlr-o``, ``arlr-b`` and ``arlr-o`` are the paper's four learned strategies, trained
+from scratch: MA-POCA on exactly the paper's observation (its grid sensors and vector,
+``route_features: none``), no demonstrations, from ``configs/train/{rlr,arlr}_{basic,optimized}.yaml``.
+RLR's robots are trained against random fire, ARLR's against the adversarial fire agent, each with
+the basic (``-b``) or the optimized (``-o``) reward. The paper's RLR and ARLR use the optimized
+reward, so the aliases ``rlr`` and ``arlr`` name ``rlr-o`` and ``arlr-o``.
+
+``rlr-b-clone``, ``rlr-o-clone``, ``arlr-b-clone`` and ``arlr-o-clone`` are clones of the planner,
+from ``configs/train/shipped/*.yaml``: cloned from its robots' demonstrations (pure cloning first,
+then MA-POCA with a cloning loss that fades over 100k env steps), with route features in their
+observation (the door deadlines; the ``-o`` ones also the planner's own plan, ``route_features:
+greedy_plan``). Up to release 0.2.0 they shipped as ``rlr-b``, ``rlr-o``, ``arlr-b`` and ``arlr-o``
+(so ``rlr`` and ``arlr`` were clones).
+
+Each name is a folder ``<shipped_policy_dir()>/<name>/`` holding ``policy.pt`` (a policy file,
 :mod:`firescape.rl.policy_io`), ``card.yaml`` (how it was made and how it plays, written by
 ``firescape ship-policy``; keys in :mod:`firescape.evaluation.shipping`) and ``card.md`` (the card
 for people to read). A name may be given with ``:deterministic`` like a path (``rlr-b:deterministic``).
@@ -23,13 +33,21 @@ from typing import Any
 import yaml
 
 POLICY_DIR_ENV = "FIRESCAPE_POLICY_DIR"
-SHIPPED_NAMES: tuple[str, ...] = ("rlr-b", "rlr-o", "arlr-b", "arlr-o")
+FROM_SCRATCH_NAMES: tuple[str, ...] = ("rlr-b", "rlr-o", "arlr-b", "arlr-o")  # the paper's learners
+CLONE_NAMES: tuple[str, ...] = ("rlr-b-clone", "rlr-o-clone", "arlr-b-clone", "arlr-o-clone")  # the planner's
+SHIPPED_NAMES: tuple[str, ...] = FROM_SCRATCH_NAMES + CLONE_NAMES
 ALIASES: dict[str, str] = {"rlr": "rlr-o", "arlr": "arlr-o"}  # the paper's RLR/ARLR: optimized reward
+# the training config of each name, relative to configs/train/ (a clone's header says how to record
+# the demonstrations it is cloned from)
 TRAIN_CONFIGS: dict[str, str] = {
     "rlr-b": "rlr_basic",
     "rlr-o": "rlr_optimized",
     "arlr-b": "arlr_basic",
     "arlr-o": "arlr_optimized",
+    "rlr-b-clone": "shipped/rlr_basic",
+    "rlr-o-clone": "shipped/rlr_optimized",
+    "arlr-b-clone": "shipped/arlr_basic",
+    "arlr-o-clone": "shipped/arlr_optimized",
 }
 POLICY_FILE = "policy.pt"
 CARD_FILE = "card.yaml"
@@ -38,9 +56,12 @@ _DETERMINISTIC = ":deterministic"
 
 __all__ = [
     "ALIASES",
+    "CLONE_NAMES",
+    "FROM_SCRATCH_NAMES",
     "POLICY_DIR_ENV",
     "SHIPPED_NAMES",
     "ShippedPolicyMissing",
+    "TRAIN_CONFIGS",
     "canonical_name",
     "is_shipped_name",
     "load_card",
@@ -80,10 +101,13 @@ def is_shipped_name(name: str) -> bool:
 
 def _missing(name: str, canonical: str) -> ShippedPolicyMissing:
     called = f"'{name}'" if name == canonical else f"'{name}' ({canonical})"
+    config = f"configs/train/{TRAIN_CONFIGS[canonical]}.yaml"
+    how = f"train one with 'firescape train {config} --run-id ID'"
+    if canonical in CLONE_NAMES:
+        how = f"record the planner's demonstrations as {config}'s header says, then {how}"
     return ShippedPolicyMissing(
         f"strategy {called}: no trained policy ships for it in this release (no {POLICY_FILE} in "
-        f"{shipped_policy_dir() / canonical}); train one with 'firescape train "
-        f"configs/train/{TRAIN_CONFIGS[canonical]}.yaml --run-id ID', then 'firescape ship-policy "
+        f"{shipped_policy_dir() / canonical}); {how}, then 'firescape ship-policy "
         f"results/ID --name {canonical}'"
     )
 

@@ -1,25 +1,26 @@
 format: firescape-policy-card v1
-name: arlr-o
-description: 'ARLR-O: robots trained (MA-POCA) against the adversarial fire agent
-  (PPO), optimized reward (the paper''s ARLR)'
+name: rlr-o-clone
+description: 'RLR-O clone: robots cloned from the planner''s demonstrations (MA-POCA
+  with a cloning loss, the planner''s plan in the observation) against random fire,
+  optimized reward'
 policy:
   file: policy.pt
-  sha256: 452255d00a83cfb96b9eb2509673f4b3413a49d30956a185543aa1a7cbb81535
+  sha256: 67aa474d54f2e44ff4f675fd2c045fe6bd7a8183bb719f2f2e907e9107e6b863
   step: 100352
-  source: arlr-o-plan/policy.pt
+  source: rlr-o-plan/policy.pt
 training:
-  run_id: arlr-o-plan
+  run_id: rlr-o-plan
   seed: 0
   env_steps: 100352
   updates: 49
-  fire_updates: 12
-  wall_time_s: 2371.440594275
+  fire_updates: 0
+  wall_time_s: 2342.7401401009997
   wall_time_from: checkpoint
   sessions: 1
   config:
     env:
       building: null
-      fire: adversary
+      fire: random
       level: L3
       reward: optimized
       robot_command: learned
@@ -250,39 +251,39 @@ evaluation:
     survival_pct_sem: 1.985
     global_health: 36.453
     global_health_sem: 1.278
-  - strategy: arlr-o
+  - strategy: rlr-o-clone
     level: L1
     n: 20
-    survival_pct: 97.0
-    survival_pct_sem: 0.462
-    global_health: 56.682
-    global_health_sem: 0.582
-  - strategy: arlr-o
+    survival_pct: 96.0
+    survival_pct_sem: 0.884
+    global_health: 55.445
+    global_health_sem: 0.811
+  - strategy: rlr-o-clone
     level: L2
     n: 20
-    survival_pct: 94.25
-    survival_pct_sem: 0.678
-    global_health: 55.052
-    global_health_sem: 0.751
-  - strategy: arlr-o
+    survival_pct: 95.667
+    survival_pct_sem: 0.688
+    global_health: 55.324
+    global_health_sem: 0.726
+  - strategy: rlr-o-clone
     level: L3
     n: 20
-    survival_pct: 71.417
-    survival_pct_sem: 1.293
-    global_health: 38.914
-    global_health_sem: 0.53
-  - strategy: arlr-o
+    survival_pct: 71.333
+    survival_pct_sem: 1.439
+    global_health: 38.927
+    global_health_sem: 0.648
+  - strategy: rlr-o-clone
     level: L4
     n: 20
-    survival_pct: 65.583
-    survival_pct_sem: 1.406
-    global_health: 42.834
-    global_health_sem: 0.765
-  - strategy: arlr-o
+    survival_pct: 65.167
+    survival_pct_sem: 1.394
+    global_health: 42.542
+    global_health_sem: 0.793
+  - strategy: rlr-o-clone
     level: L5
     n: 20
-    survival_pct: 57.25
-    survival_pct_sem: 2.333
-    global_health: 36.488
-    global_health_sem: 1.566
-shipped_at: '2026-12-22T06:59:25+00:00'
+    survival_pct: 57.917
+    survival_pct_sem: 2.562
+    global_health: 36.937
+    global_health_sem: 1.611
+shipped_at: '2026-12-22T06:59:27+00:00'

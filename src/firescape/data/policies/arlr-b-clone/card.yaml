@@ -1,24 +1,26 @@
 format: firescape-policy-card v1
-name: rlr-b
-description: 'RLR-B: robots trained (MA-POCA) against random fire, basic reward'
+name: arlr-b-clone
+description: 'ARLR-B clone: robots cloned from the planner''s demonstrations (MA-POCA
+  with a cloning loss, door deadlines in the observation) against the adversarial
+  fire agent (PPO), basic reward'
 policy:
   file: policy.pt
-  sha256: 398857cb91d6f8eb57255e9a5bc432ccfcc225f75c28be7fd8811e6341d48b5b
+  sha256: 885834db54fc41cc61972e71dff555b44df74b2aaa1b1a0c0a1ab743a6959cd3
   step: 150528
-  source: rlr-b-demos600/policy.pt
+  source: arlr-b-demos600/policy.pt
 training:
-  run_id: rlr-b-demos600
+  run_id: arlr-b-demos600
   seed: 0
   env_steps: 150528
   updates: 74
-  fire_updates: 0
-  wall_time_s: 2424.195448828
+  fire_updates: 19
+  wall_time_s: 2501.505840236
   wall_time_from: checkpoint
   sessions: 1
   config:
     env:
       building: null
-      fire: random
+      fire: adversary
       level: L3
       reward: basic
       robot_command: learned
@@ -249,39 +251,39 @@ evaluation:
     survival_pct_sem: 2.776
     global_health: 35.918
     global_health_sem: 1.842
-  - strategy: rlr-b
+  - strategy: arlr-b-clone
     level: L1
     n: 10
-    survival_pct: 96.5
-    survival_pct_sem: 0.678
-    global_health: 56.392
-    global_health_sem: 0.972
-  - strategy: rlr-b
+    survival_pct: 96.333
+    survival_pct_sem: 0.544
+    global_health: 57.036
+    global_health_sem: 0.677
+  - strategy: arlr-b-clone
     level: L2
     n: 10
-    survival_pct: 95.333
-    survival_pct_sem: 0.737
-    global_health: 55.67
-    global_health_sem: 0.943
-  - strategy: rlr-b
+    survival_pct: 94.333
+    survival_pct_sem: 0.868
+    global_health: 54.975
+    global_health_sem: 1.152
+  - strategy: arlr-b-clone
     level: L3
     n: 10
-    survival_pct: 62.833
-    survival_pct_sem: 2.109
-    global_health: 37.149
+    survival_pct: 65.5
+    survival_pct_sem: 2.345
+    global_health: 37.409
     global_health_sem: 0.905
-  - strategy: rlr-b
+  - strategy: arlr-b-clone
     level: L4
     n: 10
-    survival_pct: 63.667
-    survival_pct_sem: 2.015
-    global_health: 42.333
-    global_health_sem: 1.156
-  - strategy: rlr-b
+    survival_pct: 63.833
+    survival_pct_sem: 2.264
+    global_health: 42.307
+    global_health_sem: 1.338
+  - strategy: arlr-b-clone
     level: L5
     n: 10
-    survival_pct: 55.333
-    survival_pct_sem: 3.121
-    global_health: 35.963
-    global_health_sem: 1.737
-shipped_at: '2026-12-17T12:35:26+00:00'
+    survival_pct: 58.833
+    survival_pct_sem: 3.461
+    global_health: 38.065
+    global_health_sem: 1.711
+shipped_at: '2026-12-17T12:35:16+00:00'
