@@ -10,8 +10,9 @@ and, last, ``policy.pt``, each file atomically, so that a reader sees either the
 ``card.yaml`` keys (read it with :func:`firescape.policies.shipped.load_card`, ``yaml.safe_load``):
 
 ``format``            ``"firescape-policy-card v1"``
-``name``              the shipped name (``rlr-b``, ``rlr-o``, ``arlr-b``, ``arlr-o``)
-``description``       what the strategy is (RLR/ARLR, basic/optimized reward)
+``name``              the shipped name (``rlr-b``, ``rlr-o``, ``arlr-b``, ``arlr-o``: from scratch;
+                      ``rlr-b-clone`` ... ``arlr-o-clone``: clones of the planner)
+``description``       what the strategy is (RLR/ARLR, basic/optimized reward, from scratch or a clone)
 ``policy``            ``file`` (``policy.pt``), ``sha256`` of its bytes, ``step`` it was taken at,
                       ``source`` (the run folder's name and the file it came from, relative to it)
 ``training``          ``run_id``, ``seed``, ``env_steps``, ``updates`` (robot updates),
@@ -63,8 +64,10 @@ from firescape.evaluation.runner import EpisodeRun, summarise
 from firescape.policies.shipped import (
     CARD_FILE,
     CARD_MD_FILE,
+    CLONE_NAMES,
     POLICY_FILE,
     SHIPPED_NAMES,
+    TRAIN_CONFIGS,
     shipped_policy_dir,
 )
 from firescape.rl.policy_io import CHECKPOINT_FORMAT, PolicyFileError, load_policy
@@ -73,12 +76,24 @@ from firescape.seeds import SELECTION_SEEDS
 
 CARD_FORMAT = "firescape-policy-card v1"
 DEFAULT_LEVELS: tuple[str, ...] = ("L1", "L2", "L3", "L4", "L5")
+_SCRATCH = "from scratch on the paper's observation"
+_CLONE = "cloned from the planner's demonstrations"
 DESCRIPTIONS = {
-    "rlr-b": "RLR-B: robots trained (MA-POCA) against random fire, basic reward",
-    "rlr-o": "RLR-O: robots trained (MA-POCA) against random fire, optimized reward (the paper's RLR)",
-    "arlr-b": "ARLR-B: robots trained (MA-POCA) against the adversarial fire agent (PPO), basic reward",
-    "arlr-o": "ARLR-O: robots trained (MA-POCA) against the adversarial fire agent (PPO), optimized "
-    "reward (the paper's ARLR)",
+    "rlr-b": f"RLR-B: robots trained (MA-POCA) {_SCRATCH} against random fire, basic reward",
+    "rlr-o": f"RLR-O: robots trained (MA-POCA) {_SCRATCH} against random fire, optimized reward "
+    "(the paper's RLR)",
+    "arlr-b": f"ARLR-B: robots trained (MA-POCA) {_SCRATCH} against the adversarial fire agent (PPO), "
+    "basic reward",
+    "arlr-o": f"ARLR-O: robots trained (MA-POCA) {_SCRATCH} against the adversarial fire agent (PPO), "
+    "optimized reward (the paper's ARLR)",
+    "rlr-b-clone": f"RLR-B clone: robots {_CLONE} (MA-POCA with a cloning loss, door deadlines in the "
+    "observation) against random fire, basic reward",
+    "rlr-o-clone": f"RLR-O clone: robots {_CLONE} (MA-POCA with a cloning loss, the planner's plan in the "
+    "observation) against random fire, optimized reward",
+    "arlr-b-clone": f"ARLR-B clone: robots {_CLONE} (MA-POCA with a cloning loss, door deadlines in the "
+    "observation) against the adversarial fire agent (PPO), basic reward",
+    "arlr-o-clone": f"ARLR-O clone: robots {_CLONE} (MA-POCA with a cloning loss, the planner's plan in "
+    "the observation) against the adversarial fire agent (PPO), optimized reward",
 }
 
 __all__ = ["CARD_FORMAT", "DEFAULT_LEVELS", "ShipError", "card_markdown", "ship_policy"]
@@ -86,6 +101,38 @@ __all__ = ["CARD_FORMAT", "DEFAULT_LEVELS", "ShipError", "card_markdown", "ship_
 
 class ShipError(ValueError):
     """A run folder or name that cannot be shipped; the message names it."""
+
+
+def check_run_fits_name(name: str, config: dict[str, Any], where: str) -> None:
+    """A run is shipped only under a name that says what it is: ``arlr*`` trained against the fire
+    adversary, ``rlr*`` against random fire, ``-b``/``-o`` with the basic/optimized reward; a clone
+    from demonstrations (``robots.behavioral_cloning``), a from-scratch name from none and on the
+    paper's observation (``env.route_features: none``). ShipError naming the keys otherwise."""
+    env = config.get("env") if isinstance(config.get("env"), dict) else {}
+    robots = config.get("robots") if isinstance(config.get("robots"), dict) else {}
+    fire = "adversary" if name.startswith("arlr") else "random"
+    reward = "basic" if name.split("-")[1] == "b" else "optimized"
+    wrong = [
+        f"env.{key} is {env.get(key)!r}, not {value!r}"
+        for key, value in (("fire", fire), ("reward", reward))
+        if env.get(key) != value
+    ]
+    cloned = robots.get("behavioral_cloning") is not None
+    if name in CLONE_NAMES:
+        if not cloned:
+            wrong.append("robots.behavioral_cloning is not set (a clone learns from demonstrations)")
+    else:
+        if cloned:
+            wrong.append("robots.behavioral_cloning is set (a from-scratch policy uses no demonstrations)")
+        if env.get("route_features", "none") != "none":
+            wrong.append(
+                f"env.route_features is {env.get('route_features')!r}, not 'none' (the paper's observation)"
+            )
+    if wrong:
+        raise ShipError(
+            f"{where}: this run cannot ship as {name!r}: {'; '.join(wrong)} "
+            f"(a run of configs/train/{TRAIN_CONFIGS[name]}.yaml fits it)"
+        )
 
 
 def _policy_bytes(run_dir: Path) -> tuple[bytes, str, dict[str, Any]]:
@@ -287,6 +334,7 @@ def ship_policy(
         raise ShipError(f"{saved}: not readable YAML ({exc})") from None
     if not isinstance(config, dict):
         raise ShipError(f"{saved}: expected a mapping of config keys")
+    check_run_fits_name(name, config, str(saved))
     data, source, policy = _policy_bytes(run)
     step = int(policy.get("step", 0))
     # the evaluation plays the very bytes that will ship
