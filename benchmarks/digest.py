@@ -10,8 +10,10 @@ result as it is (a refactor, a speed-up) must leave unchanged.
   observation array, reward, termination, truncation and info in order (auto-resets included);
 - csv: ``firescape run --strategy none planner --level L1 L3 L5 --episodes 6`` (the CSV it writes,
   which holds no wall-clock column);
-- learned: ``firescape run --strategy rlr arlr --level L3 --episodes 2`` (the shipped learned robots,
-  sampled actions: policy loading, observations and the episode runner);
+- learned: ``firescape run --strategy rlr-o-clone arlr-o-clone --level L3 --episodes 2`` (the shipped
+  learned robots, sampled actions: policy loading, observations and the episode runner); the CSV's
+  ``strategy`` column names them ``rlr`` and ``arlr``, as they shipped up to 0.2.0, so that the digest
+  is comparable across that rename (the policy files, and every other column, are the same);
 - train: a short ``firescape train`` of ``configs/train/arlr_basic.yaml`` shrunk to two envs, one
   worker and small buffers, so that both the robots (MA-POCA) and the fire adversary (PPO) update
   twice; every tensor of the final ``policy.pt`` and of the newest checkpoint (its wall time left out);
@@ -49,7 +51,9 @@ SIM_SAMPLE_EVERY = 50
 ENV_COUNT = 6
 ENV_STEPS = 150
 CSV_ARGS = ["--strategy", "none", "planner", "--level", "L1", "L3", "L5", "--episodes", "6"]
-LEARNED_ARGS = ["--strategy", "rlr", "arlr", "--level", "L3", "--episodes", "2"]
+LEARNED_ARGS = ["--strategy", "rlr-o-clone", "arlr-o-clone", "--level", "L3", "--episodes", "2"]
+# the names the learned digest's policies had when it was first taken (they shipped as rlr and arlr)
+LEARNED_LABELS = {"rlr-o-clone": "rlr", "arlr-o-clone": "arlr"}
 EXP_ARGS = ["--strategies", "none", "planner", "--levels", "L1", "L4", "--episodes", "3", "--workers", "1"]
 EXP_FILES = ("episodes.csv", "aggregates.csv", "anova.csv")
 TRAIN_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "train" / "arlr_basic.yaml"
@@ -136,11 +140,27 @@ def _cli(args: list[str]) -> None:
         raise SystemExit(f"digest: firescape {' '.join(args)} exited with status {rc}")
 
 
-def _run_csv_digest(run_args: list[str]) -> str:
+def _run_csv_digest(run_args: list[str], labels: dict[str, str] | None = None) -> str:
+    """The md5 of the CSV ``firescape run`` writes; ``labels`` renames values of its ``strategy`` column."""
     with tempfile.TemporaryDirectory(prefix="firescape-digest-") as tmp:
         out = Path(tmp) / "runs.csv"
         _cli(["run", *run_args, "--out", str(out), "--no-progress"])
-        return hashlib.md5(out.read_bytes()).hexdigest()
+        data = out.read_bytes()
+        if labels:
+            data = _relabel(data.decode("utf-8"), labels).encode("utf-8")
+        return hashlib.md5(data).hexdigest()
+
+
+def _relabel(text: str, labels: dict[str, str]) -> str:
+    """The CSV ``text`` with its ``strategy`` column's values renamed by ``labels`` (nothing else touched)."""
+    lines = text.split("\n")
+    column = lines[0].split(",").index("strategy")
+    for i in range(1, len(lines)):
+        cells = lines[i].split(",")
+        if len(cells) > column:
+            cells[column] = labels.get(cells[column], cells[column])
+            lines[i] = ",".join(cells)
+    return "\n".join(lines)
 
 
 def csv_digest() -> str:
@@ -148,7 +168,7 @@ def csv_digest() -> str:
 
 
 def learned_digest() -> str:
-    return _run_csv_digest(LEARNED_ARGS)
+    return _run_csv_digest(LEARNED_ARGS, LEARNED_LABELS)
 
 
 def _merge(base: dict, over: dict) -> dict:
