@@ -1,5 +1,6 @@
 # ARLR-B (paper §V-A): robots trained with MA-POCA, against the PPO fire adversary (ARL), reward "basic".
 # Values from the paper's Table II unless marked (ours). Run: firescape train configs/train/arlr_basic.yaml --run-id arlr_basic
+# Ship it as the from-scratch arlr-b: firescape ship-policy results/arlr_basic --name arlr-b (arlr-b-clone, the planner's clone, is configs/train/shipped/arlr_basic.yaml)
 env:
   fire: adversary
   reward: basic

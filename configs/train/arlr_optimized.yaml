@@ -1,5 +1,6 @@
 # ARLR-O (paper §V-A): robots trained with MA-POCA, against the PPO fire adversary (ARL), reward "optimized".
 # Values from the paper's Table II unless marked (ours). Run: firescape train configs/train/arlr_optimized.yaml --run-id arlr_optimized
+# Ship it as the from-scratch arlr-o: firescape ship-policy results/arlr_optimized --name arlr-o (arlr-o-clone, the planner's clone, is configs/train/shipped/arlr_optimized.yaml)
 env:
   fire: adversary
   reward: optimized

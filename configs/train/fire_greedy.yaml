@@ -1,6 +1,6 @@
 # A fire agent (the paper's adversary: PPO on eq. 10) trained against fixed robots, here the scripted
 # `greedy` (the paper's Greedy). Run: firescape train-fire configs/train/fire_greedy.yaml --run-id fire_greedy
-# (--against planner, or a robot policy such as arlr-o, trains against those). Values are those of the
+# (--against planner, or a robot policy such as arlr-o or arlr-o-clone, trains against those). Values are those of the
 # ARLR configs' fire section unless marked (ours).
 against: greedy
 env:

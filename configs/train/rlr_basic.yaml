@@ -1,5 +1,6 @@
 # RLR-B (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "basic".
 # Values from the paper's Table II unless marked (ours). Run: firescape train configs/train/rlr_basic.yaml --run-id rlr_basic
+# Ship it as the from-scratch rlr-b: firescape ship-policy results/rlr_basic --name rlr-b (rlr-b-clone, the planner's clone, is configs/train/shipped/rlr_basic.yaml)
 env:
   fire: random
   reward: basic

@@ -1,5 +1,6 @@
 # RLR-O (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "optimized".
 # Values from the paper's Table II unless marked (ours). Run: firescape train configs/train/rlr_optimized.yaml --run-id rlr_optimized
+# Ship it as the from-scratch rlr-o: firescape ship-policy results/rlr_optimized --name rlr-o (rlr-o-clone, the planner's clone, is configs/train/shipped/rlr_optimized.yaml)
 env:
   fire: random
   reward: optimized

@@ -1,7 +1,7 @@
-# The shipped arlr-b policy's training (firescape/data/policies/arlr-b/): configs/train/arlr_basic.yaml with
+# The shipped arlr-b-clone policy's training (firescape/data/policies/arlr-b-clone/; arlr-b up to 0.2.0): configs/train/arlr_basic.yaml with
 # behavioural cloning from the planner's robots and a run length that fits this 2-core machine. First:
 #   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_basic.yaml --out results/demos/greedy_routes_600.npz
-# then: firescape train configs/train/shipped/arlr_basic.yaml --run-id arlr-b   (Ctrl-C and --resume are fine)
+# then: firescape train configs/train/shipped/arlr_basic.yaml --run-id arlr-b-clone   (Ctrl-C and --resume are fine), then firescape ship-policy results/arlr-b-clone --name arlr-b-clone
 # ARLR-B (paper §V-A): robots trained with MA-POCA, against the PPO fire adversary (ARL), reward "basic".
 # Values from the paper's Table II unless marked (ours).
 env:

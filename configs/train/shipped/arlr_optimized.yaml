@@ -1,7 +1,7 @@
-# The shipped arlr-o policy's training (firescape/data/policies/arlr-o/): configs/train/arlr_optimized.yaml with
+# The shipped arlr-o-clone policy's training (firescape/data/policies/arlr-o-clone/; arlr-o up to 0.2.0): configs/train/arlr_optimized.yaml with
 # behavioural cloning from the planner's robots and a run length that fits this 2-core machine. First:
 #   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_plan_600.npz
-# then: firescape train configs/train/shipped/arlr_optimized.yaml --run-id arlr-o   (Ctrl-C and --resume are fine)
+# then: firescape train configs/train/shipped/arlr_optimized.yaml --run-id arlr-o-clone   (Ctrl-C and --resume are fine), then firescape ship-policy results/arlr-o-clone --name arlr-o-clone
 # ARLR-O (paper §V-A): robots trained with MA-POCA, against the PPO fire adversary (ARL), reward "optimized".
 # Values from the paper's Table II unless marked (ours).
 env:

@@ -1,7 +1,7 @@
-# The shipped rlr-b policy's training (firescape/data/policies/rlr-b/): configs/train/rlr_basic.yaml with
+# The shipped rlr-b-clone policy's training (firescape/data/policies/rlr-b-clone/; rlr-b up to 0.2.0): configs/train/rlr_basic.yaml with
 # behavioural cloning from the planner's robots and a run length that fits this 2-core machine. First:
 #   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_basic.yaml --out results/demos/greedy_routes_600.npz
-# then: firescape train configs/train/shipped/rlr_basic.yaml --run-id rlr-b   (Ctrl-C and --resume are fine)
+# then: firescape train configs/train/shipped/rlr_basic.yaml --run-id rlr-b-clone   (Ctrl-C and --resume are fine), then firescape ship-policy results/rlr-b-clone --name rlr-b-clone
 # RLR-B (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "basic".
 # Values from the paper's Table II unless marked (ours).
 env:

@@ -1,7 +1,7 @@
-# The shipped rlr-o policy's training (firescape/data/policies/rlr-o/): configs/train/rlr_optimized.yaml with
+# The shipped rlr-o-clone policy's training (firescape/data/policies/rlr-o-clone/; rlr-o up to 0.2.0): configs/train/rlr_optimized.yaml with
 # behavioural cloning from the planner's robots and a run length that fits this 2-core machine. First:
 #   firescape record-demos --episodes 600 --config configs/train/shipped/rlr_optimized.yaml --out results/demos/greedy_plan_600.npz
-# then: firescape train configs/train/shipped/rlr_optimized.yaml --run-id rlr-o   (Ctrl-C and --resume are fine)
+# then: firescape train configs/train/shipped/rlr_optimized.yaml --run-id rlr-o-clone   (Ctrl-C and --resume are fine), then firescape ship-policy results/rlr-o-clone --name rlr-o-clone
 # RLR-O (paper §V-A): robots trained with MA-POCA, random fire sources (no adversary), reward "optimized".
 # Values from the paper's Table II unless marked (ours).
 env:

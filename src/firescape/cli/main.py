@@ -6,7 +6,8 @@ episode (``--out``) and prints the mean ± standard error of the metrics per str
 ``firescape view`` serves a replay or a trace on 127.0.0.1, and ``firescape render`` writes one
 episode (recorded now or read from ``--trace``) as a GIF or an MP4.
 ``firescape train`` trains the robots from a YAML config; ``firescape ship-policy`` puts a run's
-final policy in the package as ``rlr-b``, ``rlr-o``, ``arlr-b`` or ``arlr-o`` (then a strategy name).
+final policy in the package as ``rlr-b``, ``rlr-o``, ``arlr-b`` or ``arlr-o`` (from scratch) or as a
+clone of the planner (``rlr-o-clone`` ...), then a strategy name.
 ``firescape calibrate`` fits the constants of the evaluation function E (eq. 12) and
 ``firescape experiment exp1|exp2|rewards|robustness`` runs the paper's experiments and the robustness test.
 Usage errors and bad inputs (a building file, a level, a strategy name, a population) print one line
@@ -84,7 +85,8 @@ def _add_episode_args(parser: argparse.ArgumentParser) -> None:
         metavar="NAME",
         help=(
             "the strategy: none, greedy (the paper's), planner (ours: greedy with a forecast of the fire), "
-            "lookahead, lookahead-oracle, a shipped policy (rlr, arlr, rlr-b, rlr-o, arlr-b, arlr-o) or a "
+            "lookahead, lookahead-oracle, a shipped policy (from scratch: rlr, arlr, rlr-b, rlr-o, arlr-b, "
+            "arlr-o; clones of the planner: rlr-b-clone, rlr-o-clone, arlr-b-clone, arlr-o-clone) or a "
             "policy path (default: greedy)"
         ),
     )
@@ -158,8 +160,9 @@ def _add_run_parser(sub) -> None:
             "one or more strategies: none, greedy (the paper's: nearest people, nearest way out, no "
             "forecast of the fire), planner (ours: greedy with routes timed against a forecast fire), "
             "lookahead (the planner with rollouts on sampled futures; slow), lookahead-oracle "
-            "(rollouts on the true future: a bound), a shipped policy (rlr = rlr-o, arlr = arlr-o, "
-            "rlr-b, arlr-b), or a learned policy (results/ID/policy.pt, a "
+            "(rollouts on the true future: a bound), a shipped policy (from scratch: rlr = rlr-o, "
+            "arlr = arlr-o, rlr-b, arlr-b; clones of the planner: rlr-o-clone, arlr-o-clone, rlr-b-clone, "
+            "arlr-b-clone), or a learned policy (results/ID/policy.pt, a "
             "checkpoint, a run folder, or an .onnx export); a learned policy's actions are sampled, "
             "seeded by the episode's seed; NAME:deterministic plays the mean action (default: greedy)"
         ),
@@ -382,15 +385,26 @@ def _add_ship_policy_parser(sub) -> None:
     """The ``ship-policy`` command."""
     ship = sub.add_parser(
         "ship-policy",
-        help="ship a training run's final robot policy in the package as rlr-b, rlr-o, arlr-b or arlr-o",
+        help=(
+            "ship a training run's final robot policy in the package as rlr-b, rlr-o, arlr-b or arlr-o "
+            "(from scratch) or as rlr-b-clone, rlr-o-clone, arlr-b-clone or arlr-o-clone"
+        ),
         description=(
             "Evaluate the run's final policy beside none, greedy and planner (survival and global health per "
             "level) and copy it with its card (config, seed, steps, updates, wall time, commit, machine, "
-            "evaluation) into the package's shipped policies (FIRESCAPE_POLICY_DIR overrides where)."
+            "evaluation) into the package's shipped policies (FIRESCAPE_POLICY_DIR overrides where). The "
+            "run must fit the name: rlr* against random fire, arlr* against the fire adversary, -b/-o the "
+            "basic/optimized reward, a *-clone from demonstrations, the others from none on the paper's "
+            "observation."
         ),
     )
     ship.add_argument("run", metavar="RUN_FOLDER", help="the training run's folder (results/ID)")
-    ship.add_argument("--name", required=True, metavar="NAME", help="rlr-b, rlr-o, arlr-b or arlr-o")
+    ship.add_argument(
+        "--name",
+        required=True,
+        metavar="NAME",
+        help="rlr-b, rlr-o, arlr-b, arlr-o (from scratch), rlr-b-clone, rlr-o-clone, arlr-b-clone or arlr-o-clone",
+    )
     ship.add_argument(
         "--eval-episodes",
         type=_positive_int,
