@@ -6,7 +6,7 @@
 # threshold, and by band of E. Flags of `firescape experiment exp1` override these values.
 #   firescape experiment exp1 --config configs/experiments/exp1.yaml --out results/exp1
 experiment: exp1
-strategies: [none, greedy, planner, rlr, arlr]
+strategies: [none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone]  # rlr, arlr: from scratch; *-clone: the planner's clones
 levels: [L1:drawn, L2:drawn, L3:drawn, L4:drawn, L5:drawn]
 episodes: 200            # per strategy and level: 1,000 per strategy
 seed: 0                  # seeds seed .. seed + episodes - 1 (the table seeds 0-199)
@@ -15,7 +15,7 @@ building: null           # null = the shipped default building
 population: null
 constants: null          # a constants file; null: calibrate here first (saved as out/constants.yaml)
 # the one calibration, on the selection seeds (never the table seeds: checked)
-calibration_strategies: [none, greedy, planner, rlr, arlr]  # their episodes, pooled, fix k and beta
+calibration_strategies: [none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone]  # their episodes, pooled, fix k and beta
 calibration_episodes: 8  # seeds per calibration strategy and level (from calibration_seed)
 calibration_seed: 1000000
 worst_case_strategy: none  # the robots of the GWC search for R_w (key point 1: no influence)

@@ -9,7 +9,7 @@
 # override these values; a rerun with the same --out plays only the missing episodes.
 #   firescape experiment robustness --config configs/experiments/robustness.yaml --out results/robustness
 experiment: robustness
-strategies: [none, greedy, planner, rlr, arlr]
+strategies: [none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone]  # rlr, arlr: from scratch; *-clone: the planner's clones
 sources: [random, L3:drawn, fire-agent:vs-greedy-short, gwc]
 baseline: random         # the drops are measured from this source
 episodes: 200            # seeds per strategy and source: seed .. seed + episodes - 1 (the table seeds)
@@ -18,7 +18,7 @@ seed: 0
 # plain episode's cost, docs/measured/robustness.md), so its seeds are counted apart: seed ..
 # seed + gwc_episodes - 1, paired with the others' first seeds. null: the same as episodes.
 gwc_episodes: 40
-compare: [[arlr, rlr]]   # [a, b]: per seed, a's drop minus b's; negative: a lost less than b
+compare: [[arlr, rlr], [arlr-o-clone, rlr-o-clone]]  # [a, b]: per seed, a's drop minus b's; negative: a lost less than b
 workers: 1
 building: null           # null = the shipped default building
 population: null

@@ -403,7 +403,10 @@ def _add_ship_policy_parser(sub) -> None:
         "--name",
         required=True,
         metavar="NAME",
-        help="rlr-b, rlr-o, arlr-b, arlr-o (from scratch), rlr-b-clone, rlr-o-clone, arlr-b-clone or arlr-o-clone",
+        help=(
+            "rlr-b, rlr-o, arlr-b, arlr-o (from scratch), rlr-b-clone, rlr-o-clone, arlr-b-clone or "
+            "arlr-o-clone (the planner's clones)"
+        ),
     )
     ship.add_argument(
         "--eval-episodes",

@@ -72,9 +72,9 @@ def split_learned_name(name: str) -> tuple[str, bool]:
 
 def is_learned_name(name: str) -> bool:
     """Whether ``name`` (not a scripted strategy's name) names a policy: a shipped policy's name
-    (``rlr``, ``arlr``, ``rlr-b``, ..., :mod:`firescape.policies.shipped`, shipped in this release or
-    not) or an existing path (a ``.pt`` or ``.onnx`` file, or a run folder; any other existing file is
-    tried as a policy and refused), optionally followed by ``:deterministic``."""
+    (``rlr``, ``arlr``, ``rlr-b``, ``rlr-o-clone``, ..., :mod:`firescape.policies.shipped`, shipped in
+    this release or not) or an existing path (a ``.pt`` or ``.onnx`` file, or a run folder; any other
+    existing file is tried as a policy and refused), optionally followed by ``:deterministic``."""
     if not isinstance(name, str) or name in ("none", "greedy", "planner"):
         return False
     if is_shipped_name(name):

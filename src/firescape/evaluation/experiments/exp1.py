@@ -55,6 +55,7 @@ from firescape.evaluation.experiments.efficiency import (
 )
 from firescape.evaluation.experiments.files import (
     ExperimentConfigError,
+    check_strategies,
     read_experiment_file,
     strategy_label,
     write_csv,
@@ -75,7 +76,8 @@ PAPER_NOTES = (
 AXES = {"h": "difficulty", "h_120": "difficulty_h_120"}
 POOLED = "all"
 DRAWN_LEVELS = ("L1:drawn", "L2:drawn", "L3:drawn", "L4:drawn", "L5:drawn")
-STRATEGIES = ("none", "greedy", "planner", "rlr", "arlr")
+# the learned rlr and arlr (from scratch) and the planner's clones rlr-o-clone and arlr-o-clone
+STRATEGIES = ("none", "greedy", "planner", "rlr", "arlr", "rlr-o-clone", "arlr-o-clone")
 
 
 @dataclass(frozen=True)
@@ -469,8 +471,16 @@ def rising(table: list[dict[str, Any]], group: str = POOLED) -> dict[tuple[str, 
 
 
 def run_exp1(config: Exp1Config, out_dir: str | os.PathLike[str], *, progress: bool = True) -> dict[str, Any]:
-    """Run (or resume) Experiment 1 and write its outputs; returns the tables, constants and E."""
+    """Run (or resume) Experiment 1 and write its outputs; returns the tables, constants and E.
+
+    Every strategy it will play (``strategies``, ``calibration_strategies``, ``worst_case_strategy``)
+    is checked first: one that cannot be played (a shipped policy's name whose policy is not in this
+    release) is an ExperimentConfigError before any episode."""
     out = Path(out_dir)
+    check_strategies(config.strategies, "strategies", "exp1")
+    if not config.constants and not (out / "constants.yaml").exists():  # it calibrates here
+        check_strategies(config.calibration_strategies, "calibration_strategies", "exp1")
+        check_strategies([config.worst_case_strategy], "worst_case_strategy", "exp1")
     out.mkdir(parents=True, exist_ok=True)
     write_text_atomic(
         out / "config.yaml", yaml.safe_dump({"experiment": "exp1", **config.to_dict()}, sort_keys=False)

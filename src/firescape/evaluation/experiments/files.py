@@ -17,9 +17,10 @@ from typing import Any
 
 from firescape._atomic import write_text_atomic
 from firescape._yaml import read_yaml
+from firescape.policies import make_strategy
 from firescape.policies.shipped import is_shipped_name
 
-__all__ = ["ExperimentConfigError", "read_experiment_file", "strategy_label", "write_csv"]
+__all__ = ["ExperimentConfigError", "check_strategies", "read_experiment_file", "strategy_label", "write_csv"]
 
 
 class ExperimentConfigError(ValueError):
@@ -51,9 +52,20 @@ def write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
     write_text_atomic(path, buffer.getvalue())
 
 
+def check_strategies(names: tuple[str, ...] | list[str], key: str, where: str) -> None:
+    """Every strategy of ``names`` can be played (a known name, a shipped policy that is in this release,
+    a readable policy file): an ExperimentConfigError naming ``where`` and ``key`` otherwise, before
+    any episode is played."""
+    for name in names:
+        try:
+            make_strategy(name)
+        except (ValueError, OSError) as exc:
+            raise ExperimentConfigError(f"{where}: key '{key}': {exc}") from None
+
+
 def strategy_label(name: str) -> str:
-    """How reports name a strategy: a scripted one or a shipped policy (``rlr-b``) by its name, a
-    learned one given by path by its run id
+    """How reports name a strategy: a scripted one or a shipped policy (``rlr-b``, ``rlr-o-clone``) by
+    its name, a learned one given by path by its run id
     (``results/ID/policy.pt``, a run folder ``results/ID``), its run id and checkpoint
     (``ID step-N``) or its file's stem, never by a path of the machine that ran it."""
     if name in ("none", "greedy", "planner") or is_shipped_name(name):

@@ -1,7 +1,8 @@
 """The robustness experiment: does adversarial training make the robots robust (the paper's claim)?
 
-Every strategy (``none``, ``greedy``, ``planner``, the learned ``rlr`` and ``arlr`` by default) meets
-every fire source of the config, on the same seeds (paired across strategies and sources by seed):
+Every strategy (by default ``none``, ``greedy``, ``planner``, the learned ``rlr`` and ``arlr``, trained
+from scratch, and the planner's clones ``rlr-o-clone`` and ``arlr-o-clone``) meets every fire source
+of the config, on the same seeds (paired across strategies and sources by seed):
 
 - ``random``: sources on random cells (the paper's RLR training fire);
 - levels: ``L3`` (pinned spread) or ``L3:drawn`` (spread drawn per seed), or a level file;
@@ -14,10 +15,10 @@ every fire source of the config, on the same seeds (paired across strategies and
 
 The drop of a strategy to a source is, per seed, its outcome on ``baseline`` (``random``) minus its
 outcome on the source (positive: the source is harder for it), for survival (percentage points) and
-global health. The claim's test, for each pair ``[a, b]`` of ``compare`` (default ARLR against RLR)
-and each source: per seed, a's drop minus b's drop; mean, percentile-bootstrap 95 % interval and the
-Wilcoxon signed-rank p (SciPy). "a is more robust than b there" needs that difference below zero,
-its interval and p < 0.05 both saying so.
+global health. The claim's test, for each pair ``[a, b]`` of ``compare`` (default ARLR against RLR,
+and ARLR's clone against RLR's) and each source: per seed, a's drop minus b's drop; mean,
+percentile-bootstrap 95 % interval and the Wilcoxon signed-rank p (SciPy). "a is more robust than b
+there" needs that difference below zero, its interval and p < 0.05 both saying so.
 
 ``run_robustness(config, out_dir)`` writes into ``out_dir``:
 
@@ -59,6 +60,7 @@ from firescape.building import default_building, load_building
 from firescape.evaluation.episode import level_scenario
 from firescape.evaluation.experiments.files import (
     ExperimentConfigError,
+    check_strategies,
     read_experiment_file,
     strategy_label,
     write_csv,
@@ -77,7 +79,7 @@ from firescape.policies.fire_agent_names import is_fire_agent_level, split_fire_
 from firescape.sim.config import SimConfig
 from firescape.sim.state import PersonStatus
 
-STRATEGIES = ("none", "greedy", "planner", "rlr", "arlr")
+STRATEGIES = ("none", "greedy", "planner", "rlr", "arlr", "rlr-o-clone", "arlr-o-clone")
 SOURCES = ("random", "L3:drawn", "fire-agent:vs-greedy-short", "gwc")
 # (column, title, scale): the cross-play table's metrics (survival in percent)
 CROSSPLAY_METRICS = (
@@ -106,7 +108,8 @@ class RobustnessConfig:
     episodes: int = 200  # seeds per strategy and source
     seed: int = 0  # seeds seed .. seed + episodes - 1 (the table seeds)
     gwc_episodes: int | None = None  # seeds of the gwc sources (from seed); None: episodes
-    compare: tuple[tuple[str, str], ...] = (("arlr", "rlr"),)  # [a, b]: is a's drop smaller than b's?
+    # [a, b]: is a's drop smaller than b's? (the pairs whose strategies are run, unless given)
+    compare: tuple[tuple[str, str], ...] = (("arlr", "rlr"), ("arlr-o-clone", "rlr-o-clone"))
     workers: int = 1
     building: str | None = None
     population: int | None = None
@@ -157,11 +160,7 @@ def robustness_config_from_dict(
     def checked(key: str, value: Any) -> Any:
         if key == "strategies":
             names = _names(where, key, value)
-            for name in names:
-                try:
-                    make_strategy(name)  # an unknown name, a missing or unreadable policy file
-                except (ValueError, OSError) as exc:
-                    raise ExperimentConfigError(f"{where}: key 'strategies': {exc}") from None
+            check_strategies(names, key, where)  # an unknown name, a missing or unreadable policy file
             return names
         if key == "sources":
             names = _names(where, key, value)
