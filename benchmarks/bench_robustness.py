@@ -1,6 +1,6 @@
 """The robustness experiment's cost per episode: a script, not a test. Prints a table.
 
-    python benchmarks/bench_robustness.py [--strategies none greedy planner rlr arlr]
+    python benchmarks/bench_robustness.py [--strategies none greedy planner rlr arlr rlr-o-clone arlr-o-clone]
         [--sources random L3:drawn fire-agent:vs-greedy-short gwc] [--rounds 3] [--gwc-rounds 1]
 
 For every strategy and fire source on the default building: the seconds to build its episode player
@@ -28,19 +28,29 @@ import torch  # noqa: E402
 from firescape.building import default_building  # noqa: E402
 from firescape.evaluation.episode import Episode, level_scenario, new_simulation, play_episode  # noqa: E402
 from firescape.evaluation.worst_case import is_gwc_level  # noqa: E402
+from firescape.policies import make_strategy  # noqa: E402
 
 SEED = 1_000_000  # selection seeds: nothing is chosen by these timings, and no table seed is played
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--strategies", nargs="+", default=["none", "greedy", "planner", "rlr", "arlr"])
+    parser.add_argument(
+        "--strategies",
+        nargs="+",
+        default=["none", "greedy", "planner", "rlr", "arlr", "rlr-o-clone", "arlr-o-clone"],
+    )
     parser.add_argument(
         "--sources", nargs="+", default=["random", "L3:drawn", "fire-agent:vs-greedy-short", "gwc"]
     )
     parser.add_argument("--rounds", type=int, default=3, help="timed episodes per plain cell")
     parser.add_argument("--gwc-rounds", type=int, default=1, help="timed episodes per gwc cell")
     args = parser.parse_args()
+    for strategy in args.strategies:  # a policy that does not ship (yet) is refused before any timing
+        try:
+            make_strategy(strategy)
+        except (ValueError, OSError) as exc:
+            parser.error(str(exc))
     torch.set_num_threads(1)
     building = default_building()
     print(f"# {platform.processor() or platform.machine()}, python {platform.python_version()}, one thread")

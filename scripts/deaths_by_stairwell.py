@@ -3,7 +3,7 @@ in a robot's team, and how their episode ended, summed over seeds (per episode).
 not a test.
 
     python scripts/deaths_by_stairwell.py --strategy greedy --level L4 --episodes 10
-    python scripts/deaths_by_stairwell.py --strategy rlr-b --level L3 --episodes 10
+    python scripts/deaths_by_stairwell.py --strategy rlr-b-clone --level L3 --episodes 10
 
 Scripted strategies drive a bare ``Simulation`` (``Simulation.run``: the same acts as ``firescape
 run``); learned ones play through their env (sampled actions, seeded from the episode seed). The
