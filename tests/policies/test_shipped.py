@@ -1,4 +1,5 @@
-"""Shipped policies by name (rlr, arlr, rlr-b, ...) and ``ship_policy``, on a policy trained here."""
+"""Shipped policies by name (rlr, arlr, rlr-b, ..., rlr-o-clone, ...) and ``ship_policy``, on a policy
+trained here."""
 
 from __future__ import annotations
 
@@ -16,10 +17,21 @@ from firescape.building import default_building  # noqa: E402
 from firescape.evaluation import run_episodes  # noqa: E402
 from firescape.evaluation.experiments.exp2 import strategy_label  # noqa: E402
 from firescape.evaluation.fingerprint import _digest, strategy_digest  # noqa: E402
-from firescape.evaluation.shipping import CARD_FORMAT, ShipError, ship_policy  # noqa: E402
+from firescape.evaluation.shipping import (  # noqa: E402
+    CARD_FORMAT,
+    DESCRIPTIONS,
+    ShipError,
+    check_run_fits_name,
+    ship_policy,
+)
 from firescape.policies import is_learned, make_strategy  # noqa: E402
 from firescape.policies.shipped import (  # noqa: E402
+    ALIASES,
+    CLONE_NAMES,
+    FROM_SCRATCH_NAMES,
     POLICY_DIR_ENV,
+    SHIPPED_NAMES,
+    TRAIN_CONFIGS,
     ShippedPolicyMissing,
     canonical_name,
     load_card,
@@ -52,6 +64,31 @@ def test_the_aliases_name_the_optimized_reward_policies_and_keep_the_determinist
     assert canonical_name("planner") is None
 
 
+def test_the_eight_names_are_four_from_scratch_learners_and_four_clones_with_two_aliases():
+    assert FROM_SCRATCH_NAMES == ("rlr-b", "rlr-o", "arlr-b", "arlr-o")
+    assert CLONE_NAMES == ("rlr-b-clone", "rlr-o-clone", "arlr-b-clone", "arlr-o-clone")
+    assert SHIPPED_NAMES == FROM_SCRATCH_NAMES + CLONE_NAMES
+    assert ALIASES == {"rlr": "rlr-o", "arlr": "arlr-o"}  # the paper's RLR and ARLR, from scratch
+    for name in SHIPPED_NAMES:
+        assert canonical_name(name) == name and canonical_name(f"{name}:deterministic") == name
+        assert is_learned(name)
+    assert canonical_name("rlr-o-clone") == "rlr-o-clone" and canonical_name("arlr-b-clone") == "arlr-b-clone"
+    assert canonical_name("rlr-clone") is None and canonical_name("arlr-clone") is None  # no clone alias
+    # the from-scratch names train from the paper's configs, the clones from configs/train/shipped/
+    root = Path(__file__).resolve().parents[2] / "configs" / "train"
+    for name in FROM_SCRATCH_NAMES:
+        assert "/" not in TRAIN_CONFIGS[name] and (root / f"{TRAIN_CONFIGS[name]}.yaml").is_file()
+        assert TRAIN_CONFIGS[f"{name}-clone"] == f"shipped/{TRAIN_CONFIGS[name]}"
+        scratch = yaml.safe_load((root / f"{TRAIN_CONFIGS[name]}.yaml").read_text())
+        clone = yaml.safe_load((root / f"{TRAIN_CONFIGS[name + '-clone']}.yaml").read_text())
+        assert scratch["robots"].get("behavioral_cloning") is None
+        assert scratch["env"].get("route_features", "none") == "none"  # the paper's observation
+        assert clone["robots"]["behavioral_cloning"]["demo_path"]
+    assert set(DESCRIPTIONS) == set(SHIPPED_NAMES)
+    assert all("from scratch" in DESCRIPTIONS[n] for n in FROM_SCRATCH_NAMES)
+    assert all("cloned from the planner" in DESCRIPTIONS[n] for n in CLONE_NAMES)
+
+
 def test_the_policy_folder_is_the_package_data_unless_the_environment_names_another(monkeypatch, tmp_path):
     monkeypatch.delenv(POLICY_DIR_ENV, raising=False)
     assert shipped_policy_dir().parts[-3:] == ("firescape", "data", "policies")
@@ -68,6 +105,15 @@ def test_a_name_that_ships_no_policy_is_refused_naming_it_and_how_to_train_one(m
     assert "\n" not in text and "'arlr' (arlr-o)" in text and "no trained policy ships" in text
     assert "firescape train configs/train/arlr_optimized.yaml" in text
     assert "firescape ship-policy results/ID --name arlr-o" in text
+    with pytest.raises(ShippedPolicyMissing) as err:  # a from-scratch name, not an alias
+        make_strategy("rlr-b")
+    assert "'rlr-b'" in str(err.value) and "firescape train configs/train/rlr_basic.yaml" in str(err.value)
+    with pytest.raises(ShippedPolicyMissing) as err:  # a clone: recorded demonstrations, then its config
+        make_strategy("rlr-o-clone")
+    text = str(err.value)
+    assert "\n" not in text and "'rlr-o-clone'" in text and "demonstrations" in text
+    assert "firescape train configs/train/shipped/rlr_optimized.yaml" in text
+    assert "firescape ship-policy results/ID --name rlr-o-clone" in text
 
 
 def test_shipping_copies_the_runs_final_policy_byte_for_byte_with_its_card(shipped):
@@ -139,16 +185,43 @@ def test_shipping_refuses_an_unknown_name_and_a_folder_that_is_no_run(shipped, t
         ship_policy(run, "rlr-o", episodes=1, levels=["L1"], progress=False, commit="abc")
 
 
+def test_a_run_ships_only_under_a_name_that_says_what_it_is(shipped, tmp_path, monkeypatch):
+    run, _ = shipped  # configs/train/rlr_basic.yaml: random fire, basic reward, from scratch
+    monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
+    refusals = {
+        "arlr-b": "env.fire is 'random', not 'adversary'",
+        "rlr-o": "env.reward is 'basic', not 'optimized'",
+        "rlr-b-clone": "robots.behavioral_cloning is not set",
+    }
+    for name, why in refusals.items():
+        with pytest.raises(ShipError) as err:
+            ship_policy(run, name, episodes=1, levels=["L1"], progress=False)
+        assert f"cannot ship as '{name}'" in str(err.value) and why in str(err.value)
+    assert list(tmp_path.iterdir()) == []  # refused before anything is written
+    config = yaml.safe_load((run / "config.yaml").read_text())
+    check_run_fits_name("rlr-b", config, "run")
+    cloned = {**config, "robots": {**config["robots"], "behavioral_cloning": {"demo_path": "d.npz"}}}
+    check_run_fits_name("rlr-b-clone", cloned, "run")
+    with pytest.raises(ShipError, match="behavioral_cloning is set"):
+        check_run_fits_name("rlr-b", cloned, "run")
+    planned = {**config, "env": {**config["env"], "route_features": "greedy_plan"}}
+    with pytest.raises(ShipError, match="route_features is 'greedy_plan', not 'none'"):
+        check_run_fits_name("rlr-b", planned, "run")
+
+
 def test_the_policies_shipped_in_the_package_match_their_cards_and_load(monkeypatch):
     monkeypatch.delenv(POLICY_DIR_ENV, raising=False)
     from firescape.policies.learned import load_torch_policy
 
     names = shipped_now()
-    assert sorted(names) == ["arlr-b", "arlr-o", "rlr-b", "rlr-o"]  # this release ships all four
+    # the four clones always ship; the from-scratch learners once they are trained and shipped
+    assert set(CLONE_NAMES) <= set(names) and set(names) <= set(SHIPPED_NAMES)
     for name in names:
         card = load_card(name)
         data = shipped_policy_path(name).read_bytes()
         assert card["name"] == name and card["policy"]["sha256"] == hashlib.sha256(data).hexdigest()
+        assert card["description"] == DESCRIPTIONS[name]
+        check_run_fits_name(name, card["training"]["config"], name)  # a clone cloned, a learner not
         policy = load_torch_policy(shipped_policy_path(name))
         assert policy.step == card["policy"]["step"] == card["training"]["env_steps"]
         # cards shipped before the planner had its name list it as planner; newer ones greedy too

@@ -20,6 +20,7 @@ from firescape.evaluation.experiments.exp1 import (
     run_exp1,
 )
 from firescape.evaluation.experiments.exp2 import ExperimentConfigError
+from firescape.policies.shipped import POLICY_DIR_ENV
 from firescape.seeds import SELECTION_SEEDS, TABLE_SEEDS
 
 
@@ -168,7 +169,9 @@ def test_a_rerun_skips_the_episodes_already_done(small_world: tuple[str, str], t
 def test_exp1_config_is_strict_and_the_shipped_file_loads(tmp_path: Path) -> None:
     shipped = Path(__file__).parents[3] / "configs" / "experiments" / "exp1.yaml"
     cfg = load_exp1_config(shipped)
-    assert cfg.episodes == 200 and cfg.strategies == ("none", "greedy", "planner", "rlr", "arlr")
+    learned = ("rlr", "arlr", "rlr-o-clone", "arlr-o-clone")  # from scratch, beside the planner's clones
+    assert cfg.episodes == 200 and cfg.strategies == ("none", "greedy", "planner", *learned)
+    assert cfg.calibration_strategies == cfg.strategies
     assert cfg.levels == ("L1:drawn", "L2:drawn", "L3:drawn", "L4:drawn", "L5:drawn")
     assert cfg.thresholds == (1.0, 1.1, 1.2, 1.3, 1.4) and cfg.seeds == range(0, 200)
     assert load_exp1_config(shipped, episodes=5).episodes == 5
@@ -186,3 +189,18 @@ def test_exp1_config_is_strict_and_the_shipped_file_loads(tmp_path: Path) -> Non
     path.write_text("experiment: exp2\n")
     with pytest.raises(ExperimentConfigError, match="exp1"):
         load_exp1_config(path)
+
+
+def test_a_strategy_that_does_not_ship_is_refused_before_any_episode(
+    small_world: tuple[str, str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path / "no-policies"))
+    out = tmp_path / "out"
+    for key in ("strategies", "calibration_strategies"):
+        config = _config(small_world, 3, **{key: ["none", "rlr"]})
+        with pytest.raises(ExperimentConfigError) as err:
+            run_exp1(config, out, progress=False)
+        text = str(err.value)
+        assert text.startswith(f"exp1: key '{key}': strategy 'rlr' (rlr-o): no trained policy ships")
+        assert "firescape ship-policy results/ID --name rlr-o" in text and "\n" not in text
+        assert not out.exists()  # nothing played, nothing written

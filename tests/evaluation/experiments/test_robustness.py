@@ -29,6 +29,7 @@ from firescape.evaluation.experiments.robustness import (
 )
 from firescape.evaluation.runner import read_results
 from firescape.evaluation.worst_case import GwcEpisodes, greedy_worst_case
+from firescape.policies.shipped import POLICY_DIR_ENV
 from firescape.rl.fire_agent import fire_agent_dict, fire_env_settings, save_fire_agent
 from firescape.rl.models import FireActorCritic, NetworkSettings, ObsSpec, RobotActor
 from firescape.rl.policy_io import policy_dict, save_torch
@@ -103,6 +104,23 @@ def ran(world, tmp_path_factory) -> Path:
         main(["experiment", "robustness", "--config", str(config), "--out", str(out), "--no-progress"]) == 0
     )
     return out
+
+
+def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(monkeypatch, tmp_path):
+    default = RobustnessConfig()
+    assert default.strategies == ("none", "greedy", "planner", "rlr", "arlr", "rlr-o-clone", "arlr-o-clone")
+    assert default.compare == (("arlr", "rlr"), ("arlr-o-clone", "rlr-o-clone"))
+    clones = robustness_config_from_dict(
+        {"strategies": ["none", "rlr-o-clone", "arlr-o-clone"], "sources": ["random"]}
+    )
+    assert clones.compare == (("arlr-o-clone", "rlr-o-clone"),)  # the default pair whose strategies run
+    shipped = Path(__file__).parents[3] / "configs" / "experiments" / "robustness.yaml"
+    assert yaml.safe_load(shipped.read_text())["strategies"] == list(default.strategies)
+    # a release without the from-scratch rlr: the experiment file is refused as it is read
+    monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
+    refused = r"robustness\.yaml: key 'strategies': strategy 'rlr' \(rlr-o\): no trained policy ships"
+    with pytest.raises(ExperimentConfigError, match=refused):
+        load_robustness_config(shipped)
 
 
 def _key(row: dict) -> tuple:
