@@ -37,3 +37,21 @@ def test_a_noisy_window_is_not_called_flat_for_want_of_evidence():
 def test_too_few_summaries_in_the_window_give_no_verdict():
     assert plateau(_curve([0, 10, 20]))["flat"] is None
     assert plateau([])["flat"] is None
+
+
+def test_an_arlr_runs_fire_reward_is_read_from_its_adversarys_logs_not_the_robots(tmp_path):
+    from torch.utils.tensorboard import SummaryWriter
+
+    from firescape.evaluation.fire_shipping import reward_curve
+
+    logs = tmp_path / "run" / "tensorboard"
+    robots, fire = SummaryWriter(str(logs)), SummaryWriter(str(logs / "fire"))
+    for step in (100, 200):
+        robots.add_scalar("Environment/Cumulative Reward", 9000.0 + step, step)
+        robots.add_scalar("Evacuation/Survival Rate", 0.5, step)
+        fire.add_scalar("Environment/Cumulative Reward", -float(step), step)
+    robots.close()
+    fire.close()
+    rows = reward_curve(tmp_path / "run")
+    assert [r["fire_reward"] for r in rows] == [-100.0, -200.0]
+    assert [r["survival_pct"] for r in rows] == [50.0, 50.0]
