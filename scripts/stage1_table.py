@@ -4,7 +4,11 @@ Reads ``firescape run`` CSVs (one per evaluated checkpoint, plus one holding the
 baselines) and prints one row per strategy and checkpoint, the levels as columns and their mean::
 
     python scripts/stage1_table.py docs/measured/stage1/*.csv
+    python scripts/stage1_table.py docs/measured/stage1/*.csv --plot docs/measured/stage1_curves.png
     python scripts/stage1_table.py --tensorboard runs/stage1/rlr-o-scratch-s0 [--every 50000]
+
+``--plot`` also draws the curves: mean survival and global health over L1-L5 against env steps, one
+line per run, the scripted strategies as horizontal lines.
 
 The second form prints a run's training scalars (survival and global health of the training
 episodes, the critic's explained variance, steps per second) at about every ``--every`` env steps.
@@ -31,14 +35,64 @@ def label(strategy: str) -> tuple[str, int]:
     return Path(strategy).name, -1
 
 
-def main(paths: list[str]) -> None:
-    Cells = dict[tuple[str, int], dict[str, list[tuple[float, float]]]]
+Cells = dict[tuple[str, int], dict[str, list[tuple[float, float]]]]
+
+
+def read_cells(paths: list[str]) -> Cells:
+    """(survival, global health) of every episode, by (run or strategy, env steps) and level."""
     cells: Cells = defaultdict(lambda: defaultdict(list))
     for path in paths:
         with open(path, newline="", encoding="utf-8") as f:
             for row in csv.DictReader(f):
                 key = label(row["strategy"])
                 cells[key][row["level"]].append((float(row["survival_rate"]), float(row["global_health"])))
+    return cells
+
+
+def level_means(by_level: dict[str, list[tuple[float, float]]]) -> tuple[float, float] | None:
+    """Mean over L1-L5 of each level's mean survival (%) and global health; None if a level is missing."""
+    if not all(by_level.get(lv) for lv in LEVELS):
+        return None
+    survival = [100 * sum(s for s, _ in by_level[lv]) / len(by_level[lv]) for lv in LEVELS]
+    health = [sum(h for _, h in by_level[lv]) / len(by_level[lv]) for lv in LEVELS]
+    return sum(survival) / len(LEVELS), sum(health) / len(LEVELS)
+
+
+def plot(cells: Cells, out: str) -> None:
+    """The learning curves on the selection seeds, the scripted strategies as horizontal lines."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    runs = sorted({k[0] for k in cells if k[1] >= 0})
+    for panel, (ax, name) in enumerate(
+        zip(axes, ("mean survival over L1-L5 (%)", "mean global health"), strict=True)
+    ):
+        for i, (strategy, _) in enumerate(sorted(k for k in cells if k[1] < 0)):
+            means = level_means(cells[(strategy, -1)])
+            if means is not None:
+                ax.axhline(means[panel], color="0.4", ls=("--", ":", "-.")[i % 3], lw=1, label=strategy)
+        for run in runs:
+            points = sorted((k[1], level_means(cells[k])) for k in cells if k[0] == run and k[1] >= 0)
+            points = [(x, m) for x, m in points if m is not None]
+            ax.plot([x for x, _ in points], [m[panel] for _, m in points], marker="o", label=run)
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x / 1000:.0f}k"))
+        ax.set_xlabel("env steps")
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("Learning on the selection seeds (20 episodes per level and checkpoint)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+
+
+def main(paths: list[str], plot_to: str | None = None) -> None:
+    cells = read_cells(paths)
+    if plot_to:
+        plot(cells, plot_to)
     scripted = sorted(k for k in cells if k[1] < 0)
     learned = sorted(k for k in cells if k[1] >= 0)
     print(
@@ -93,8 +147,9 @@ if __name__ == "__main__":
     parser.add_argument("csv", nargs="*", help="firescape run CSVs")
     parser.add_argument("--tensorboard", metavar="RUN_DIR", help="print a run's training scalars instead")
     parser.add_argument("--every", type=int, default=50000)
+    parser.add_argument("--plot", metavar="PNG", help="also draw the curves into this file")
     args = parser.parse_args()
     if args.tensorboard:
         training_table(args.tensorboard, args.every)
     else:
-        main(args.csv)
+        main(args.csv, args.plot)

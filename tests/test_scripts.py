@@ -67,3 +67,28 @@ def test_exp2_tables_pairs_gains_by_seed_on_a_hand_made_table(tmp_path: Path) ->
     ).stdout
     assert "| none | L1 | 2 | 55.0 ± 5.0 | 40.00 ± 0.00 | 1.00 / 2.00 | 100 ± 0 | 50 |" in out
     assert "| robots | +15.0 / +15.0 | +15.0 ± 5.0 | +3.00 ± 0.00 |" in out
+
+
+def test_stage1_table_averages_each_level_then_the_levels_and_draws_the_curves(tmp_path: Path) -> None:
+    cols = ["seed", "strategy", "level", "survival_rate", "global_health"]
+    rows = []
+    for level, (base, step1, step2) in zip(("L1", "L2", "L3", "L4", "L5"),
+                                           ((0.9, 0.5, 0.6), (0.8, 0.5, 0.7), (0.7, 0.4, 0.5),
+                                            (0.6, 0.3, 0.4), (0.5, 0.3, 0.3)), strict=True):
+        for seed in (0, 1):
+            rows.append([seed, "none", level, base, 40.0])
+            rows.append([seed, "runs/x/run-a_step-1000.pt", level, step1, 30.0])
+            rows.append([seed, "run-a_step-2000.pt", level, step2 + (0.1 if seed else -0.1), 32.0])
+    path = tmp_path / "curve.csv"
+    with path.open("w", newline="") as fh:
+        csv.writer(fh).writerows([cols, *rows])
+    png = tmp_path / "curves.png"
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "stage1_table.py"), str(path), "--plot", str(png)],
+        capture_output=True, text=True, check=True, timeout=120,
+    ).stdout
+    lines = [line for line in out.splitlines() if line.startswith("| ")]
+    assert lines[1] == "| none |  | 90.0 / 80.0 / 70.0 / 60.0 / 50.0 | 70.0 | 40.00 | 2 |"
+    assert lines[2] == "| run-a | 1,000 | 50.0 / 50.0 / 40.0 / 30.0 / 30.0 | 40.0 | 30.00 | 2 |"
+    assert lines[3] == "| run-a | 2,000 | 60.0 / 70.0 / 50.0 / 40.0 / 30.0 | 50.0 | 32.00 | 2 |"
+    assert png.stat().st_size > 10_000
