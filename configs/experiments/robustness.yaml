@@ -10,7 +10,7 @@
 #   firescape experiment robustness --config configs/experiments/robustness.yaml --out results/robustness
 experiment: robustness
 strategies: [none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone]  # rlr, arlr: from scratch; *-clone: the planner's clones
-sources: [random, L3:drawn, fire-agent:vs-greedy-short, gwc]
+sources: [random, L5, L5:drawn, fire-agent:vs-greedy, fire-agent:vs-planner, fire-agent:arlr-o-adversary, gwc]
 baseline: random         # the drops are measured from this source
 episodes: 200            # seeds per strategy and source: seed .. seed + episodes - 1 (the table seeds)
 seed: 0

@@ -55,3 +55,9 @@ def test_an_arlr_runs_fire_reward_is_read_from_its_adversarys_logs_not_the_robot
     rows = reward_curve(tmp_path / "run")
     assert [r["fire_reward"] for r in rows] == [-100.0, -200.0]
     assert [r["survival_pct"] for r in rows] == [50.0, 50.0]
+
+
+def test_a_last_summary_of_a_few_episodes_at_the_runs_end_is_left_out():
+    values = [0, 400, 800, 1200, 1500] + [1600, 1610, 1590, 1605, 1595, 1600, 1602, 1598, 1601, 1600]
+    rows = _curve(values) + [{"step": 15064, "fire_reward": 900.0}]  # 64 steps past the last summary
+    assert plateau(rows) == plateau(_curve(values))

@@ -138,12 +138,18 @@ def plateau(
     across the window with its 95 % interval (Student's t). The run's rise is the window's mean less
     the first summary. The curve is flat when the whole interval of the change lies within
     ``tolerance`` of the rise either way: an equivalence test, so a short or noisy window is not
-    called flat for want of evidence. ``flat`` is None with fewer than 3 summaries in the window.
+    called flat for want of evidence. ``flat`` is None with fewer than 3 summaries in the window. A
+    last summary less than half a summary interval after the one before (the run's end, a few
+    episodes) is left out.
     """
     from scipy import stats
 
     points = [(float(r["step"]), float(r[key])) for r in rows if r.get(key) is not None]
     out: dict[str, Any] = {"key": key, "fraction": fraction, "tolerance": tolerance, "flat": None}
+    if len(points) >= 3:
+        gaps = np.diff([x for x, _ in points])
+        if gaps[-1] < 0.5 * float(np.median(gaps[:-1])):
+            points = points[:-1]  # the run's last summary, a few episodes past the one before it
     if not points:
         return out
     last = points[-1][0]
@@ -210,13 +216,15 @@ def _evaluate(
 def card_markdown(card: dict[str, Any]) -> str:
     """The card for people to read."""
     t = card["training"]
+    count = t.get("decisions")
+    decisions = f"{count:,}" if count is not None and count >= 0 else "(not counted)"
     lines = [
         f"# Fire agent `{card['name']}`",
         "",
         f"Play it with `--level {FIRE_AGENT_PREFIX}{card['name']}`. {card.get('note', '')}".rstrip(),
         "",
         f"- Trained against: `{card['trained_against']}` (the robots did not learn while it did)",
-        f"- Training: {t['env_steps']:,} env steps, {t['decisions']:,} fire decisions, {t['updates']} PPO "
+        f"- Training: {t['env_steps']:,} env steps, {decisions} fire decisions, {t['updates']} PPO "
         f"updates, {t['wall_time_s']} s of wall time (run `{t['run_id']}`, seed {t['seed']})",
         f"- Env: {card['env']}",
         f"- Trained at commit `{card['commit']}`; evaluated at `{card['evaluated_at_commit']}`",

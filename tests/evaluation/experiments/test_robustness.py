@@ -116,6 +116,10 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
     assert clones.compare == (("arlr-o-clone", "rlr-o-clone"),)  # the default pair whose strategies run
     shipped = Path(__file__).parents[3] / "configs" / "experiments" / "robustness.yaml"
     assert yaml.safe_load(shipped.read_text())["strategies"] == list(default.strategies)
+    # every default source plays in this release: its fire agents ship
+    assert load_robustness_config(shipped).sources == default.sources
+    agents = {"fire-agent:vs-greedy", "fire-agent:vs-planner", "fire-agent:arlr-o-adversary"}
+    assert agents <= set(default.sources)
     # a release without the from-scratch rlr: the experiment file is refused as it is read
     monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
     refused = r"robustness\.yaml: key 'strategies': strategy 'rlr' \(rlr-o\): no trained policy ships"

@@ -80,7 +80,15 @@ from firescape.sim.config import SimConfig
 from firescape.sim.state import PersonStatus
 
 STRATEGIES = ("none", "greedy", "planner", "rlr", "arlr", "rlr-o-clone", "arlr-o-clone")
-SOURCES = ("random", "L3:drawn", "fire-agent:vs-greedy-short", "gwc")
+SOURCES = (
+    "random",
+    "L5",
+    "L5:drawn",
+    "fire-agent:vs-greedy",
+    "fire-agent:vs-planner",
+    "fire-agent:arlr-o-adversary",
+    "gwc",
+)
 # (column, title, scale): the cross-play table's metrics (survival in percent)
 CROSSPLAY_METRICS = (
     ("survival_rate", "survival (%)", 100.0),
