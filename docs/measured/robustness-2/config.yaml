@@ -1,0 +1,31 @@
+experiment: robustness
+strategies:
+- none
+- greedy
+- planner
+- rlr
+- arlr
+- rlr-o-clone
+- arlr-o-clone
+sources:
+- random
+- L5
+- L5:drawn
+- fire-agent:vs-greedy
+- fire-agent:arlr-o-adversary
+- gwc
+baseline: random
+episodes: 100
+seed: 0
+gwc_episodes: 20
+compare:
+- - arlr
+  - rlr
+- - arlr-o-clone
+  - rlr-o-clone
+workers: 2
+building: null
+population: null
+reward: optimized
+bootstrap_samples: 10000
+bootstrap_seed: 0
