@@ -90,30 +90,30 @@ def _agent_bytes(run_dir: Path, agent: Any) -> tuple[bytes, str]:
     return buf.getvalue(), str(file.relative_to(run_dir))
 
 
-def _scalars(folder: Path, tags: dict[str, str]) -> dict[str, dict[int, float]]:
-    """``{key: {step: value}}`` of the TensorBoard scalars ``tags`` (key -> tag) in ``folder``."""
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
-    if not folder.is_dir():
-        return {}
-    acc = EventAccumulator(str(folder), size_guidance={"scalars": 0})
-    acc.Reload()
-    present = acc.Tags().get("scalars", [])
-    return {key: {e.step: e.value for e in acc.Scalars(tag)} for key, tag in tags.items() if tag in present}
-
-
 def reward_curve(run_dir: str | Path) -> list[dict[str, Any]]:
     """The training episodes' means at each TensorBoard summary: fire reward (eq. 10 return), survival
     (%) and global health; empty without event files. A ``train-fire`` run logs all three in
     ``tensorboard/``; an ARLR run logs the robots' scalars there and its adversary's reward in
     ``tensorboard/fire/``, which is then the fire reward."""
+    from firescape.evaluation.experiments.rewards import read_scalars
+
     logs = Path(run_dir) / "tensorboard"
+    if not logs.is_dir():
+        return []
     evacuation = {"survival_pct": "Evacuation/Survival Rate", "global_health": "Evacuation/Global Health"}
     reward = {"fire_reward": "Environment/Cumulative Reward"}
-    if (logs / "fire").is_dir():
-        series = _scalars(logs / "fire", reward) | _scalars(logs, evacuation)
-    else:
-        series = _scalars(logs, reward | evacuation)
+    sources = (
+        [(logs / "fire", reward), (logs, evacuation)]
+        if (logs / "fire").is_dir()
+        else [(logs, reward | evacuation)]
+    )
+    series: dict[str, dict[int, float]] = {}
+    for folder, tags in sources:
+        found = read_scalars(folder, tags.values())
+        for key, tag in tags.items():
+            if tag in found:
+                steps, values = found[tag]
+                series[key] = dict(zip(steps.astype(int).tolist(), values.tolist(), strict=True))
     steps = sorted(series.get("fire_reward", {}))
     rows = []
     for step in steps:
