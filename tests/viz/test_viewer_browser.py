@@ -156,12 +156,14 @@ def test_each_frame_is_drawn_differently(viewer):
 
 
 def test_play_advances_the_time_and_pause_stops_it(viewer, trace, expected_counts):
-    viewer.page.select_option("#speed", "8")
+    # at 1x the fixture's 3 s take 3 s of wall time, so the pause lands well before the last frame even on a
+    # busy machine (at 8x the whole trace played in 0.4 s and the click could restart it from the start)
+    viewer.page.select_option("#speed", "1")
     before = viewer.page.text_content("#time")
     viewer.page.click("#play")
     assert viewer.playing()
     assert viewer.page.text_content("#play") == "Pause"
-    viewer.page.wait_for_function("window.firescapeViewer.frame() >= 2", timeout=5000)
+    viewer.page.wait_for_function("window.firescapeViewer.frame() >= 1", timeout=5000)
     assert viewer.page.text_content("#time") != before
     viewer.page.click("#play")
     assert not viewer.playing()
