@@ -4,6 +4,7 @@ trained here."""
 from __future__ import annotations
 
 import hashlib
+import shutil
 import sys
 from pathlib import Path
 
@@ -22,6 +23,7 @@ from firescape.evaluation.shipping import (  # noqa: E402
     DESCRIPTIONS,
     ShipError,
     check_run_fits_name,
+    reevaluate_policy,
     ship_policy,
 )
 from firescape.policies import is_learned, make_strategy  # noqa: E402
@@ -173,6 +175,50 @@ def test_recording_a_learned_episode_plays_the_runners_episode(shipped):
     assert result["global_health"] == pytest.approx(row["global_health"])
     deaths = sum(e[1] in ("died_smoke", "died_fire") for e in trace.events)
     assert deaths == row["smoke_deaths"] + row["fire_deaths"]
+
+
+def test_reevaluating_a_card_replays_its_evaluation_and_keeps_the_one_before(shipped, tmp_path, monkeypatch):
+    _, folder = shipped
+    shutil.copytree(folder, tmp_path / "rlr-b")
+    monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
+    before = load_card("rlr-b")
+    data = (tmp_path / "rlr-b" / "policy.pt").read_bytes()
+    first = SELECTION_SEEDS.start + 1  # another seed than the card's, so the rows must change
+    reevaluate_policy("rlr-b", seed=first, progress=False)
+    after = load_card("rlr-b")
+    assert (tmp_path / "rlr-b" / "policy.pt").read_bytes() == data
+    assert after["earlier_evaluations"][-1]["evaluation"] == before["evaluation"]
+    assert after["earlier_evaluations"][-1]["evaluated_at_commit"] == before["evaluated_at_commit"]
+    assert {
+        k: v
+        for k, v in after.items()
+        if k not in ("evaluation", "evaluated_at_commit", "earlier_evaluations")
+    } == {k: v for k, v in before.items() if k not in ("evaluation", "evaluated_at_commit")}
+    assert (after["evaluation"]["seed"], after["evaluation"]["episodes"]) == (first, 1)
+    rows = run_episodes(
+        default_building(), ["none", "greedy", "planner", "rlr-b"], "L1", [first], progress=False
+    )
+    card = {r["strategy"]: r for r in after["evaluation"]["rows"]}
+    assert len(card) == 4
+    for row in rows:
+        assert card[row["strategy"]]["survival_pct"] == pytest.approx(100 * row["survival_rate"], abs=1e-3)
+        assert card[row["strategy"]]["global_health"] == pytest.approx(row["global_health"], abs=1e-3)
+    assert "### Earlier evaluation" in (tmp_path / "rlr-b" / "card.md").read_text()
+    reevaluate_policy("rlr-b", progress=False)  # the card's own seed now: the earlier ones pile up
+    assert len(load_card("rlr-b")["earlier_evaluations"]) == 2
+
+
+def test_reevaluating_refuses_a_policy_file_that_is_not_the_cards(shipped, tmp_path, monkeypatch):
+    _, folder = shipped
+    shutil.copytree(folder, tmp_path / "rlr-b")
+    monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
+    card_before = (tmp_path / "rlr-b" / "card.yaml").read_text()
+    (tmp_path / "rlr-b" / "policy.pt").write_bytes(b"not the card's policy")
+    with pytest.raises(ShipError, match="sha256"):
+        reevaluate_policy("rlr-b", progress=False)
+    assert (tmp_path / "rlr-b" / "card.yaml").read_text() == card_before
+    with pytest.raises(ShipError, match="'greedy': expected one of"):
+        reevaluate_policy("greedy", progress=False)
 
 
 def test_shipping_refuses_an_unknown_name_and_a_folder_that_is_no_run(shipped, tmp_path):

@@ -128,6 +128,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_train_fire_parser(sub)
     _add_record_demos_parser(sub)
     _add_ship_policy_parser(sub)
+    _add_reevaluate_policy_parser(sub)
     _add_ship_fire_agent_parser(sub)
     _add_curves_parser(sub)
     _add_export_parser(sub)
@@ -434,6 +435,35 @@ def _add_ship_policy_parser(sub) -> None:
     )
     ship.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
     ship.set_defaults(handler=_cmd_ship_policy)
+
+
+def _add_reevaluate_policy_parser(sub) -> None:
+    """The ``reevaluate-policy`` command."""
+    reeval = sub.add_parser(
+        "reevaluate-policy",
+        help="play a shipped policy's card evaluation again on this checkout's world and update its card",
+        description=(
+            "A shipped policy's card holds its evaluation beside none, greedy and planner at the commit it "
+            "was evaluated at. After a change of the world, this plays that evaluation again (the card's "
+            "levels, episodes and first seed unless given), replaces the card's rows and evaluated_at_commit,"
+            " and keeps the evaluation before under earlier_evaluations. The policy file is not touched."
+        ),
+    )
+    reeval.add_argument("names", nargs="+", metavar="NAME", help="shipped policies (e.g. rlr-o-clone arlr-b)")
+    reeval.add_argument(
+        "--eval-episodes", type=_positive_int, metavar="N", help="episodes per cell (default: the card's)"
+    )
+    reeval.add_argument(
+        "--seed",
+        type=_non_negative_int,
+        metavar="S",
+        help="first seed (default: the card's, the selection seeds)",
+    )
+    reeval.add_argument(
+        "--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)"
+    )
+    reeval.add_argument("--no-progress", action="store_true", help="do not show a progress bar")
+    reeval.set_defaults(handler=_cmd_reevaluate_policy)
 
 
 def _add_ship_fire_agent_parser(sub) -> None:
@@ -1170,6 +1200,28 @@ def _cmd_ship_policy(args: argparse.Namespace) -> int:
         return EXIT_INTERRUPTED
     print((folder / "card.md").read_text(encoding="utf-8"))
     print(f"shipped {args.name}: {folder / 'policy.pt'} (card: {folder / 'card.yaml'})")
+    return 0
+
+
+def _cmd_reevaluate_policy(args: argparse.Namespace) -> int:
+    from firescape.evaluation.shipping import reevaluate_policy
+
+    for name in args.names:
+        try:
+            folder = reevaluate_policy(
+                name,
+                episodes=args.eval_episodes,
+                seed=args.seed,
+                workers=args.workers,
+                progress=not args.no_progress,
+            )
+        except (ValueError, OSError) as exc:  # ShipError, a missing policy, an unwritable folder
+            raise UsageError(str(exc)) from None
+        except KeyboardInterrupt:
+            print(f"{PROG}: interrupted; the card of {name} is as it was", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        print((folder / "card.md").read_text(encoding="utf-8"))
+        print(f"re-evaluated {name}: {folder / 'card.yaml'}")
     return 0
 
 

@@ -30,6 +30,8 @@ and, last, ``policy.pt``, each file atomically, so that a reader sees either the
                       ``strategy``, ``level``, ``n``, ``survival_pct``, ``survival_pct_sem``,
                       ``global_health``, ``global_health_sem`` (means; SEM null for one episode)
 ``shipped_at``        UTC time of shipping, ISO 8601
+``earlier_evaluations`` (after ``firescape reevaluate-policy``, :func:`reevaluate_policy`) the evaluations
+                      it replaced, oldest first: ``evaluated_at_commit``, ``replaced_at``, ``evaluation``
 
 ``wall_time_s`` is the trainer's own clock saved in the newest checkpoint (every session's time
 from its start to that checkpoint, pauses between ``--resume`` sessions left out), when the
@@ -68,7 +70,10 @@ from firescape.policies.shipped import (
     POLICY_FILE,
     SHIPPED_NAMES,
     TRAIN_CONFIGS,
+    canonical_name,
+    load_card,
     shipped_policy_dir,
+    shipped_policy_path,
 )
 from firescape.rl.policy_io import CHECKPOINT_FORMAT, PolicyFileError, load_policy
 from firescape.rl.trainer import latest_checkpoint
@@ -96,7 +101,7 @@ DESCRIPTIONS = {
     "the observation) against the adversarial fire agent (PPO), optimized reward",
 }
 
-__all__ = ["CARD_FORMAT", "DEFAULT_LEVELS", "ShipError", "card_markdown", "ship_policy"]
+__all__ = ["CARD_FORMAT", "DEFAULT_LEVELS", "ShipError", "card_markdown", "reevaluate_policy", "ship_policy"]
 
 
 class ShipError(ValueError):
@@ -299,6 +304,22 @@ def card_markdown(card: dict[str, Any]) -> str:
             f"{pm(row['survival_pct'], row['survival_pct_sem'], 1)} | "
             f"{pm(row['global_health'], row['global_health_sem'], 2)} |"
         )
+    for earlier in card.get("earlier_evaluations", []):
+        ev0 = earlier["evaluation"]
+        lines += [
+            "",
+            f"### Earlier evaluation (at `{earlier['evaluated_at_commit']}`, {ev0['episodes']} episodes "
+            f"per cell from seed {ev0['seed']}; replaced {earlier['replaced_at']})",
+            "",
+            "| strategy | level | n | survival (%) | global health |",
+            "|---|---|---|---|---|",
+        ]
+        for row in ev0["rows"]:
+            lines.append(
+                f"| {row['strategy']} | {row['level']} | {row['n']} | "
+                f"{pm(row['survival_pct'], row['survival_pct_sem'], 1)} | "
+                f"{pm(row['global_health'], row['global_health_sem'], 2)} |"
+            )
     lines += ["", "## Training config", "", "```yaml", yaml.safe_dump(tr["config"], sort_keys=False).rstrip()]
     lines += ["```", ""]
     return "\n".join(lines)
@@ -392,4 +413,69 @@ def ship_policy(
     write_text_atomic(folder / CARD_FILE, yaml.safe_dump(card, sort_keys=False))
     write_text_atomic(folder / CARD_MD_FILE, card_markdown(card))
     write_bytes_atomic(folder / POLICY_FILE, data)
+    return folder
+
+
+def reevaluate_policy(
+    name: str,
+    *,
+    episodes: int | None = None,
+    seed: int | None = None,
+    workers: int = 1,
+    progress: bool = True,
+) -> Path:
+    """Play a shipped policy's card evaluation again on this checkout's world and rewrite its card.
+
+    A policy stays as it was trained; the world it is played in may change after it shipped (the card's
+    ``evaluated_at_commit`` says which world its numbers are of). The evaluation is run as
+    ``ship-policy`` ran it (the card's levels; its episodes and first seed unless given), its rows and
+    ``evaluated_at_commit`` replaced, and the evaluation before kept in ``earlier_evaluations``
+    (newest last, with ``replaced_at``). The policy file is not touched; its bytes must match the
+    card's sha256 (ShipError otherwise). Returns the policy's folder."""
+    canonical = canonical_name(name)
+    if canonical is None:
+        raise ShipError(f"{name!r}: expected one of {', '.join(SHIPPED_NAMES)}")
+    path = shipped_policy_path(canonical)
+    card = load_card(canonical)
+    data = path.read_bytes()
+    if hashlib.sha256(data).hexdigest() != card.get("policy", {}).get("sha256"):
+        raise ShipError(f"{path}: its sha256 is not the one in {path.with_name(CARD_FILE)}; ship it again")
+    before = card["evaluation"]
+    episodes = int(before["episodes"]) if episodes is None else int(episodes)
+    seed = int(before["seed"]) if seed is None else int(seed)
+    policy = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
+    with tempfile.TemporaryDirectory(prefix="firescape-reeval-") as tmp:
+        probe = Path(tmp) / f"{canonical}.pt"
+        probe.write_bytes(data)
+        rows = _evaluate(
+            probe,
+            canonical,
+            dict(policy.get("env", {})),
+            episodes=episodes,
+            levels=list(before["levels"]),
+            seed=seed,
+            workers=workers,
+            progress=progress,
+        )
+    now = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
+    earlier = list(card.get("earlier_evaluations", []))
+    earlier.append(
+        {
+            "evaluated_at_commit": card.get("evaluated_at_commit", "unknown"),
+            "replaced_at": now,
+            "evaluation": before,
+        }
+    )
+    card["evaluation"] = {
+        "episodes": episodes,
+        "seed": seed,
+        "levels": list(before["levels"]),
+        "sampled": True,
+        "rows": rows,
+    }
+    card["evaluated_at_commit"] = git_commit()
+    card["earlier_evaluations"] = earlier
+    folder = path.parent
+    write_text_atomic(folder / CARD_FILE, yaml.safe_dump(card, sort_keys=False))
+    write_text_atomic(folder / CARD_MD_FILE, card_markdown(card))
     return folder
