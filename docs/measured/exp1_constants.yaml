@@ -2,8 +2,8 @@ format: firescape-efficiency-constants
 alpha: 2335.8336052005952
 b: 1.3492828476735632
 c: 7.9830435804953455
-k: 9.540391273210629
-beta: 0.9822788355090677
+k: 9.824160331767654
+beta: 0.9107428111574037
 r_best: 16197.286052005986
 r_worst: -7161.049999999969
 y_worst: 0.05
@@ -17,16 +17,17 @@ how:
   alpha: (R_b - R_w) / 10 (ours)
   b: 'key points: y(R_w) = y_worst and y(R_b) = y_best'
   c: 'key points: y(R_w) = y_worst and y(R_b) = y_best'
-  k: 'median over 169 pairs judged equal (top-quartile R within the bottom quartile
-    of h vs bottom-quartile R within the top quartile of h) of the 200 episodes pooled:
-    none, greedy, planner, rlr, arlr x L1:drawn, L2:drawn, L3:drawn, L4:drawn, L5:drawn
-    x seeds 1000000..1000007 (selection seeds)'
-  beta: 'median unnormalised E of the 200 episodes pooled: none, greedy, planner,
-    rlr, arlr x L1:drawn, L2:drawn, L3:drawn, L4:drawn, L5:drawn x seeds 1000000..1000007
-    (selection seeds), so E ~ 1 for a median episode (ours)'
+  k: 'median over 324 pairs judged equal (top-quartile R within the bottom quartile
+    of h vs bottom-quartile R within the top quartile of h) of the 280 episodes pooled:
+    none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone x L1:drawn, L2:drawn,
+    L3:drawn, L4:drawn, L5:drawn x seeds 1000000..1000007 (selection seeds)'
+  beta: 'median unnormalised E of the 280 episodes pooled: none, greedy, planner,
+    rlr, arlr, rlr-o-clone, arlr-o-clone x L1:drawn, L2:drawn, L3:drawn, L4:drawn,
+    L5:drawn x seeds 1000000..1000007 (selection seeds), so E ~ 1 for a median episode
+    (ours)'
   y_worst: key point 1 (given)
   y_best: key point 2 (given)
   building: Default building
   strategy: 'one calibration for every strategy: R_w with none robots, k and beta
-    from none, greedy, planner, rlr, arlr'
+    from none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone'
   reward: R = cumulative group reward, optimized weights (eq. 5)
