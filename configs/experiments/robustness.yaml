@@ -9,7 +9,14 @@
 # override these values; a rerun with the same --out plays only the missing episodes.
 #   firescape experiment robustness --config configs/experiments/robustness.yaml --out results/robustness
 experiment: robustness
-strategies: [none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone]  # rlr, arlr: from scratch; *-clone: the planner's clones
+# rlr, arlr: from scratch; *-clone: the planner's clones; lookahead-oracle: the planner with rollouts
+# on the true future (an upper bound on what the robots' decisions can add), which cannot play
+# external fire (fire agents, gwc: their sources are chosen as the episode goes): the report marks
+# those cells "not playable"
+strategies: [none, greedy, planner, rlr, arlr, rlr-o-clone, arlr-o-clone, lookahead-oracle]
+# at most this many seeds (seed .. seed + N - 1, a prefix of the others': pairing by seed holds) for a
+# slow strategy: lookahead-oracle takes about 26 s an episode on one core (docs/measured/lookahead.md)
+strategy_episodes: {lookahead-oracle: 20}
 sources: [random, L5, L5:drawn, fire-agent:vs-greedy, fire-agent:vs-planner, fire-agent:arlr-o-adversary, gwc]
 baseline: random         # the drops are measured from this source
 episodes: 200            # seeds per strategy and source: seed .. seed + episodes - 1 (the table seeds)

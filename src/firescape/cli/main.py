@@ -69,6 +69,14 @@ def _non_negative_int(text: str) -> int:
     return _argument(text, int, lambda v: v >= 0, "an integer >= 0")
 
 
+def _strategy_cap(text: str) -> tuple[str, int]:
+    """``NAME=N`` (a strategy and its seed count) as ``(NAME, N)``, N >= 1."""
+    name, sep, count = text.rpartition("=")
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f"expected NAME=N (a strategy and its seed count), got {text!r}")
+    return name, _positive_int(count)
+
+
 def _positive_float(text: str) -> float:
     return _argument(text, float, lambda v: 0 < v < float("inf"), "a positive number")
 
@@ -601,6 +609,14 @@ def _add_experiment_parser(sub) -> None:
                 metavar="N",
                 help="seeds of the gwc sources (from --seed)",
             )
+            e.add_argument(
+                "--strategy-episodes",
+                nargs="+",
+                type=_strategy_cap,
+                metavar="NAME=N",
+                help="at most N seeds (from --seed) for strategy NAME, e.g. lookahead-oracle=20 (replaces "
+                "the config's caps)",
+            )
         if name == "rewards":
             e.add_argument("--runs", type=_positive_int, metavar="N", help="training runs per method")
             e.add_argument("--max-steps", type=_positive_int, metavar="N", help="training steps per run")
@@ -865,7 +881,7 @@ _EXP_ONLY = {
     "exp1": ("strategies", "levels", "constants", "candidates"),
     "exp2": ("strategies", "levels", "backend", "address"),
     "rewards": ("runs", "max_steps", "methods", "num_envs", "summary_freq"),
-    "robustness": ("strategies", "sources", "gwc_episodes"),
+    "robustness": ("strategies", "sources", "gwc_episodes", "strategy_episodes"),
 }
 
 
@@ -886,6 +902,8 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
         raise UsageError(f"--{wrong[0].replace('_', '-')} is not an option of {args.name}")
     keys = ("episodes", "seed", "workers", "building", *_EXP_ONLY[args.name])
     overrides = {key: getattr(args, key) for key in keys if getattr(args, key) is not None}
+    if "strategy_episodes" in overrides:  # NAME=N pairs, as the experiment file's mapping
+        overrides["strategy_episodes"] = dict(overrides["strategy_episodes"])
     try:
         if args.name == "exp1":
             from firescape.evaluation.experiments.exp1 import (

@@ -72,10 +72,15 @@ class LookaheadStrategy:
         self.decisions = 0  # robot decisions made, this episode
         self.expected_score = float("nan")  # the chosen plan's score at the last decision
 
+    @property
+    def needs_fire_future(self) -> bool:
+        """Whether the rollouts need the fire's sources still to come from the simulation itself
+        (the true future, or a level's sources kept): such robots cannot play against external
+        fire (a fire agent, a worst-case search), whose sources are chosen as the episode goes."""
+        return self.settings.futures == 0 or not self.settings.resample_sources
+
     def reset(self, sim: Simulation) -> None:
-        if sim.fire.mode == FireMode.EXTERNAL and (
-            self.settings.futures == 0 or not self.settings.resample_sources
-        ):
+        if sim.fire.mode == FireMode.EXTERNAL and self.needs_fire_future:
             raise ValueError(
                 f"{self.name}: against external fire (a fire agent) the sources still to come are not "
                 "known, so rollouts on the true future (lookahead-oracle) or with the sources kept cannot be "

@@ -17,14 +17,20 @@ from firescape.cli.main import main
 from firescape.env.config import EnvConfig
 from firescape.env.firescape_env import FirescapeEnv
 from firescape.env.rewards import resolved_weights
+from firescape.evaluation.experiments import robustness
 from firescape.evaluation.experiments.files import ExperimentConfigError
 from firescape.evaluation.experiments.robustness import (
+    NOT_PLAYABLE,
     RobustnessConfig,
     by_source,
     compare_table,
+    crossplay_table,
     drop_table,
+    episode_plan,
     load_robustness_config,
+    needs_fire_future,
     robustness_config_from_dict,
+    run_robustness,
     verdict,
 )
 from firescape.evaluation.runner import read_results
@@ -108,7 +114,17 @@ def ran(world, tmp_path_factory) -> Path:
 
 def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(monkeypatch, tmp_path):
     default = RobustnessConfig()
-    assert default.strategies == ("none", "greedy", "planner", "rlr", "arlr", "rlr-o-clone", "arlr-o-clone")
+    assert default.strategies == (
+        "none",
+        "greedy",
+        "planner",
+        "rlr",
+        "arlr",
+        "rlr-o-clone",
+        "arlr-o-clone",
+        "lookahead-oracle",
+    )
+    assert default.strategy_episodes == (("lookahead-oracle", 20),)
     assert default.compare == (("arlr", "rlr"), ("arlr-o-clone", "rlr-o-clone"))
     clones = robustness_config_from_dict(
         {"strategies": ["none", "rlr-o-clone", "arlr-o-clone"], "sources": ["random"]}
@@ -118,6 +134,7 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
     assert yaml.safe_load(shipped.read_text())["strategies"] == list(default.strategies)
     # every default source plays in this release: its fire agents ship
     assert load_robustness_config(shipped).sources == default.sources
+    assert load_robustness_config(shipped).strategy_episodes == (("lookahead-oracle", 20),)
     agents = {"fire-agent:vs-greedy", "fire-agent:vs-planner", "fire-agent:arlr-o-adversary"}
     assert agents <= set(default.sources)
     # a release without the from-scratch rlr: the experiment file is refused as it is read
@@ -310,3 +327,107 @@ def test_the_report_and_figures_are_written_naming_files_by_relative_path(world,
         assert (ran / name).stat().st_size > 0
     health = (ran / "health.csv").read_text().splitlines()
     assert len(health) == 1 + 3 * 4 * 2  # strategies x sources x (evacuated, everyone)
+
+
+# --------------------------------------------------------------------------------------------------
+# a slow strategy's seeds capped; the oracle against external fire
+
+
+def test_a_strategy_episodes_cap_naming_an_unknown_strategy_or_a_bad_count_is_refused_naming_the_key(world):
+    with pytest.raises(ExperimentConfigError, match=r"key 'strategy_episodes': unknown strategy 'nope'"):
+        robustness_config_from_dict(_settings(world, strategy_episodes={"nope": 3}))
+    with pytest.raises(ExperimentConfigError, match=r"key 'strategy_episodes\.greedy': expected an integer"):
+        robustness_config_from_dict(_settings(world, strategy_episodes={"greedy": 0}))
+    with pytest.raises(ExperimentConfigError, match=r"key 'strategy_episodes': expected a mapping"):
+        robustness_config_from_dict(_settings(world, strategy_episodes=["greedy"]))
+    # a known strategy that this run does not play caps nothing (the default oracle cap, too)
+    unplayed = robustness_config_from_dict(_settings(world, strategy_episodes={"planner": 1}))
+    assert unplayed.strategy_episodes == ()
+    assert robustness_config_from_dict(_settings(world)).strategy_episodes == ()
+    capped = robustness_config_from_dict(_settings(world, strategy_episodes={"greedy": 1, "none": 9}))
+    assert capped.seeds_of("random", "greedy") == range(0, 1)
+    assert capped.seeds_of("random", "none") == range(0, SEEDS)  # a cap above the seed count caps nothing
+    assert capped.seeds_of("gwc:1", "greedy") == range(0, 1)
+    assert capped.to_dict()["strategy_episodes"] == {"greedy": 1, "none": 9}
+
+
+def test_a_capped_strategy_plays_a_prefix_of_the_seeds_and_its_drops_pair_on_those_only(world, tmp_path):
+    config = robustness_config_from_dict(
+        _settings(
+            world,
+            strategies=["none", "greedy"],
+            sources=["random", world["level"]],
+            episodes=3,
+            strategy_episodes={"greedy": 2},
+            compare=[["greedy", "none"]],
+        )
+    )
+    result = run_robustness(config, tmp_path, progress=False)
+    rows = by_source(result["rows"], config)
+    for src in config.sources:
+        assert sorted(r["seed"] for r in rows if r["strategy"] == "none" and r["level"] == src) == [0, 1, 2]
+        assert sorted(r["seed"] for r in rows if r["strategy"] == "greedy" and r["level"] == src) == [0, 1]
+    assert {d["strategy"]: d["n"] for d in result["drops"]} == {"none": 3, "greedy": 2}
+    assert {e["n"] for e in result["compare"]} == {2}  # a - b pairs on the capped strategy's seeds
+    assert "greedy seeds 0..1 only" in (tmp_path / "report.md").read_text()
+
+
+def test_only_the_oracle_needs_the_fires_future():
+    assert needs_fire_future("lookahead-oracle")
+    assert not any(needs_fire_future(s) for s in ("none", "greedy", "planner", "lookahead"))
+
+
+def _external_skipped(world) -> dict:
+    return _settings(
+        world,
+        strategies=["none", "greedy"],
+        sources=["random", world["agent"], "gwc:1"],
+        episodes=1,
+        compare=None,
+    )
+
+
+def test_a_strategy_that_needs_the_fires_future_is_not_played_on_external_fire_and_the_report_says_why(
+    world, tmp_path, monkeypatch
+):
+    # greedy stands in for the oracle (which is slow): a strategy that needs the fire's future
+    monkeypatch.setattr(robustness, "needs_fire_future", lambda name: name == "greedy")
+    settings = _external_skipped(world)
+    config = robustness_config_from_dict(settings)
+    # it plays random fire only: a fire agent's and gwc's sources are chosen as the episode goes
+    assert episode_plan(config) == [
+        (["none"], ["random", world["agent"]], range(0, 1)),
+        (["greedy"], ["random"], range(0, 1)),
+        (["none"], ["gwc:1"], range(0, 1)),
+    ]
+    path = tmp_path / "skip.yaml"
+    path.write_text(yaml.safe_dump({"experiment": "robustness", **settings}))
+    out = tmp_path / "out"
+    assert main(["experiment", "robustness", "--config", str(path), "--out", str(out), "--no-progress"]) == 0
+    rows = by_source(read_results(out / "episodes.csv"), config)
+    assert [(r["strategy"], r["level"]) for r in rows if r["strategy"] == "greedy"] == [("greedy", "random")]
+    cells = {(e["strategy"], e["source"]): e for e in crossplay_table(rows, config)}
+    for src in (world["agent"], "gwc:1"):
+        assert cells[("greedy", src)]["n"] == 0
+        assert cells[("greedy", src)]["note"].startswith(NOT_PLAYABLE)
+        assert cells[("none", src)]["n"] == 1 and cells[("none", src)]["note"] == ""
+    drops = {(d["strategy"], d["source"]): d for d in drop_table(rows, config)}
+    assert drops[("greedy", "gwc:1")]["note"].startswith(NOT_PLAYABLE) and drops[("none", "gwc:1")]["n"] == 1
+    report = (out / "report.md").read_text()
+    # two cells in each of the cross-play, drop and health tables
+    assert report.count("not playable: the oracle needs the fire's future") == 2 * 3
+
+
+@pytest.mark.slow
+def test_one_lookahead_oracle_episode_plays_random_fire_and_its_external_cells_are_not_played(
+    world, tmp_path
+):
+    settings = {**_external_skipped(world), "strategies": ["none", "lookahead-oracle"]}
+    path = tmp_path / "oracle.yaml"
+    path.write_text(yaml.safe_dump({"experiment": "robustness", **settings}))
+    out = tmp_path / "out"
+    args = ["experiment", "robustness", "--config", str(path), "--out", str(out), "--no-progress"]
+    assert main([*args, "--strategy-episodes", "lookahead-oracle=1"]) == 0
+    rows = read_results(out / "episodes.csv")
+    assert [r["level"] for r in rows if r["strategy"] == "lookahead-oracle"] == ["random"]
+    assert "not playable: the oracle needs the fire's future" in (out / "report.md").read_text()

@@ -1,8 +1,14 @@
 """The robustness experiment: does adversarial training make the robots robust (the paper's claim)?
 
 Every strategy (by default ``none``, ``greedy``, ``planner``, the learned ``rlr`` and ``arlr``, trained
-from scratch, and the planner's clones ``rlr-o-clone`` and ``arlr-o-clone``) meets every fire source
-of the config, on the same seeds (paired across strategies and sources by seed):
+from scratch, the planner's clones ``rlr-o-clone`` and ``arlr-o-clone``, and ``lookahead-oracle``, the
+planner with rollouts on the episode's true future: an upper bound on what robot decisions can add)
+meets every fire source of the config, on the same seeds (paired across strategies and sources by
+seed). A slow strategy's seeds can be capped (``strategy_episodes``, e.g. ``{lookahead-oracle: 20}``:
+seeds ``seed .. seed + 19`` of every source, a prefix of the others'). A strategy that needs the fire's
+future (the oracle) cannot play external fire (a fire agent's or gwc's sources are chosen as the
+episode goes): those cells are not played, and the tables and report say "not playable: the oracle
+needs the fire's future" there. The sources:
 
 - ``random``: sources on random cells (the paper's RLR training fire);
 - levels: ``L3`` (pinned spread) or ``L3:drawn`` (spread drawn per seed), or a level file;
@@ -79,7 +85,20 @@ from firescape.policies.fire_agent_names import is_fire_agent_level, split_fire_
 from firescape.sim.config import SimConfig
 from firescape.sim.state import PersonStatus
 
-STRATEGIES = ("none", "greedy", "planner", "rlr", "arlr", "rlr-o-clone", "arlr-o-clone")
+STRATEGIES = (
+    "none",
+    "greedy",
+    "planner",
+    "rlr",
+    "arlr",
+    "rlr-o-clone",
+    "arlr-o-clone",
+    "lookahead-oracle",
+)
+# per strategy, at most this many seeds (a prefix of the others'): lookahead-oracle plays rollouts
+# on the true future at every decision, about 26 s an episode on one core (docs/measured/lookahead.md)
+STRATEGY_EPISODES = (("lookahead-oracle", 20),)
+NOT_PLAYABLE = "not playable: the oracle needs the fire's future"
 SOURCES = (
     "random",
     "L5",
@@ -116,6 +135,9 @@ class RobustnessConfig:
     episodes: int = 200  # seeds per strategy and source
     seed: int = 0  # seeds seed .. seed + episodes - 1 (the table seeds)
     gwc_episodes: int | None = None  # seeds of the gwc sources (from seed); None: episodes
+    # (strategy, cap): that strategy plays only seeds seed .. seed + cap - 1 of every source (a slow
+    # one); its drops pair on those seeds. A cap at or above a source's seed count caps nothing.
+    strategy_episodes: tuple[tuple[str, int], ...] = STRATEGY_EPISODES
     # [a, b]: is a's drop smaller than b's? (the pairs whose strategies are run, unless given)
     compare: tuple[tuple[str, str], ...] = (("arlr", "rlr"), ("arlr-o-clone", "rlr-o-clone"))
     workers: int = 1
@@ -128,6 +150,7 @@ class RobustnessConfig:
     def to_dict(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)
         d["compare"] = [list(pair) for pair in self.compare]
+        d["strategy_episodes"] = dict(self.strategy_episodes)
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
     @property
@@ -139,8 +162,12 @@ class RobustnessConfig:
         n = self.episodes if self.gwc_episodes is None else self.gwc_episodes
         return range(self.seed, self.seed + n)
 
-    def seeds_of(self, source: str) -> range:
-        return self.gwc_seeds if is_gwc_level(source) else self.seeds
+    def seeds_of(self, source: str, strategy: str | None = None) -> range:
+        """The seeds ``strategy`` plays on ``source``: the source's (gwc's or the others'), cut to the
+        strategy's cap (``strategy_episodes``) if it has one."""
+        seeds = self.gwc_seeds if is_gwc_level(source) else self.seeds
+        cap = dict(self.strategy_episodes).get(strategy) if strategy is not None else None
+        return seeds if cap is None else range(seeds.start, seeds.start + min(cap, len(seeds)))
 
 
 def load_robustness_config(path: str | os.PathLike[str], **overrides: Any) -> RobustnessConfig:
@@ -156,6 +183,29 @@ def _names(where: str, key: str, value: Any) -> tuple[str, ...]:
     if len(set(value)) != len(value):
         raise ExperimentConfigError(f"{where}: key '{key}': a name is given twice in {list(value)!r}")
     return tuple(value)
+
+
+def _caps(where: str, value: Any) -> tuple[tuple[str, int], ...]:
+    """``strategy_episodes``: a mapping of strategy names (each one that can be played) to seed
+    counts >= 1; None or {}: no cap."""
+    if value is None:
+        return ()
+    if not isinstance(value, dict):
+        raise ExperimentConfigError(
+            f"{where}: key 'strategy_episodes': expected a mapping of strategy names to seed counts, "
+            f"e.g. {{lookahead-oracle: 20}}, got {value!r}"
+        )
+    out = []
+    for name, n in value.items():
+        if not isinstance(name, str) or not name:
+            raise ExperimentConfigError(f"{where}: key 'strategy_episodes': {name!r} is not a strategy name")
+        check_strategies([name], "strategy_episodes", where)  # an unknown name: an error naming the key
+        if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+            raise ExperimentConfigError(
+                f"{where}: key 'strategy_episodes.{name}': expected an integer >= 1, got {n!r}"
+            )
+        out.append((name, n))
+    return tuple(out)
 
 
 def robustness_config_from_dict(
@@ -178,6 +228,8 @@ def robustness_config_from_dict(
                 except (ValueError, OSError) as exc:
                     raise ExperimentConfigError(f"{where}: key 'sources': {exc}") from None
             return names
+        if key == "strategy_episodes":
+            return _caps(where, value)
         if key == "baseline":
             if not isinstance(value, str) or not value:
                 raise ExperimentConfigError(f"{where}: key 'baseline': expected a source name")
@@ -220,6 +272,10 @@ def robustness_config_from_dict(
     if "compare" not in data:  # the default pairs that the strategies run; a given pair is checked below
         pairs = tuple(p for p in config.compare if set(p) <= set(config.strategies))
         config = dataclasses.replace(config, compare=pairs)
+    # a cap of a known strategy that this run does not play caps nothing (so that --strategies can
+    # leave a capped strategy of the experiment file out); an unknown name was refused above
+    caps = tuple((name, n) for name, n in config.strategy_episodes if name in config.strategies)
+    config = dataclasses.replace(config, strategy_episodes=caps)
     if config.baseline not in config.sources:
         raise ExperimentConfigError(
             f"{where}: key 'baseline': '{config.baseline}' is not one of the sources {list(config.sources)}"
@@ -322,15 +378,12 @@ def run_robustness(
     started = time.perf_counter()
     rows: list[dict[str, Any]] = []
     try:
-        for gwc in (False, True):  # the cheap sources first, then the searches (fewer seeds)
-            sources = [s for s in config.sources if is_gwc_level(s) == gwc]
-            if not sources:
-                continue
+        for strategies, sources, seeds in episode_plan(config):
             rows += run_episodes(
                 building,
-                list(config.strategies),
+                strategies,
                 sources,
-                config.gwc_seeds if gwc else config.seeds,
+                seeds,
                 population=config.population,
                 csv_path=out / "episodes.csv",
                 resume=True,
@@ -343,6 +396,49 @@ def run_robustness(
         people.close()
     wall_s = time.perf_counter() - started
     return write_outputs(config, out, rows, people.read(rows), building.name, wall_s)
+
+
+def episode_plan(config: RobustnessConfig) -> list[tuple[list[str], list[str], range]]:
+    """The runner's calls, as (strategies, sources, seeds): the cheap sources first, then the gwc
+    searches (fewer seeds); within each, the strategies grouped by the seeds (their caps) and the
+    sources they can play (:func:`not_playable` cells are left out)."""
+    plan: list[tuple[list[str], list[str], range]] = []
+    for gwc in (False, True):
+        groups: dict[tuple[range, tuple[str, ...]], list[str]] = {}
+        for strategy in config.strategies:
+            sources = tuple(
+                src
+                for src in config.sources
+                if is_gwc_level(src) == gwc and not_playable(strategy, src) is None
+            )
+            if sources:
+                seeds = config.seeds_of(sources[0], strategy)
+                groups.setdefault((seeds, sources), []).append(strategy)
+        plan += [(strategies, list(sources), seeds) for (seeds, sources), strategies in groups.items()]
+    return plan
+
+
+@functools.cache
+def needs_fire_future(strategy: str) -> bool:
+    """Whether ``strategy``'s robots need the fire's sources still to come from the simulation
+    itself (``lookahead-oracle``: rollouts on the true future); False for a name that is no
+    strategy (a hand-made table's)."""
+    try:
+        made = make_strategy(strategy)
+    except (ValueError, OSError):
+        return False
+    return bool(getattr(made, "needs_fire_future", False))
+
+
+def not_playable(strategy: str, source: str) -> str | None:
+    """Why ``strategy`` cannot play ``source`` (None: it can). A strategy that needs the fire's
+    future (the oracle) cannot play external fire, whose sources are chosen as the episode goes:
+    a fire agent's, or gwc's (the search's; a gwc episode is also 8 K + 2 episodes, far too slow)."""
+    if not (is_fire_agent_level(source) or is_gwc_level(source)) or not needs_fire_future(strategy):
+        return None
+    if is_gwc_level(source):
+        return f"{NOT_PLAYABLE} (the search places the sources from outside the simulation)"
+    return f"{NOT_PLAYABLE} (a fire agent places its sources as the episode goes)"
 
 
 # --------------------------------------------------------------------------------------------------
@@ -381,7 +477,8 @@ def _by_seed(
 
 
 def crossplay_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[dict[str, Any]]:
-    """Per strategy and source: n and mean ± 95 % t half-width of :data:`CROSSPLAY_METRICS`."""
+    """Per strategy and source: n and mean ± 95 % t half-width of :data:`CROSSPLAY_METRICS`, and a
+    note saying why a cell is empty where its strategy cannot play its source (:func:`not_playable`)."""
     rows = by_source(rows, config)
     table = []
     for s in config.strategies:
@@ -391,13 +488,15 @@ def crossplay_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> lis
             for m, _, scale in CROSSPLAY_METRICS:
                 mean, half, _ = mean_ci(float(r[m]) * scale for r in cell)
                 entry[f"{m}_mean"], entry[f"{m}_ci95"] = mean, half
+            entry["note"] = not_playable(s, src) or ""
             table.append(entry)
     return table
 
 
 def drop_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[dict[str, Any]]:
     """Per strategy and adversarial source: the drop from the baseline (baseline − source, paired by
-    seed; positive: harder), mean ± 95 % t half-width, for :data:`DROP_METRICS`."""
+    seed; positive: harder), mean ± 95 % t half-width, for :data:`DROP_METRICS`; a capped strategy
+    (``strategy_episodes``) pairs on its own seeds only; a note where it cannot play the source."""
     rows = by_source(rows, config)
     table = []
     for s in config.strategies:
@@ -414,6 +513,7 @@ def drop_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[dic
                 entry[f"{m}_baseline"] = float(base.mean()) if n else math.nan
                 entry[f"{m}_source"] = float(other.mean()) if n else math.nan
                 entry[f"{m}_drop"], entry[f"{m}_drop_ci95"] = mean, half
+            entry["note"] = not_playable(s, src) or ""
             table.append(entry)
     return table
 
@@ -727,7 +827,9 @@ def heatmap(crossplay: list[dict[str, Any]], config: RobustnessConfig, path: Pat
             for j, src in enumerate(sources):
                 e = next(c for c in crossplay if c["strategy"] == s and c["source"] == src)
                 grid[i, j] = e[f"{m}_mean"]
-                if e["n"]:
+                if e["note"]:
+                    ax.text(j, i, "not\nplayable", ha="center", va="center", fontsize=7, color="grey")
+                elif e["n"]:
                     half = e[f"{m}_ci95"]
                     text = f"{e[f'{m}_mean']:.1f}" + (f"\n± {half:.1f}" if math.isfinite(half) else "")
                     ax.text(j, i, f"{text}\nn={e['n']}", ha="center", va="center", fontsize=7)
@@ -786,6 +888,8 @@ def health_figure(
                         weights=np.full(len(x), 1 / len(x)),
                         **style,
                     )
+            if not_playable(s, src):
+                ax.text(0.5, 0.5, "not playable", transform=ax.transAxes, ha="center", color="grey")
             ax.axvline(20.0, color="tab:red", linewidth=0.8, linestyle="--")
             if i == 0:
                 ax.set_title(source_label(src), fontsize=8)
@@ -833,7 +937,12 @@ def report(
         f"Commit {git_commit()}, written {when}. Building: {building_name}. "
         f"{len(rows)} episodes: seeds {seeds.start}..{seeds.stop - 1} per strategy and source"
         + (f", gwc seeds {gwc.start}..{gwc.stop - 1}" if has_gwc else "")
-        + f" (paired by seed). Wall time of this run: {wall_s:.0f} s with {config.workers} worker(s). "
+        + "".join(
+            f", {label(name)} seeds {seeds.start}..{seeds.start + min(cap, len(seeds)) - 1} only"
+            for name, cap in config.strategy_episodes
+        )
+        + f" (paired by seed; a capped strategy's drops pair on its seeds). Wall time of this run: "
+        f"{wall_s:.0f} s with {config.workers} worker(s). "
         f"R (group_return, which the gwc search minimises): the {config.reward} weights.",
         "",
         "## Fire sources",
@@ -871,6 +980,8 @@ def report(
             _cell(e[f"{m}_mean"], e[f"{m}_ci95"], 0 if m.startswith("difficulty") else 1)
             for m, _, _ in CROSSPLAY_METRICS
         ]
+        if e["note"]:
+            cells = [e["note"]] + [""] * (len(cells) - 1)
         lines.append(
             f"| {label(e['strategy'])} | `{source_label(e['source'])}` | {e['n']} | "
             + " | ".join(cells)
@@ -885,6 +996,11 @@ def report(
         "|---|---|---|---|---|---|---|",
     ]
     for e in drops:
+        if e["note"]:
+            lines.append(
+                f"| {label(e['strategy'])} | `{source_label(e['source'])}` | 0 | {e['note']} | | | |"
+            )
+            continue
         lines.append(
             f"| {label(e['strategy'])} | `{source_label(e['source'])}` | {e['n']} | "
             f"{_cell(e['survival_rate_baseline'], math.nan)} / "
@@ -940,6 +1056,10 @@ def report(
                 for g in GROUPS
             )
             share = "n/a" if not math.isfinite(ev[low]) else f"{100 * ev[low]:.1f} %"
+            note = not_playable(s, src)
+            if note:
+                lines.append(f"| {label(s)} | `{source_label(src)}` | 0 | {note} | | | |")
+                continue
             lines.append(
                 f"| {label(s)} | `{source_label(src)}` | {ev['episodes']} | {ev['people']} | "
                 f"{_cell(ev['mean_health'], math.nan)} | "
