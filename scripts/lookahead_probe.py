@@ -3,10 +3,18 @@
 
     python scripts/lookahead_probe.py --level L4 L5 --episodes 10 --futures 0      # the oracle
     python scripts/lookahead_probe.py --level L4 L5 --episodes 10 --futures 3      # sampled futures
+    python scripts/lookahead_probe.py --level fire-agent:vs-greedy --seed 1000000 --episodes 6 \
+        --future-sources fire-agent      # against a fire agent, rollouts sampling its policy
 
 One CSV row per episode (``--out``, appended; a rerun skips the rows already there) and a table of
 the means and the paired gains with their standard errors. ``--futures 0`` scores every alternative
 on the episode's true future (an upper bound, not a strategy a robot could follow).
+
+Against a trained fire agent (``--level fire-agent:NAME``, played as ``firescape run`` plays it) the
+sampled futures' sources still to come are drawn uniformly at random (``--future-sources uniform``,
+the default) or by the same fire agent, its policy sampled in each rollout wherever a source is due
+(``--future-sources fire-agent``, :class:`firescape.policies.fire_agents.FireAgentSources`): does the
+adversary's fire give the robots anything to foresee? The oracle cannot play a fire agent.
 """
 
 from __future__ import annotations
@@ -25,6 +33,7 @@ FIELDS = [
     "seed",
     "futures",
     "resample_sources",
+    "future_sources",
     "margin",
     "window_s",
     "planner_survival",
@@ -33,44 +42,68 @@ FIELDS = [
     "lookahead_global_health",
     "decisions",
     "overrides",
+    "source_draws",
     "wall_s",
 ]
+FUTURE_SOURCES = ("uniform", "fire-agent")
 # the columns' names in files written before the planner had its own name (it was called greedy)
 LEGACY_FIELDS = {"greedy_survival": "planner_survival", "greedy_global_health": "planner_global_health"}
 
 
-def _episode(job: tuple[str, int, int, bool, float, float]) -> dict[str, object]:
+def _episode(job: tuple[str, int, int, bool, str, float, float]) -> dict[str, object]:
     from firescape.building import default_building
+    from firescape.policies.fire_agent_names import is_fire_agent_level
     from firescape.sim.fire import FireScenario
     from firescape.sim.simulation import Simulation
     from firescape.strategies.lookahead import LookaheadSettings, LookaheadStrategy
     from firescape.strategies.planner import PlannerStrategy
 
-    level, seed, futures, resample_sources, margin, window_s = job
+    level, seed, futures, resample_sources, future_sources, margin, window_s = job
     t0 = time.perf_counter()
-    sim = Simulation(default_building(), fire=FireScenario.from_name(level), robots=True)
     out: dict[str, object] = {
         "level": level,
         "seed": seed,
         "futures": futures,
         "resample_sources": int(resample_sources),
+        "future_sources": future_sources,
         "margin": margin,
         "window_s": window_s,
     }
     settings = LookaheadSettings(
         window_s=window_s, futures=futures, margin=margin, resample_sources=resample_sources
     )
-    for name, strategy in (("planner", PlannerStrategy()), ("lookahead", LookaheadStrategy(settings))):
-        sim.reset(seed)
-        strategy.reset(sim)
-        while not sim.done:
-            strategy.act(sim)
-            sim.advance(max_ticks=strategy.ticks_to_next_act(sim))
-        result = sim.result()
-        out[f"{name}_survival"] = 100.0 * result.survival_rate
-        out[f"{name}_global_health"] = result.global_health
-    out["decisions"] = strategy.decisions
-    out["overrides"] = strategy.overrides_chosen
+    lookahead = LookaheadStrategy(settings)
+    out["source_draws"] = 0
+    if is_fire_agent_level(level):
+        # the episodes as 'firescape run --level fire-agent:NAME' plays them (the env, the agent's
+        # actions sampled from the seed), the lookahead driving the robots in place of a fresh one
+        from firescape.policies.fire_agents import FireAgentEpisodes
+
+        building = default_building()
+        for name in ("planner", "lookahead"):
+            driver = lookahead if name == "lookahead" else None
+            episodes = FireAgentEpisodes(name, building, level, driver=driver)
+            sampler = None
+            if driver is not None and future_sources == "fire-agent":
+                sampler = lookahead.source_sampler = episodes.source_sampler()
+            result, _ = episodes.play(seed)
+            out[f"{name}_survival"] = 100.0 * result.survival_rate
+            out[f"{name}_global_health"] = result.global_health
+            if sampler is not None:
+                out["source_draws"] = sampler.calls
+    else:
+        sim = Simulation(default_building(), fire=FireScenario.from_name(level), robots=True)
+        for name, strategy in (("planner", PlannerStrategy()), ("lookahead", lookahead)):
+            sim.reset(seed)
+            strategy.reset(sim)
+            while not sim.done:
+                strategy.act(sim)
+                sim.advance(max_ticks=strategy.ticks_to_next_act(sim))
+            result = sim.result()
+            out[f"{name}_survival"] = 100.0 * result.survival_rate
+            out[f"{name}_global_health"] = result.global_health
+    out["decisions"] = lookahead.decisions
+    out["overrides"] = lookahead.overrides_chosen
     out["wall_s"] = round(time.perf_counter() - t0, 1)
     return out
 
@@ -114,15 +147,35 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--futures", type=int, default=3, help="sampled futures per alternative; 0: the true one")
     ap.add_argument("--keep-sources", action="store_true", help="sampled futures keep the level's sources")
+    ap.add_argument(
+        "--future-sources",
+        choices=FUTURE_SOURCES,
+        default="uniform",
+        help="against a fire agent (--level fire-agent:NAME): the sampled futures' sources to come at "
+        "random cells (uniform) or sampled from the same fire agent in each rollout (fire-agent)",
+    )
     ap.add_argument("--margin", type=float, default=0.0, help="score points an alternative must gain")
     ap.add_argument("--window", type=float, default=10.0, help="seconds a choice is held")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--out", type=Path, default=None, help="CSV of one row per episode (appended)")
     args = ap.parse_args(argv)
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+    agents = [level.startswith("fire-agent:") for level in args.level]
+    if any(agents) and args.futures == 0:
+        ap.error("--futures 0 (the oracle) needs the fire's future, which a fire agent does not give")
+    if args.future_sources == "fire-agent" and not all(agents):
+        ap.error("--future-sources fire-agent needs every --level to be a fire agent (fire-agent:NAME)")
 
     def key(level: str, seed: int) -> tuple:
-        return (level, seed, args.futures, int(not args.keep_sources), args.margin, args.window)
+        return (
+            level,
+            seed,
+            args.futures,
+            int(not args.keep_sources),
+            args.future_sources,
+            args.margin,
+            args.window,
+        )
 
     done: dict[tuple, dict[str, object]] = {}
     if args.out is not None and args.out.exists():
@@ -131,11 +184,12 @@ def main(argv: list[str] | None = None) -> int:
                 raw = {LEGACY_FIELDS.get(k, k): v for k, v in read.items()}
                 if None in raw.values() or not raw.get("wall_s"):
                     continue  # a row cut short by an interruption
+                raw["future_sources"] = raw.get("future_sources") or "uniform"  # rows from before the option
                 k = (raw["level"], int(raw["seed"]), int(raw["futures"]), int(raw["resample_sources"]))
-                k = (*k, float(raw["margin"]), float(raw["window_s"]))
+                k = (*k, raw["future_sources"], float(raw["margin"]), float(raw["window_s"]))
                 done[k] = raw
     jobs = [
-        (level, seed, args.futures, not args.keep_sources, args.margin, args.window)
+        (level, seed, args.futures, not args.keep_sources, args.future_sources, args.margin, args.window)
         for level in args.level
         for seed in range(args.seed, args.seed + args.episodes)
         if key(level, seed) not in done

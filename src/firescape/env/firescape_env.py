@@ -422,11 +422,43 @@ class FirescapeEnv(ParallelEnv):
 
     # ------------------------------------------------------------------ actions
     def _place_fire(self, floor: int, pos: tuple[float, float]) -> None:
-        width, depth = self._extent
-        x, y = (pos[0] + 1.0) * 0.5 * width, (pos[1] + 1.0) * 0.5 * depth
-        placement = self.sim.place_fire(floor, min(x, width - 1e-6), min(y, depth - 1e-6))
+        placement = self.sim.place_fire(floor, *self._fire_position_m(pos))
         if placement.outcome != PlacementOutcome.PLACED:
             self._pending[self._row["fire"], 1] += self.weights.fire_invalid
+
+    def _fire_position_m(self, pos: tuple[float, float]) -> tuple[float, float]:
+        """A fire action's position ([-1, 1] over the floor) in metres, as it is placed."""
+        width, depth = self._extent
+        x, y = (pos[0] + 1.0) * 0.5 * width, (pos[1] + 1.0) * 0.5 * depth
+        return min(x, width - 1e-6), min(y, depth - 1e-6)
+
+    def fire_request(self, action: Any) -> tuple[int, float, float]:
+        """The ``(floor, x_m, y_m)`` that the fire action ``action`` asks ``place_fire`` for, as
+        ``step`` places it (the action checked as ``step`` checks it)."""
+        floor = _discrete("fire", action, "floor", self.n_floors)
+        return (floor, *self._fire_position_m(_vector("fire", action, "position", 2)))
+
+    def fire_observation(self, sim: Simulation | None = None) -> dict[str, np.ndarray]:
+        """The fire agent's observation (``grid``, ``vector``) of ``sim``: by default of this env's own
+        simulation (what ``step`` gives the fire agent now), or of another simulation of the same
+        building and settings, e.g. a fork of it in a lookahead's rollout."""
+        sim = self.sim if sim is None else sim
+        grid = self._static_grid.copy()
+        fill_flame_grid(grid[:, 1], sim.burning, self._grid_index)
+        return {"grid": grid, "vector": self._world_vector(sim)}
+
+    def set_robot_driver(self, driver: Any) -> None:
+        """Drive the robots with ``driver`` (a scripted strategy object, e.g. a lookahead with settings
+        of its own) in place of the fresh one that ``robot_driver`` named: from the next ``reset``.
+        Only on an env built with a ``robot_driver`` that has the same ``robots_present``."""
+        if self._driver is None:
+            raise ValueError("set_robot_driver: this env has no robot_driver (its robots are agents)")
+        if bool(driver.robots_present) != bool(self._driver.robots_present):
+            raise ValueError(
+                f"set_robot_driver: {type(driver).__name__} has robots_present={driver.robots_present}, "
+                f"the env was built for {self._driver.robots_present}"
+            )
+        self._driver = driver
 
     # ------------------------------------------------------------------ observations
     def _grid_mapping(self) -> tuple[np.ndarray, np.ndarray]:
@@ -447,17 +479,26 @@ class FirescapeEnv(ParallelEnv):
         fill_flame_grid(out, self.sim.burning, self._grid_index)
         return out
 
-    def _world_vector(self) -> np.ndarray:
-        sim = self.sim
-        if len(sim.sources) != self._sources_seen:
-            # the source block changes only when a source is placed
-            nf, slots = self.n_floors, self._source_slots
-            width, depth = float(self._scale[0]), float(self._scale[1])
-            self._source_block = np.zeros((slots, 4))
-            for k, p in enumerate(sim.sources[:slots]):
-                floor = (float(p.floor) / max(1, nf - 1)) * 2.0 - 1.0 if nf > 1 else 0.0
-                self._source_block[k] = ((p.x_m / width) * 2 - 1, (p.y_m / depth) * 2 - 1, floor, 1.0)
-            self._sources_seen = len(sim.sources)
+    def _source_block_of(self, sim: Simulation) -> np.ndarray:
+        """The observation's block of placed sources: (x, y, floor, 1) per slot, scaled to [-1, 1]."""
+        nf, slots = self.n_floors, self._source_slots
+        width, depth = float(self._scale[0]), float(self._scale[1])
+        block = np.zeros((slots, 4))
+        for k, p in enumerate(sim.sources[:slots]):
+            floor = (float(p.floor) / max(1, nf - 1)) * 2.0 - 1.0 if nf > 1 else 0.0
+            block[k] = ((p.x_m / width) * 2 - 1, (p.y_m / depth) * 2 - 1, floor, 1.0)
+        return block
+
+    def _world_vector(self, sim: Simulation | None = None) -> np.ndarray:
+        if sim is None or sim is self.sim:
+            sim = self.sim
+            if len(sim.sources) != self._sources_seen:
+                # the source block changes only when a source is placed
+                self._source_block = self._source_block_of(sim)
+                self._sources_seen = len(sim.sources)
+            block = self._source_block
+        else:  # another simulation (a fork): its own block, the cache left alone
+            block = self._source_block_of(sim)
         out = np.empty(self._world_dim, dtype=np.float32)
         fill_world_vector(
             out,
@@ -469,7 +510,7 @@ class FirescapeEnv(ParallelEnv):
             sim.people_team,
             sim.t_s,
             sim.config.max_duration_s,
-            self._source_block,
+            block,
             sim.burning,
             float(self._scale[0]),
             float(self._scale[1]),

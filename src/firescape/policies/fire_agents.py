@@ -19,6 +19,10 @@ source times (``SimConfig.first_fire_s``, every ``fire_interval_s``, ``fire_sour
 its training. Its observation must have the shape it was trained on (same building, head count,
 source slots and grid size); any other is refused, naming its file.
 
+:class:`FireAgentSources` lends a fire agent to a lookahead's rollouts
+(:class:`~firescape.strategies.lookahead.SourceSampler`): each rollout samples the agent's policy
+wherever a source is due in it, so the rollouts foresee that agent's fire.
+
 ``shipped_fire_agent_dir()`` is the package's ``data/fire_agents/`` unless ``FIRESCAPE_FIRE_AGENT_DIR``
 names another folder (tests). The shipped names are the folders that hold a ``fire_agent.pt``.
 """
@@ -61,6 +65,7 @@ CARD_MD_FILE = "card.md"
 __all__ = [
     "FIRE_AGENT_PREFIX",
     "FireAgentEpisodes",
+    "FireAgentSources",
     "fire_agent_scenario",
     "is_fire_agent_level",
     "load_fire_agent_card",
@@ -150,7 +155,9 @@ _IDLE_FIRE = {"floor": 0, "position": np.zeros(2, dtype=np.float32)}  # sent whi
 
 
 class FireAgentEpisodes:
-    """A scripted strategy against a fire agent on one run's env: ``play(seed)`` plays one episode."""
+    """A scripted strategy against a fire agent on one run's env: ``play(seed)`` plays one episode.
+    ``driver``: a strategy object that drives the robots in place of a fresh ``strategy`` by name (a
+    lookahead with settings of its own, say; ``strategy`` must name one with the same robots)."""
 
     def __init__(
         self,
@@ -161,6 +168,7 @@ class FireAgentEpisodes:
         population: int | None = None,
         config: SimConfig | None = None,
         reward: str = "optimized",
+        driver: Any | None = None,
     ) -> None:
         self.strategy = strategy
         self.level = level
@@ -178,8 +186,14 @@ class FireAgentEpisodes:
         )
         self.env = FirescapeEnv(env_config)
         check_fire_shape(agent, self.env, level)
+        if driver is not None:
+            self.env.set_robot_driver(driver)
         self.player = FireAgentPlayer(agent, deterministic=deterministic)
         self.n_people = self.env.sim.n_people
+
+    def source_sampler(self) -> FireAgentSources:
+        """This fire agent as a lookahead's source sampler (:class:`FireAgentSources`), on this env."""
+        return FireAgentSources(self.agent, self.env, deterministic=self.player.deterministic)
 
     def play(self, seed: int):
         """Play one episode; returns ``(EpisodeResult, group_return)``."""
@@ -211,6 +225,23 @@ class FireAgentEpisodes:
         episode = next((m for m in map(episode_metrics, infos.values()) if m is not None), None)
         group_return = float(episode["group_return"]) if episode is not None else float(env._group_return)
         return env.sim.result(), group_return
+
+
+class FireAgentSources:
+    """A fire agent placing the sources of a lookahead's rollouts (a ``SourceSampler``): called with
+    a rollout's fork and a seed, it samples the agent's policy on the fork's ``fire`` observation
+    (``env.fire_observation``) with a generator seeded from that seed, and returns the cell asked
+    for, as the env would place it; ``deterministic``: the agent's most likely action instead."""
+
+    def __init__(self, agent: LoadedFireAgent, env: FirescapeEnv, *, deterministic: bool = False) -> None:
+        self.env = env
+        self.player = FireAgentPlayer(agent, deterministic=deterministic)
+        self.calls = 0  # sources placed, over all rollouts
+
+    def __call__(self, sim: Any, seed: int) -> tuple[int, float, float]:
+        self.player.reset(seed)
+        self.calls += 1
+        return self.env.fire_request(self.player.act(self.env.fire_observation(sim)))
 
 
 def hook_recorder(sim: Any, sample_every_ticks: int) -> TraceRecorder:

@@ -20,11 +20,17 @@ episode's seed and the tick: what a planner that knows the building, the people 
 not the future, can do. With ``resample_sources`` off, a level's sources still to come stay where the
 level puts them (a planner that knows the level file but not how the fire spreads); ``margin`` asks an
 alternative to beat the best so far by more than that many score points, against choosing by noise.
+
+Against external fire (a fire agent's) a sampled future draws the sources still to come at random
+valid cells; with a ``source_sampler`` (:class:`SourceSampler`, given by a caller above this layer,
+e.g. a trained fire agent's policy sampled in each rollout) each rollout asks it instead wherever a
+source is due, so the rollouts foresee that fire, not a uniform one.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -47,8 +53,19 @@ class LookaheadSettings:
     resample_sources: bool = True  # sampled futures draw a level's sources still to come anew
 
 
+class SourceSampler(Protocol):
+    """Where a rollout's fire source goes, for external fire: called whenever a source is due in
+    a rollout of a sampled future."""
+
+    def __call__(self, sim: Simulation, seed: int) -> tuple[int, float, float]:
+        """``(floor, x_m, y_m)`` asked for the source due now on ``sim`` (a rollout's fork; an invalid
+        cell goes where the simulator puts it), its random draws made from ``seed``."""
+        ...
+
+
 class LookaheadStrategy:
-    """The planner's robots that, every window, try alternatives by rollouts and keep the best."""
+    """The planner's robots that, every window, try alternatives by rollouts and keep the best;
+    ``source_sampler``: who places external fire's sources in the rollouts (default: random cells)."""
 
     name = "lookahead"
     robots_present = True
@@ -58,8 +75,10 @@ class LookaheadStrategy:
         settings: LookaheadSettings | None = None,
         planner: PlannerSettings | None = None,
         rollout_planner: PlannerSettings | None = None,
+        source_sampler: SourceSampler | None = None,
     ) -> None:
         self.settings = settings or LookaheadSettings()
+        self.source_sampler = source_sampler
         if self.settings.window_s <= 0 or self.settings.futures < 0 or self.settings.fetch_candidates < 0:
             raise ValueError(
                 f"LookaheadSettings: window_s must be > 0 and the counts >= 0, got {self.settings}"
@@ -77,10 +96,19 @@ class LookaheadStrategy:
         """Whether the rollouts need the fire's sources still to come from the simulation itself
         (the true future, or a level's sources kept): such robots cannot play against external
         fire (a fire agent, a worst-case search), whose sources are chosen as the episode goes."""
-        return self.settings.futures == 0 or not self.settings.resample_sources
+        if self.settings.futures == 0:
+            return True
+        return not self.settings.resample_sources and self.source_sampler is None
 
     def reset(self, sim: Simulation) -> None:
-        if sim.fire.mode == FireMode.EXTERNAL and self.needs_fire_future:
+        external = sim.fire.mode == FireMode.EXTERNAL
+        if self.source_sampler is not None and not (external and self.settings.futures):
+            raise ValueError(
+                f"{self.name}: a source sampler places external fire's sources (a fire agent's) in sampled "
+                f"futures; this episode's fire is {sim.fire.mode.name.lower()} with "
+                f"{self.settings.futures} futures"
+            )
+        if external and self.needs_fire_future:
             raise ValueError(
                 f"{self.name}: against external fire (a fire agent) the sources still to come are not "
                 "known, so rollouts on the true future (lookahead-oracle) or with the sources kept cannot be "
@@ -148,16 +176,32 @@ class LookaheadStrategy:
             if self._rollout_planner is not None:
                 planner.settings = self._rollout_planner
             if seed is not None:
-                fork.resample_future(seed, sources=self.settings.resample_sources)
+                # with a sampler the fork stays external: the sampler places its sources below
+                sampled = self.source_sampler is not None
+                fork.resample_future(seed, sources=self.settings.resample_sources and not sampled)
             while not fork.done and fork.tick < until_tick:
+                self._place_due(fork, seed)
                 _act(fork, planner, chosen)
                 fork.advance(max_ticks=min(planner.ticks_to_next_act(fork), until_tick - fork.tick))
             while not fork.done:
+                self._place_due(fork, seed)
                 planner.act(fork)
                 fork.advance(max_ticks=planner.ticks_to_next_act(fork))
             result = fork.result()
             total += 100.0 * result.survival_rate + result.global_health
         return total / max(1, len(futures))
+
+    def _place_due(self, fork: Simulation, future: int | None) -> None:
+        """The sources due now on a rollout's ``fork``, placed where the source sampler says (its
+        draws seeded from the future's seed, the tick and the source's place in the tick)."""
+        if self.source_sampler is None or future is None:
+            return
+        k = 0
+        while fork.fire_due:
+            seed = int(np.random.SeedSequence([future, fork.tick, k, 0x50C]).generate_state(1)[0])
+            floor, x_m, y_m = self.source_sampler(fork, seed)
+            fork.place_fire(floor, x_m, y_m)
+            k += 1
 
 
 def _act(sim: Simulation, planner: PlannerStrategy, chosen: dict[int, _Target]) -> None:
