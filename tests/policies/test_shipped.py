@@ -184,7 +184,7 @@ def test_reevaluating_a_card_replays_its_evaluation_and_keeps_the_one_before(shi
     before = load_card("rlr-b")
     data = (tmp_path / "rlr-b" / "policy.pt").read_bytes()
     first = SELECTION_SEEDS.start + 1  # another seed than the card's, so the rows must change
-    reevaluate_policy("rlr-b", seed=first, progress=False)
+    reevaluate_policy("rlr-b", episodes=1, seed=first, progress=False)
     after = load_card("rlr-b")
     assert (tmp_path / "rlr-b" / "policy.pt").read_bytes() == data
     assert after["earlier_evaluations"][-1]["evaluation"] == before["evaluation"]
@@ -204,7 +204,7 @@ def test_reevaluating_a_card_replays_its_evaluation_and_keeps_the_one_before(shi
         assert card[row["strategy"]]["survival_pct"] == pytest.approx(100 * row["survival_rate"], abs=1e-3)
         assert card[row["strategy"]]["global_health"] == pytest.approx(row["global_health"], abs=1e-3)
     assert "### Earlier evaluation" in (tmp_path / "rlr-b" / "card.md").read_text()
-    reevaluate_policy("rlr-b", progress=False)  # the card's own seed now: the earlier ones pile up
+    reevaluate_policy("rlr-b", episodes=1, progress=False)  # the earlier evaluations pile up
     assert len(load_card("rlr-b")["earlier_evaluations"]) == 2
 
 
@@ -215,10 +215,10 @@ def test_reevaluating_refuses_a_policy_file_that_is_not_the_cards(shipped, tmp_p
     card_before = (tmp_path / "rlr-b" / "card.yaml").read_text()
     (tmp_path / "rlr-b" / "policy.pt").write_bytes(b"not the card's policy")
     with pytest.raises(ShipError, match="sha256"):
-        reevaluate_policy("rlr-b", progress=False)
+        reevaluate_policy("rlr-b", episodes=1, progress=False)
     assert (tmp_path / "rlr-b" / "card.yaml").read_text() == card_before
     with pytest.raises(ShipError, match="'greedy': expected one of"):
-        reevaluate_policy("greedy", progress=False)
+        reevaluate_policy("greedy", episodes=1, progress=False)
 
 
 def test_shipping_refuses_an_unknown_name_and_a_folder_that_is_no_run(shipped, tmp_path):

@@ -452,20 +452,22 @@ def _add_reevaluate_policy_parser(sub) -> None:
         help="play a shipped policy's card evaluation again on this checkout's world and update its card",
         description=(
             "A shipped policy's card holds its evaluation beside none, greedy and planner at the commit it "
-            "was evaluated at. After a change of the world, this plays that evaluation again (the card's "
-            "levels, episodes and first seed unless given), replaces the card's rows and evaluated_at_commit,"
-            " and keeps the evaluation before under earlier_evaluations. The policy file is not touched."
+            "was evaluated at. After a change of the world, this plays the evaluation again on the card's "
+            "levels (on the selection seeds, as ship-policy does), replaces the card's rows and "
+            "evaluated_at_commit, and keeps the evaluation before under earlier_evaluations. The policy "
+            "file is not touched."
         ),
     )
     reeval.add_argument("names", nargs="+", metavar="NAME", help="shipped policies (e.g. rlr-o-clone arlr-b)")
     reeval.add_argument(
-        "--eval-episodes", type=_positive_int, metavar="N", help="episodes per cell (default: the card's)"
+        "--eval-episodes", type=_positive_int, default=20, metavar="N", help="episodes per cell (default: 20)"
     )
     reeval.add_argument(
         "--seed",
         type=_non_negative_int,
+        default=SELECTION_SEEDS.start,
         metavar="S",
-        help="first seed (default: the card's, the selection seeds)",
+        help=f"first seed (default: {SELECTION_SEEDS.start}, the selection seeds)",
     )
     reeval.add_argument(
         "--workers", type=_positive_int, default=1, metavar="K", help="processes (default: 1)"

@@ -419,8 +419,8 @@ def ship_policy(
 def reevaluate_policy(
     name: str,
     *,
-    episodes: int | None = None,
-    seed: int | None = None,
+    episodes: int = 20,
+    seed: int = SELECTION_SEEDS.start,
     workers: int = 1,
     progress: bool = True,
 ) -> Path:
@@ -428,7 +428,9 @@ def reevaluate_policy(
 
     A policy stays as it was trained; the world it is played in may change after it shipped (the card's
     ``evaluated_at_commit`` says which world its numbers are of). The evaluation is run as
-    ``ship-policy`` ran it (the card's levels; its episodes and first seed unless given), its rows and
+    ``ship-policy`` runs it (the card's levels; ``episodes`` and the first ``seed`` as ``ship-policy``'s
+    defaults, 20 from the first selection seed, unless given: a card is for choosing, so it is played
+    on the selection seeds even where an older card was played on the table seeds), its rows and
     ``evaluated_at_commit`` replaced, and the evaluation before kept in ``earlier_evaluations``
     (newest last, with ``replaced_at``). The policy file is not touched; its bytes must match the
     card's sha256 (ShipError otherwise). Returns the policy's folder."""
@@ -441,8 +443,6 @@ def reevaluate_policy(
     if hashlib.sha256(data).hexdigest() != card.get("policy", {}).get("sha256"):
         raise ShipError(f"{path}: its sha256 is not the one in {path.with_name(CARD_FILE)}; ship it again")
     before = card["evaluation"]
-    episodes = int(before["episodes"]) if episodes is None else int(episodes)
-    seed = int(before["seed"]) if seed is None else int(seed)
     policy = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
     with tempfile.TemporaryDirectory(prefix="firescape-reeval-") as tmp:
         probe = Path(tmp) / f"{canonical}.pt"
@@ -467,8 +467,8 @@ def reevaluate_policy(
         }
     )
     card["evaluation"] = {
-        "episodes": episodes,
-        "seed": seed,
+        "episodes": int(episodes),
+        "seed": int(seed),
         "levels": list(before["levels"]),
         "sampled": True,
         "rows": rows,
