@@ -162,7 +162,7 @@ training:
     torch_threads: 1
     update_threads: 1
 commit: 76285e2750656d9d0edc2f4a8e8e216850578f50
-evaluated_at_commit: 76285e2750656d9d0edc2f4a8e8e216850578f50
+evaluated_at_commit: 2a3995bd95797834431593a56fcbaeaf3eca7f7f
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v4990-x86_64-with-glibc2.36
@@ -172,7 +172,7 @@ machine:
   - vm
 evaluation:
   episodes: 20
-  seed: 0
+  seed: 1000000
   levels:
   - L1
   - L2
@@ -184,106 +184,260 @@ evaluation:
   - strategy: none
     level: L1
     n: 20
-    survival_pct: 92.083
-    survival_pct_sem: 0.887
-    global_health: 52.623
-    global_health_sem: 0.81
+    survival_pct: 94.5
+    survival_pct_sem: 0.652
+    global_health: 54.182
+    global_health_sem: 0.762
   - strategy: none
     level: L2
     n: 20
-    survival_pct: 90.083
-    survival_pct_sem: 0.779
-    global_health: 51.269
-    global_health_sem: 0.601
+    survival_pct: 91.0
+    survival_pct_sem: 0.9
+    global_health: 53.124
+    global_health_sem: 0.766
   - strategy: none
     level: L3
     n: 20
-    survival_pct: 67.167
-    survival_pct_sem: 1.128
-    global_health: 37.86
-    global_health_sem: 0.516
+    survival_pct: 69.917
+    survival_pct_sem: 1.015
+    global_health: 39.827
+    global_health_sem: 0.729
   - strategy: none
     level: L4
     n: 20
-    survival_pct: 55.25
-    survival_pct_sem: 1.083
-    global_health: 36.855
-    global_health_sem: 0.703
+    survival_pct: 53.75
+    survival_pct_sem: 1.585
+    global_health: 36.679
+    global_health_sem: 0.957
   - strategy: none
     level: L5
     n: 20
-    survival_pct: 47.0
-    survival_pct_sem: 2.384
-    global_health: 31.31
-    global_health_sem: 1.464
+    survival_pct: 42.167
+    survival_pct_sem: 2.016
+    global_health: 29.446
+    global_health_sem: 1.416
+  - strategy: greedy
+    level: L1
+    n: 20
+    survival_pct: 95.333
+    survival_pct_sem: 0.721
+    global_health: 56.887
+    global_health_sem: 0.839
+  - strategy: greedy
+    level: L2
+    n: 20
+    survival_pct: 93.917
+    survival_pct_sem: 0.899
+    global_health: 56.575
+    global_health_sem: 0.668
+  - strategy: greedy
+    level: L3
+    n: 20
+    survival_pct: 64.667
+    survival_pct_sem: 0.91
+    global_health: 38.707
+    global_health_sem: 0.622
+  - strategy: greedy
+    level: L4
+    n: 20
+    survival_pct: 63.167
+    survival_pct_sem: 1.71
+    global_health: 42.648
+    global_health_sem: 1.04
+  - strategy: greedy
+    level: L5
+    n: 20
+    survival_pct: 54.0
+    survival_pct_sem: 1.823
+    global_health: 36.392
+    global_health_sem: 1.376
   - strategy: planner
     level: L1
     n: 20
-    survival_pct: 96.667
-    survival_pct_sem: 0.605
-    global_health: 57.614
-    global_health_sem: 0.604
+    survival_pct: 95.667
+    survival_pct_sem: 0.656
+    global_health: 57.603
+    global_health_sem: 0.727
   - strategy: planner
     level: L2
     n: 20
-    survival_pct: 95.25
-    survival_pct_sem: 0.891
-    global_health: 55.783
-    global_health_sem: 0.755
+    survival_pct: 95.917
+    survival_pct_sem: 0.622
+    global_health: 57.546
+    global_health_sem: 0.583
   - strategy: planner
     level: L3
     n: 20
-    survival_pct: 71.833
-    survival_pct_sem: 1.367
-    global_health: 39.205
-    global_health_sem: 0.619
+    survival_pct: 74.25
+    survival_pct_sem: 1.316
+    global_health: 41.85
+    global_health_sem: 0.873
   - strategy: planner
     level: L4
     n: 20
-    survival_pct: 64.167
-    survival_pct_sem: 1.365
-    global_health: 42.687
-    global_health_sem: 0.829
+    survival_pct: 64.417
+    survival_pct_sem: 1.391
+    global_health: 43.272
+    global_health_sem: 0.867
   - strategy: planner
     level: L5
     n: 20
-    survival_pct: 55.75
-    survival_pct_sem: 1.985
-    global_health: 36.453
-    global_health_sem: 1.278
+    survival_pct: 54.75
+    survival_pct_sem: 1.835
+    global_health: 36.96
+    global_health_sem: 1.412
   - strategy: arlr-o-clone
     level: L1
     n: 20
-    survival_pct: 97.0
-    survival_pct_sem: 0.462
-    global_health: 56.682
-    global_health_sem: 0.582
+    survival_pct: 97.417
+    survival_pct_sem: 0.505
+    global_health: 57.359
+    global_health_sem: 0.653
   - strategy: arlr-o-clone
     level: L2
     n: 20
-    survival_pct: 94.25
-    survival_pct_sem: 0.678
-    global_health: 55.052
-    global_health_sem: 0.751
+    survival_pct: 94.833
+    survival_pct_sem: 0.744
+    global_health: 56.735
+    global_health_sem: 0.75
   - strategy: arlr-o-clone
     level: L3
     n: 20
-    survival_pct: 71.417
-    survival_pct_sem: 1.293
-    global_health: 38.914
-    global_health_sem: 0.53
+    survival_pct: 74.25
+    survival_pct_sem: 1.327
+    global_health: 41.252
+    global_health_sem: 0.783
   - strategy: arlr-o-clone
     level: L4
     n: 20
-    survival_pct: 65.583
-    survival_pct_sem: 1.406
-    global_health: 42.834
-    global_health_sem: 0.765
+    survival_pct: 63.917
+    survival_pct_sem: 1.321
+    global_health: 42.039
+    global_health_sem: 1.001
   - strategy: arlr-o-clone
     level: L5
     n: 20
-    survival_pct: 57.25
-    survival_pct_sem: 2.333
-    global_health: 36.488
-    global_health_sem: 1.566
+    survival_pct: 53.5
+    survival_pct_sem: 1.953
+    global_health: 36.075
+    global_health_sem: 1.526
 shipped_at: '2026-12-22T06:59:25+00:00'
+earlier_evaluations:
+- evaluated_at_commit: 76285e2750656d9d0edc2f4a8e8e216850578f50
+  replaced_at: '2026-12-24T08:44:38+00:00'
+  evaluation:
+    episodes: 20
+    seed: 0
+    levels:
+    - L1
+    - L2
+    - L3
+    - L4
+    - L5
+    sampled: true
+    rows:
+    - strategy: none
+      level: L1
+      n: 20
+      survival_pct: 92.083
+      survival_pct_sem: 0.887
+      global_health: 52.623
+      global_health_sem: 0.81
+    - strategy: none
+      level: L2
+      n: 20
+      survival_pct: 90.083
+      survival_pct_sem: 0.779
+      global_health: 51.269
+      global_health_sem: 0.601
+    - strategy: none
+      level: L3
+      n: 20
+      survival_pct: 67.167
+      survival_pct_sem: 1.128
+      global_health: 37.86
+      global_health_sem: 0.516
+    - strategy: none
+      level: L4
+      n: 20
+      survival_pct: 55.25
+      survival_pct_sem: 1.083
+      global_health: 36.855
+      global_health_sem: 0.703
+    - strategy: none
+      level: L5
+      n: 20
+      survival_pct: 47.0
+      survival_pct_sem: 2.384
+      global_health: 31.31
+      global_health_sem: 1.464
+    - strategy: planner
+      level: L1
+      n: 20
+      survival_pct: 96.667
+      survival_pct_sem: 0.605
+      global_health: 57.614
+      global_health_sem: 0.604
+    - strategy: planner
+      level: L2
+      n: 20
+      survival_pct: 95.25
+      survival_pct_sem: 0.891
+      global_health: 55.783
+      global_health_sem: 0.755
+    - strategy: planner
+      level: L3
+      n: 20
+      survival_pct: 71.833
+      survival_pct_sem: 1.367
+      global_health: 39.205
+      global_health_sem: 0.619
+    - strategy: planner
+      level: L4
+      n: 20
+      survival_pct: 64.167
+      survival_pct_sem: 1.365
+      global_health: 42.687
+      global_health_sem: 0.829
+    - strategy: planner
+      level: L5
+      n: 20
+      survival_pct: 55.75
+      survival_pct_sem: 1.985
+      global_health: 36.453
+      global_health_sem: 1.278
+    - strategy: arlr-o-clone
+      level: L1
+      n: 20
+      survival_pct: 97.0
+      survival_pct_sem: 0.462
+      global_health: 56.682
+      global_health_sem: 0.582
+    - strategy: arlr-o-clone
+      level: L2
+      n: 20
+      survival_pct: 94.25
+      survival_pct_sem: 0.678
+      global_health: 55.052
+      global_health_sem: 0.751
+    - strategy: arlr-o-clone
+      level: L3
+      n: 20
+      survival_pct: 71.417
+      survival_pct_sem: 1.293
+      global_health: 38.914
+      global_health_sem: 0.53
+    - strategy: arlr-o-clone
+      level: L4
+      n: 20
+      survival_pct: 65.583
+      survival_pct_sem: 1.406
+      global_health: 42.834
+      global_health_sem: 0.765
+    - strategy: arlr-o-clone
+      level: L5
+      n: 20
+      survival_pct: 57.25
+      survival_pct_sem: 2.333
+      global_health: 36.488
+      global_health_sem: 1.566

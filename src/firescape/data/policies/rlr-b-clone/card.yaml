@@ -162,7 +162,7 @@ training:
     torch_threads: 1
     update_threads: 1
 commit: 3f5f48f894af803ca9eab4c6e361b2f35950b266
-evaluated_at_commit: 3f5f48f894af803ca9eab4c6e361b2f35950b266
+evaluated_at_commit: 2a3995bd95797834431593a56fcbaeaf3eca7f7f
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
@@ -171,8 +171,8 @@ machine:
   hosts:
   - vm
 evaluation:
-  episodes: 10
-  seed: 0
+  episodes: 20
+  seed: 1000000
   levels:
   - L1
   - L2
@@ -183,107 +183,261 @@ evaluation:
   rows:
   - strategy: none
     level: L1
-    n: 10
-    survival_pct: 92.333
-    survival_pct_sem: 1.272
-    global_health: 52.739
-    global_health_sem: 1.023
+    n: 20
+    survival_pct: 94.5
+    survival_pct_sem: 0.652
+    global_health: 54.182
+    global_health_sem: 0.762
   - strategy: none
     level: L2
-    n: 10
-    survival_pct: 90.5
-    survival_pct_sem: 0.862
-    global_health: 51.903
-    global_health_sem: 0.842
+    n: 20
+    survival_pct: 91.0
+    survival_pct_sem: 0.9
+    global_health: 53.124
+    global_health_sem: 0.766
   - strategy: none
     level: L3
-    n: 10
-    survival_pct: 66.833
-    survival_pct_sem: 2.1
-    global_health: 38.192
-    global_health_sem: 0.903
+    n: 20
+    survival_pct: 69.917
+    survival_pct_sem: 1.015
+    global_health: 39.827
+    global_health_sem: 0.729
   - strategy: none
     level: L4
-    n: 10
-    survival_pct: 54.833
-    survival_pct_sem: 1.371
-    global_health: 37.115
-    global_health_sem: 1.036
+    n: 20
+    survival_pct: 53.75
+    survival_pct_sem: 1.585
+    global_health: 36.679
+    global_health_sem: 0.957
   - strategy: none
     level: L5
-    n: 10
-    survival_pct: 46.833
-    survival_pct_sem: 3.877
-    global_health: 31.31
-    global_health_sem: 2.277
-  - strategy: planner
+    n: 20
+    survival_pct: 42.167
+    survival_pct_sem: 2.016
+    global_health: 29.446
+    global_health_sem: 1.416
+  - strategy: greedy
     level: L1
-    n: 10
-    survival_pct: 97.333
-    survival_pct_sem: 0.667
-    global_health: 58.158
-    global_health_sem: 0.67
-  - strategy: planner
-    level: L2
-    n: 10
-    survival_pct: 96.167
-    survival_pct_sem: 0.931
-    global_health: 56.49
-    global_health_sem: 0.961
-  - strategy: planner
-    level: L3
-    n: 10
-    survival_pct: 73.167
-    survival_pct_sem: 1.747
-    global_health: 40.055
-    global_health_sem: 0.865
-  - strategy: planner
-    level: L4
-    n: 10
-    survival_pct: 62.5
-    survival_pct_sem: 1.389
-    global_health: 42.209
-    global_health_sem: 0.849
-  - strategy: planner
-    level: L5
-    n: 10
-    survival_pct: 55.333
-    survival_pct_sem: 2.776
-    global_health: 35.918
-    global_health_sem: 1.842
-  - strategy: rlr-b-clone
-    level: L1
-    n: 10
-    survival_pct: 96.5
-    survival_pct_sem: 0.678
-    global_health: 56.392
-    global_health_sem: 0.972
-  - strategy: rlr-b-clone
-    level: L2
-    n: 10
+    n: 20
     survival_pct: 95.333
-    survival_pct_sem: 0.737
-    global_health: 55.67
-    global_health_sem: 0.943
+    survival_pct_sem: 0.721
+    global_health: 56.887
+    global_health_sem: 0.839
+  - strategy: greedy
+    level: L2
+    n: 20
+    survival_pct: 93.917
+    survival_pct_sem: 0.899
+    global_health: 56.575
+    global_health_sem: 0.668
+  - strategy: greedy
+    level: L3
+    n: 20
+    survival_pct: 64.667
+    survival_pct_sem: 0.91
+    global_health: 38.707
+    global_health_sem: 0.622
+  - strategy: greedy
+    level: L4
+    n: 20
+    survival_pct: 63.167
+    survival_pct_sem: 1.71
+    global_health: 42.648
+    global_health_sem: 1.04
+  - strategy: greedy
+    level: L5
+    n: 20
+    survival_pct: 54.0
+    survival_pct_sem: 1.823
+    global_health: 36.392
+    global_health_sem: 1.376
+  - strategy: planner
+    level: L1
+    n: 20
+    survival_pct: 95.667
+    survival_pct_sem: 0.656
+    global_health: 57.603
+    global_health_sem: 0.727
+  - strategy: planner
+    level: L2
+    n: 20
+    survival_pct: 95.917
+    survival_pct_sem: 0.622
+    global_health: 57.546
+    global_health_sem: 0.583
+  - strategy: planner
+    level: L3
+    n: 20
+    survival_pct: 74.25
+    survival_pct_sem: 1.316
+    global_health: 41.85
+    global_health_sem: 0.873
+  - strategy: planner
+    level: L4
+    n: 20
+    survival_pct: 64.417
+    survival_pct_sem: 1.391
+    global_health: 43.272
+    global_health_sem: 0.867
+  - strategy: planner
+    level: L5
+    n: 20
+    survival_pct: 54.75
+    survival_pct_sem: 1.835
+    global_health: 36.96
+    global_health_sem: 1.412
+  - strategy: rlr-b-clone
+    level: L1
+    n: 20
+    survival_pct: 95.0
+    survival_pct_sem: 0.617
+    global_health: 56.361
+    global_health_sem: 0.638
+  - strategy: rlr-b-clone
+    level: L2
+    n: 20
+    survival_pct: 94.667
+    survival_pct_sem: 0.852
+    global_health: 56.512
+    global_health_sem: 0.649
   - strategy: rlr-b-clone
     level: L3
-    n: 10
-    survival_pct: 62.833
-    survival_pct_sem: 2.109
-    global_health: 37.149
-    global_health_sem: 0.905
+    n: 20
+    survival_pct: 63.917
+    survival_pct_sem: 0.999
+    global_health: 38.346
+    global_health_sem: 0.759
   - strategy: rlr-b-clone
     level: L4
-    n: 10
-    survival_pct: 63.667
-    survival_pct_sem: 2.015
-    global_health: 42.333
-    global_health_sem: 1.156
+    n: 20
+    survival_pct: 64.167
+    survival_pct_sem: 1.277
+    global_health: 42.535
+    global_health_sem: 0.814
   - strategy: rlr-b-clone
     level: L5
-    n: 10
-    survival_pct: 55.333
-    survival_pct_sem: 3.121
-    global_health: 35.963
-    global_health_sem: 1.737
+    n: 20
+    survival_pct: 53.5
+    survival_pct_sem: 1.692
+    global_health: 35.767
+    global_health_sem: 1.196
 shipped_at: '2026-12-17T12:35:26+00:00'
+earlier_evaluations:
+- evaluated_at_commit: 3f5f48f894af803ca9eab4c6e361b2f35950b266
+  replaced_at: '2026-12-24T08:48:31+00:00'
+  evaluation:
+    episodes: 10
+    seed: 0
+    levels:
+    - L1
+    - L2
+    - L3
+    - L4
+    - L5
+    sampled: true
+    rows:
+    - strategy: none
+      level: L1
+      n: 10
+      survival_pct: 92.333
+      survival_pct_sem: 1.272
+      global_health: 52.739
+      global_health_sem: 1.023
+    - strategy: none
+      level: L2
+      n: 10
+      survival_pct: 90.5
+      survival_pct_sem: 0.862
+      global_health: 51.903
+      global_health_sem: 0.842
+    - strategy: none
+      level: L3
+      n: 10
+      survival_pct: 66.833
+      survival_pct_sem: 2.1
+      global_health: 38.192
+      global_health_sem: 0.903
+    - strategy: none
+      level: L4
+      n: 10
+      survival_pct: 54.833
+      survival_pct_sem: 1.371
+      global_health: 37.115
+      global_health_sem: 1.036
+    - strategy: none
+      level: L5
+      n: 10
+      survival_pct: 46.833
+      survival_pct_sem: 3.877
+      global_health: 31.31
+      global_health_sem: 2.277
+    - strategy: planner
+      level: L1
+      n: 10
+      survival_pct: 97.333
+      survival_pct_sem: 0.667
+      global_health: 58.158
+      global_health_sem: 0.67
+    - strategy: planner
+      level: L2
+      n: 10
+      survival_pct: 96.167
+      survival_pct_sem: 0.931
+      global_health: 56.49
+      global_health_sem: 0.961
+    - strategy: planner
+      level: L3
+      n: 10
+      survival_pct: 73.167
+      survival_pct_sem: 1.747
+      global_health: 40.055
+      global_health_sem: 0.865
+    - strategy: planner
+      level: L4
+      n: 10
+      survival_pct: 62.5
+      survival_pct_sem: 1.389
+      global_health: 42.209
+      global_health_sem: 0.849
+    - strategy: planner
+      level: L5
+      n: 10
+      survival_pct: 55.333
+      survival_pct_sem: 2.776
+      global_health: 35.918
+      global_health_sem: 1.842
+    - strategy: rlr-b-clone
+      level: L1
+      n: 10
+      survival_pct: 96.5
+      survival_pct_sem: 0.678
+      global_health: 56.392
+      global_health_sem: 0.972
+    - strategy: rlr-b-clone
+      level: L2
+      n: 10
+      survival_pct: 95.333
+      survival_pct_sem: 0.737
+      global_health: 55.67
+      global_health_sem: 0.943
+    - strategy: rlr-b-clone
+      level: L3
+      n: 10
+      survival_pct: 62.833
+      survival_pct_sem: 2.109
+      global_health: 37.149
+      global_health_sem: 0.905
+    - strategy: rlr-b-clone
+      level: L4
+      n: 10
+      survival_pct: 63.667
+      survival_pct_sem: 2.015
+      global_health: 42.333
+      global_health_sem: 1.156
+    - strategy: rlr-b-clone
+      level: L5
+      n: 10
+      survival_pct: 55.333
+      survival_pct_sem: 3.121
+      global_health: 35.963
+      global_health_sem: 1.737
