@@ -135,7 +135,12 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
     # every default source plays in this release: its fire agents ship
     assert load_robustness_config(shipped).sources == default.sources
     assert load_robustness_config(shipped).strategy_episodes == (("lookahead-oracle", 20),)
-    agents = {"fire-agent:vs-greedy", "fire-agent:vs-planner", "fire-agent:arlr-o-adversary"}
+    agents = {
+        "fire-agent:vs-greedy",
+        "fire-agent:vs-planner",
+        "fire-agent:vs-rlr",
+        "fire-agent:arlr-o-adversary",
+    }
     assert agents <= set(default.sources)
     # a release without the from-scratch rlr: the experiment file is refused as it is read
     monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))

@@ -105,6 +105,7 @@ SOURCES = (
     "L5:drawn",
     "fire-agent:vs-greedy",
     "fire-agent:vs-planner",
+    "fire-agent:vs-rlr",
     "fire-agent:arlr-o-adversary",
     "gwc",
 )
