@@ -7,17 +7,22 @@ strategies:
 - arlr
 - rlr-o-clone
 - arlr-o-clone
+- lookahead-oracle
 sources:
 - random
 - L5
 - L5:drawn
 - fire-agent:vs-greedy
+- fire-agent:vs-planner
+- fire-agent:vs-rlr
 - fire-agent:arlr-o-adversary
 - gwc
 baseline: random
 episodes: 100
 seed: 0
 gwc_episodes: 20
+strategy_episodes:
+  lookahead-oracle: 20
 compare:
 - - arlr
   - rlr
