@@ -223,7 +223,12 @@ def card_markdown(card: dict[str, Any]) -> str:
         "",
         f"Play it with `--level {FIRE_AGENT_PREFIX}{card['name']}`. {card.get('note', '')}".rstrip(),
         "",
-        f"- Trained against: `{card['trained_against']}` (the robots did not learn while it did)",
+        f"- Trained against: `{card['trained_against']}` "
+        + (
+            "(with the robots: both learned at once)"
+            if card["trained_against"] == "co-trained"
+            else "(the robots did not learn while it did)"
+        ),
         f"- Training: {t['env_steps']:,} env steps, {decisions} fire decisions, {t['updates']} PPO "
         f"updates, {t['wall_time_s']} s of wall time (run `{t['run_id']}`, seed {t['seed']})",
         f"- Env: {card['env']}",
