@@ -38,7 +38,8 @@ def test_the_lookahead_probe_pairs_the_oracle_with_the_planner_and_resumes_its_c
     with out.open() as fh:
         rows = list(csv.DictReader(fh))
     assert len(rows) == 1 and rows[0]["level"] == "L3" and int(rows[0]["decisions"]) > 0
-    row = {k: float(v) for k, v in rows[0].items() if k != "level"}
+    assert rows[0]["future_sources"] == "uniform"  # the oracle's rollouts: the level's own future
+    row = {k: float(v) for k, v in rows[0].items() if k not in ("level", "future_sources")}
     # the oracle's bound is on the score it maximises: 100 x survival rate + global health
     assert row["lookahead_survival"] + row["lookahead_global_health"] >= (
         row["planner_survival"] + row["planner_global_health"]
