@@ -262,6 +262,16 @@ def _evaluate(
     return rows
 
 
+def _evaluate_bytes(
+    data: bytes, name: str, policy: dict[str, Any], **evaluation: Any
+) -> list[dict[str, Any]]:
+    """:func:`_evaluate` on a policy file's bytes (written to a temporary file), on the policy's own env."""
+    with tempfile.TemporaryDirectory(prefix="firescape-ship-") as tmp:
+        probe = Path(tmp) / f"{name}.pt"
+        probe.write_bytes(data)
+        return _evaluate(probe, name, dict(policy.get("env", {})), **evaluation)
+
+
 def card_markdown(card: dict[str, Any]) -> str:
     """The card for people to read (``card.md``), made from ``card.yaml``'s dict."""
     tr, ev, m = card["training"], card["evaluation"], card["machine"]
@@ -359,19 +369,9 @@ def ship_policy(
     data, source, policy = _policy_bytes(run)
     step = int(policy.get("step", 0))
     # the evaluation plays the very bytes that will ship
-    with tempfile.TemporaryDirectory(prefix="firescape-ship-") as tmp:
-        probe = Path(tmp) / f"{name}.pt"
-        probe.write_bytes(data)
-        rows = _evaluate(
-            probe,
-            name,
-            dict(policy.get("env", {})),
-            episodes=episodes,
-            levels=levels,
-            seed=seed,
-            workers=workers,
-            progress=progress,
-        )
+    rows = _evaluate_bytes(
+        data, name, policy, episodes=episodes, levels=levels, seed=seed, workers=workers, progress=progress
+    )
     wall_s, sessions, hosts = training_wall_time(run)
     counters = _counters(run, step)
     ckpt_wall_s = counters.pop("checkpoint_wall_time_s", None)
@@ -444,19 +444,16 @@ def reevaluate_policy(
         raise ShipError(f"{path}: its sha256 is not the one in {path.with_name(CARD_FILE)}; ship it again")
     before = card["evaluation"]
     policy = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
-    with tempfile.TemporaryDirectory(prefix="firescape-reeval-") as tmp:
-        probe = Path(tmp) / f"{canonical}.pt"
-        probe.write_bytes(data)
-        rows = _evaluate(
-            probe,
-            canonical,
-            dict(policy.get("env", {})),
-            episodes=episodes,
-            levels=list(before["levels"]),
-            seed=seed,
-            workers=workers,
-            progress=progress,
-        )
+    rows = _evaluate_bytes(
+        data,
+        canonical,
+        policy,
+        episodes=episodes,
+        levels=list(before["levels"]),
+        seed=seed,
+        workers=workers,
+        progress=progress,
+    )
     now = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
     earlier = list(card.get("earlier_evaluations", []))
     earlier.append(
