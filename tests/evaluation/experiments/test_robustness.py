@@ -120,12 +120,14 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
         "planner",
         "rlr",
         "arlr",
+        "rlr-b",
+        "arlr-b",
         "rlr-o-clone",
         "arlr-o-clone",
         "lookahead-oracle",
     )
     assert default.strategy_episodes == (("lookahead-oracle", 20),)
-    assert default.compare == (("arlr", "rlr"), ("arlr-o-clone", "rlr-o-clone"))
+    assert default.compare == (("arlr", "rlr"), ("arlr-b", "rlr-b"), ("arlr-o-clone", "rlr-o-clone"))
     clones = robustness_config_from_dict(
         {"strategies": ["none", "rlr-o-clone", "arlr-o-clone"], "sources": ["random"]}
     )
@@ -140,6 +142,7 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
         "fire-agent:vs-planner",
         "fire-agent:vs-rlr",
         "fire-agent:arlr-o-adversary",
+        "fire-agent:arlr-b-adversary",
     }
     assert agents <= set(default.sources)
     # a release without the from-scratch rlr: the experiment file is refused as it is read

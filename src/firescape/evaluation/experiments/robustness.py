@@ -1,14 +1,14 @@
 """The robustness experiment: does adversarial training make the robots robust (the paper's claim)?
 
-Every strategy (by default ``none``, ``greedy``, ``planner``, the learned ``rlr`` and ``arlr``, trained
-from scratch, the planner's clones ``rlr-o-clone`` and ``arlr-o-clone``, and ``lookahead-oracle``, the
-planner with rollouts on the episode's true future: an upper bound on what robot decisions can add)
-meets every fire source of the config, on the same seeds (paired across strategies and sources by
-seed). A slow strategy's seeds can be capped (``strategy_episodes``, e.g. ``{lookahead-oracle: 20}``:
-seeds ``seed .. seed + 19`` of every source, a prefix of the others'). A strategy that needs the fire's
-future (the oracle) cannot play external fire (a fire agent's or gwc's sources are chosen as the
-episode goes): those cells are not played, and the tables and report say "not playable: the oracle
-needs the fire's future" there. The sources:
+Every strategy (by default ``none``, ``greedy``, ``planner``, the learned ``rlr``, ``arlr``, ``rlr-b``
+and ``arlr-b``, trained from scratch, the planner's clones ``rlr-o-clone`` and ``arlr-o-clone``, and
+``lookahead-oracle``, the planner with rollouts on the episode's true future: an upper bound on what
+robot decisions can add) meets every fire source of the config, on the same seeds (paired across
+strategies and sources by seed). A slow strategy's seeds can be capped (``strategy_episodes``, e.g.
+``{lookahead-oracle: 20}``: seeds ``seed .. seed + 19`` of every source, a prefix of the others'). A
+strategy that needs the fire's future (the oracle) cannot play external fire (a fire agent's or gwc's
+sources are chosen as the episode goes): those cells are not played, and the tables and report say "not
+playable: the oracle needs the fire's future" there. The sources:
 
 - ``random``: sources on random cells (the paper's RLR training fire);
 - levels: ``L3`` (pinned spread) or ``L3:drawn`` (spread drawn per seed), or a level file;
@@ -21,8 +21,8 @@ needs the fire's future" there. The sources:
 
 The drop of a strategy to a source is, per seed, its outcome on ``baseline`` (``random``) minus its
 outcome on the source (positive: the source is harder for it), for survival (percentage points) and
-global health. The claim's test, for each pair ``[a, b]`` of ``compare`` (default ARLR against RLR,
-and ARLR's clone against RLR's) and each source: per seed, a's drop minus b's drop; mean,
+global health. The claim's test, for each pair ``[a, b]`` of ``compare`` (default ARLR against RLR, for
+either reward, and ARLR's clone against RLR's) and each source: per seed, a's drop minus b's drop; mean,
 percentile-bootstrap 95 % interval and the Wilcoxon signed-rank p (SciPy). "a is more robust than b
 there" needs that difference below zero, its interval and p < 0.05 both saying so.
 
@@ -91,6 +91,8 @@ STRATEGIES = (
     "planner",
     "rlr",
     "arlr",
+    "rlr-b",
+    "arlr-b",
     "rlr-o-clone",
     "arlr-o-clone",
     "lookahead-oracle",
@@ -107,6 +109,7 @@ SOURCES = (
     "fire-agent:vs-planner",
     "fire-agent:vs-rlr",
     "fire-agent:arlr-o-adversary",
+    "fire-agent:arlr-b-adversary",
     "gwc",
 )
 # (column, title, scale): the cross-play table's metrics (survival in percent)
@@ -140,7 +143,11 @@ class RobustnessConfig:
     # one); its drops pair on those seeds. A cap at or above a source's seed count caps nothing.
     strategy_episodes: tuple[tuple[str, int], ...] = STRATEGY_EPISODES
     # [a, b]: is a's drop smaller than b's? (the pairs whose strategies are run, unless given)
-    compare: tuple[tuple[str, str], ...] = (("arlr", "rlr"), ("arlr-o-clone", "rlr-o-clone"))
+    compare: tuple[tuple[str, str], ...] = (
+        ("arlr", "rlr"),
+        ("arlr-b", "rlr-b"),
+        ("arlr-o-clone", "rlr-o-clone"),
+    )
     workers: int = 1
     building: str | None = None
     population: int | None = None
