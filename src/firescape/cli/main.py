@@ -295,7 +295,13 @@ def _add_train_fire_parser(sub) -> None:
     )
     tf.add_argument("--seed", type=_non_negative_int, metavar="S", help="override the config's seed")
     tf.add_argument("--num-envs", type=_positive_int, metavar="N", help="override the number of envs")
-    tf.add_argument("--max-steps", type=_positive_int, metavar="N", help="override the number of steps")
+    tf.add_argument(
+        "--max-steps",
+        type=_positive_int,
+        metavar="N",
+        help="override the number of env steps: fire decisions against a scripted strategy, the robots' "
+        "steps (several per fire decision) against a policy",
+    )
     group = tf.add_mutually_exclusive_group()
     group.add_argument(
         "--resume", action="store_true", help="continue an existing run from its newest checkpoint"
