@@ -145,6 +145,16 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
         "fire-agent:arlr-b-adversary",
     }
     assert agents <= set(default.sources)
+    # --strategies without the file's compared pairs: those pairs compare nothing, as a cap caps nothing
+    scripted = load_robustness_config(shipped, strategies=["none", "greedy", "arlr", "rlr"])
+    assert scripted.compare == (("arlr", "rlr"),)
+    assert load_robustness_config(shipped, strategies=["none", "greedy"]).compare == ()
+    with pytest.raises(ExperimentConfigError, match="key 'compare'.*'rlr' is not one of the strategies"):
+        load_robustness_config(shipped, strategies=["none", "greedy"], compare=[["rlr", "greedy"]])
+    # gwc's seed count pairs with the others' only where a gwc source plays
+    assert load_robustness_config(shipped, sources=["random"], episodes=2).gwc_episodes == 40
+    with pytest.raises(ExperimentConfigError, match="key 'gwc_episodes': 40 is more than 'episodes' \\(2\\)"):
+        load_robustness_config(shipped, sources=["random", "gwc"], episodes=2)
     # a release without the from-scratch rlr: the experiment file is refused as it is read
     monkeypatch.setenv(POLICY_DIR_ENV, str(tmp_path))
     refused = r"robustness\.yaml: key 'strategies': strategy 'rlr' \(rlr-o\): no trained policy ships"

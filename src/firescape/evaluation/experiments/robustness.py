@@ -179,8 +179,17 @@ class RobustnessConfig:
 
 
 def load_robustness_config(path: str | os.PathLike[str], **overrides: Any) -> RobustnessConfig:
-    """Read an experiment file strictly (yaml.safe_load); ``overrides`` (not None) win over it."""
-    return robustness_config_from_dict(read_experiment_file(path, "robustness", overrides), where=str(path))
+    """Read an experiment file strictly (yaml.safe_load); ``overrides`` (not None) win over it.
+
+    With ``strategies`` overridden (``--strategies``) and not ``compare``, the file's pairs naming a
+    strategy the override leaves out are dropped, as its caps are: they compare nothing in this run."""
+    data = read_experiment_file(path, "robustness", overrides)
+    pairs = data.get("compare")
+    if "strategies" in overrides and "compare" not in overrides and isinstance(pairs, list):
+        playing = set(_names(str(path), "strategies", overrides["strategies"]))
+        names = [p for p in pairs if isinstance(p, list) and all(isinstance(s, str) for s in p)]
+        data["compare"] = [p for p in pairs if p not in names or set(p) <= playing]  # malformed: refused
+    return robustness_config_from_dict(data, where=str(path))
 
 
 def _names(where: str, key: str, value: Any) -> tuple[str, ...]:
@@ -298,7 +307,8 @@ def robustness_config_from_dict(
                 )
         if a == b:
             raise ExperimentConfigError(f"{where}: key 'compare': a strategy compared with itself ({a})")
-    if config.gwc_episodes is not None and config.gwc_episodes > config.episodes:
+    gwc = any(is_gwc_level(name) for name in config.sources)
+    if gwc and config.gwc_episodes is not None and config.gwc_episodes > config.episodes:
         raise ExperimentConfigError(
             f"{where}: key 'gwc_episodes': {config.gwc_episodes} is more than 'episodes' "
             f"({config.episodes}); "
