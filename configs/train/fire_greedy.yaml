@@ -31,6 +31,7 @@ fire:                       # PPO
 num_envs: 8                 # (ours)
 workers: 0                  # (ours) the envs step in the trainer's process
 max_steps: 20000            # (ours) env steps summed over envs: against scripted robots, fire decisions
+stop: max_steps             # (ours) or flat: end at the first summary whose reward curve is flat (--until-flat)
 checkpoint_interval: 4096   # (ours) and after the first update
 keep_checkpoints: 3
 summary_freq: 1024          # (ours)

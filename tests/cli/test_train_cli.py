@@ -92,3 +92,26 @@ def test_record_demos_with_a_driver_that_is_not_a_policy_is_an_error_naming_it(t
     err = capsys.readouterr().err.strip()
     assert err.startswith("firescape: error:") and "\n" not in err and "notes.txt" in err
     assert not (tmp_path / "d.npz").exists()
+
+
+def test_train_fire_until_flat_stops_at_a_flat_curve_and_saves_the_rule(tmp_path, capsys, monkeypatch):
+    import yaml
+
+    from firescape.rl import fire_trainer
+
+    def flat_from_the_third_summary(rows):
+        flat = len(rows) >= 3
+        return {"flat": flat, "change": 1.0, "change_ci95": [-2.0, 4.0], "rise": 50.0}
+
+    monkeypatch.setattr(fire_trainer, "plateau", flat_from_the_third_summary)
+    config = tmp_path / "fire.yaml"
+    tiny = {"batch_size": 8, "buffer_size": 16, "network": {"hidden_units": 16, "num_layers": 1}}
+    config.write_text(
+        yaml.safe_dump({"env": {"population": 12}, "fire": tiny, "num_envs": 2, "summary_freq": 16})
+    )
+    results = tmp_path / "results"
+    base = ["train-fire", str(config), "--run-id", "flat", "--results", str(results), "--no-progress"]
+    assert main([*base, "--max-steps", "4000", "--until-flat"]) == 0
+    assert "flat over the last fifth at step 48" in capsys.readouterr().err
+    saved = yaml.safe_load((results / "flat" / "config.yaml").read_text())
+    assert saved["stop"] == "flat" and saved["max_steps"] == 4000

@@ -13,6 +13,7 @@ import torch
 
 from firescape.env.config import EnvConfig
 from firescape.env.firescape_env import FirescapeEnv
+from firescape.rl import fire_trainer
 from firescape.rl.fire_agent import (
     CO_TRAINED,
     FIRE_AGENT_FILE,
@@ -23,7 +24,7 @@ from firescape.rl.fire_agent import (
     load_fire_agent,
     save_fire_agent,
 )
-from firescape.rl.fire_trainer import FireTrainConfig, load_fire_train_config, train_fire
+from firescape.rl.fire_trainer import FireTrainConfig, StopRule, load_fire_train_config, train_fire
 from firescape.rl.models import FireActorCritic, NetworkSettings, ObsSpec, RobotActor
 from firescape.rl.policy_io import policy_dict, save_torch
 from firescape.rl.trainer import RunFolderError, train
@@ -247,3 +248,65 @@ def test_the_fire_trainer_trains_against_a_robot_policy_file(tmp_path):
     assert agent.trained_against == str(policy) and agent.decisions > 0
     with pytest.raises(ConfigError, match="'nobody' is neither a scripted strategy"):
         train_fire(tiny_fire_config(against="nobody"), tmp_path / "bad", progress=False)
+
+
+def _flat_after(summaries: int, seen: list[list[dict]]):
+    """A plateau test that records the curves it is shown and calls one flat from ``summaries`` on."""
+
+    def verdict(rows):
+        seen.append(list(rows))
+        flat = len(rows) >= summaries
+        return {"flat": flat, "change": 0.0, "change_ci95": [0.0, 0.0], "rise": 1.0}
+
+    return verdict
+
+
+def _logged_rewards(run: Path) -> list[tuple[int, float]]:
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    acc = EventAccumulator(str(run / "tensorboard"))
+    acc.Reload()
+    return [(e.step, e.value) for e in acc.Scalars("Environment/Cumulative Reward")]
+
+
+def test_until_flat_stops_at_the_first_summary_whose_curve_is_flat_and_exports_the_agent(
+    tmp_path, monkeypatch
+):
+    seen: list[list[dict]] = []
+    monkeypatch.setattr(fire_trainer, "plateau", _flat_after(3, seen))
+    cfg = tiny_fire_config(max_steps=400, stop="flat")
+    assert cfg.stop is StopRule.FLAT
+    run = train_fire(cfg, tmp_path / "flat", progress=False)
+    agent = load_fire_agent(run / FIRE_AGENT_FILE)
+    logged = _logged_rewards(run)
+    assert len(seen[-1]) == 3 and agent.step == seen[-1][-1]["step"] < 400  # stopped at that summary
+    assert [r["step"] for r in seen[-1]] == [step for step, _ in logged]
+    assert [r["fire_reward"] for r in seen[-1]] == pytest.approx([v for _, v in logged], rel=1e-5)
+    assert load_fire_train_config(run / "config.yaml").stop is StopRule.FLAT
+    # stop: max_steps (the default) never asks
+    seen.clear()
+    run = train_fire(tiny_fire_config(), tmp_path / "steps", progress=False)
+    assert not seen and load_fire_agent(run / FIRE_AGENT_FILE).step >= 64
+    with pytest.raises(ConfigError, match="stop"):
+        FireTrainConfig.from_dict({"stop": "never"})
+
+
+def test_resuming_until_flat_tests_the_curve_of_the_whole_run_also_from_an_older_checkpoint(
+    tmp_path, monkeypatch
+):
+    run = train_fire(tiny_fire_config(), tmp_path / "run", progress=False)
+    before = _logged_rewards(run)
+    newest = max((run / "checkpoints").glob("step-*.pt"), key=lambda p: int(p.stem.split("-")[1]))
+    data = torch.load(newest, weights_only=True)
+    assert [step for step, _ in data["reward_curve"]] == [step for step, _ in before]
+    assert [v for _, v in data["reward_curve"]] == pytest.approx([v for _, v in before], rel=1e-5)
+    del data["reward_curve"]  # as a checkpoint written before the curve was kept
+    torch.save(data, newest)
+    seen: list[list[dict]] = []
+    monkeypatch.setattr(fire_trainer, "plateau", _flat_after(len(before) + 2, seen))
+    train_fire(tiny_fire_config(), run, resume=True, max_steps=400, stop="flat", progress=False)
+    first = seen[0]
+    assert [r["step"] for r in first[: len(before)]] == [step for step, _ in before]
+    assert len(seen[-1]) == len(before) + 2
+    assert load_fire_agent(run / FIRE_AGENT_FILE).step < 400
+

@@ -302,6 +302,12 @@ def _add_train_fire_parser(sub) -> None:
         help="override the number of env steps: fire decisions against a scripted strategy, the robots' "
         "steps (several per fire decision) against a policy",
     )
+    tf.add_argument(
+        "--until-flat",
+        action="store_true",
+        help="stop at the first summary where the fire reward curve is flat over the last fifth of the run "
+        "(the plateau test of the agent's card; --max-steps stays the cap), also when resuming",
+    )
     group = tf.add_mutually_exclusive_group()
     group.add_argument(
         "--resume", action="store_true", help="continue an existing run from its newest checkpoint"
@@ -329,6 +335,7 @@ def _cmd_train_fire(args: argparse.Namespace) -> int:
             seed=args.seed,
             max_steps=args.max_steps,
             num_envs=args.num_envs,
+            stop="flat" if args.until_flat else None,
             resume=args.resume,
             force=args.force,
             progress=not args.no_progress,

@@ -20,6 +20,11 @@ agent), or a trained robot policy (a policy file, run folder or, through the cal
                                 steps
 ``fire_agent.pt``               the final fire agent (:mod:`firescape.rl.fire_agent`)
 
+``stop: flat`` (``--until-flat``) ends the run at the first summary where the fire agent's reward curve
+(the summaries' mean episode reward, eq. 10) is flat over the last fifth of the run by the plateau
+test (:func:`firescape.rl.plateau.plateau`), ``max_steps`` staying the cap (and the end of the
+learning-rate schedule); ``stop: max_steps`` (the default) always trains to ``max_steps``.
+
 As in :mod:`firescape.rl.trainer`, a checkpoint is taken at an update (the first one, then every
 ``checkpoint_interval`` steps) and every env is then reset with a seed derived from (seed, checkpoint
 count), always a training seed, so ``--resume`` continues exactly where the checkpoint left off.
@@ -34,6 +39,7 @@ import time
 from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from enum import Enum
 from pathlib import Path
 from typing import Any
 
@@ -52,6 +58,7 @@ from firescape.rl.buffer import DecisionLog
 from firescape.rl.config import FIRE_DEFAULTS, TrainerSettings, _settings_dict
 from firescape.rl.fire_agent import FIRE_AGENT_FILE, fire_agent_dict, fire_env_settings, save_fire_agent
 from firescape.rl.models import FireActorCritic, ObsSpec, env_action
+from firescape.rl.plateau import plateau
 from firescape.rl.poca import explained_variance
 from firescape.rl.policy_io import CHECKPOINT_FORMAT, save_torch
 from firescape.rl.policy_runtime import PolicyActor, load_learned
@@ -69,9 +76,17 @@ from firescape.seeds import MAX_TRAINING_ENVS, check_training_envs
 from firescape.sim.config import ConfigError
 from firescape.strategies import SCRIPTED
 
-__all__ = ["FireTrainConfig", "FireTrainer", "load_fire_train_config", "train_fire"]
+__all__ = ["FireTrainConfig", "FireTrainer", "StopRule", "load_fire_train_config", "train_fire"]
 
 _KIND = "fire-trainer"  # the checkpoints' ``kind``, so a robot run's checkpoint is not taken for one
+
+
+class StopRule(Enum):
+    """When a fire-agent run ends: at ``max_steps``, or at the first summary where its reward curve is
+    flat over the last fifth of the run (the plateau test), ``max_steps`` then being the cap."""
+
+    MAX_STEPS = "max_steps"
+    FLAT = "flat"
 
 
 @dataclass(frozen=True)
@@ -81,7 +96,8 @@ class FireTrainConfig:
     ``against``: a scripted strategy's name or a robot policy's (its shipped name or path). ``env``:
     the env's settings; ``fire`` must stay ``adversary``, ``robot_driver`` is set from ``against``.
     ``max_steps`` counts env steps summed over envs (against a scripted strategy one step is one fire
-    decision)."""
+    decision; against a policy one step is one robot decision, several per fire decision). ``stop``:
+    :class:`StopRule`."""
 
     against: str = "greedy"
     env: EnvConfig = field(default_factory=lambda: EnvConfig(fire=FireControl.ADVERSARY))
@@ -89,6 +105,7 @@ class FireTrainConfig:
     num_envs: int = 8
     workers: int = 0
     max_steps: int = 20_000
+    stop: StopRule = StopRule.MAX_STEPS
     checkpoint_interval: int = 5_000
     keep_checkpoints: int = 3
     summary_freq: int = 1_000
@@ -153,13 +170,15 @@ class FireTrainConfig:
             "num_envs",
             "workers",
             "max_steps",
+            "stop",
             "checkpoint_interval",
             "keep_checkpoints",
             "summary_freq",
             "seed",
             "torch_threads",
         ):
-            out[key] = getattr(self, key)
+            value = getattr(self, key)
+            out[key] = value.value if isinstance(value, Enum) else value
         return out
 
     @classmethod
@@ -287,6 +306,8 @@ class FireTrainer:
         self.next_checkpoint = cfg.checkpoint_interval
         self.next_summary = cfg.summary_freq
         self.wall_time_s = 0.0
+        self.reward_curve: list[tuple[int, float]] = []  # (step, mean episode reward) per summary
+        self.flat: dict[str, Any] | None = None  # the plateau verdict that stopped the run (stop: flat)
         self._session_start = time.perf_counter()
         self._episodes: dict[str, list[float]] = defaultdict(list)
         self._writer: SummaryWriter | None = None
@@ -398,6 +419,8 @@ class FireTrainer:
                         self._update()
                     if self.step >= self.next_summary:
                         self._summarise(bar)
+                        if cfg.stop is StopRule.FLAT and self._is_flat():
+                            break
                 if self.log_book.decisions:  # what is left past max_steps still teaches
                     self._update(final=True)
                 self._summarise(bar)
@@ -413,6 +436,20 @@ class FireTrainer:
                 if self._writer is not None:
                     self._writer.close()
                 self.venv.close()
+
+    def _is_flat(self) -> bool:
+        """Is the reward curve, as summarised so far, flat over the last fifth of the run?"""
+        verdict = plateau([{"step": step, "fire_reward": value} for step, value in self.reward_curve])
+        if not verdict["flat"]:
+            return False
+        self.flat = verdict
+        print(
+            f"train-fire: the reward curve is flat over the last fifth at step {self.step:,} "
+            f"(change {verdict['change']:+,.0f}, 95 % {verdict['change_ci95'][0]:+,.0f} to "
+            f"{verdict['change_ci95'][1]:+,.0f}, of a rise of {verdict['rise']:+,.0f}); stopping",
+            file=sys.stderr,
+        )
+        return True
 
     def _update(self, final: bool = False) -> None:
         cfg = self.cfg
@@ -469,6 +506,7 @@ class FireTrainer:
         survival = self._episodes.get("Evacuation/Survival Rate") or []
         post = {"sps": f"{(self.step - s0) / elapsed:,.1f}"}
         if reward:
+            self.reward_curve.append((self.step, float(np.mean(reward))))
             post["R_fire"] = f"{np.mean(reward):,.0f}"
             post["surv"] = f"{100 * np.mean(survival):.1f}%"
         bar.set_postfix(post, refresh=False)
@@ -497,6 +535,7 @@ class FireTrainer:
             "next_checkpoint": self.next_checkpoint,
             "next_summary": self.next_summary,
             "wall_time_s": self.wall_time_s + (time.perf_counter() - self._session_start),
+            "reward_curve": [[int(step), float(value)] for step, value in self.reward_curve],
             "generator": self.generator.get_state(),
             "fire_model": self.model.state_dict(),
             "ppo": self.ppo.state_dict(),
@@ -529,12 +568,35 @@ class FireTrainer:
             for key in ("step", "decisions", "updates", "env_epoch", "next_checkpoint", "next_summary"):
                 setattr(self, key, int(data[key]))
             self.wall_time_s = float(data.get("wall_time_s", 0.0))
+            if "reward_curve" in data:
+                self.reward_curve = [(int(step), float(value)) for step, value in data["reward_curve"]]
+            else:  # a checkpoint from before the curve was kept: the run's own summaries up to it
+                self.reward_curve = _logged_reward_curve(self.run_dir, self.step)
         except (KeyError, RuntimeError, ValueError) as exc:
             raise RunFolderError(f"{path}: checkpoint does not match this run's config ({exc})") from None
 
     def export(self) -> Path:
         """Write ``fire_agent.pt``."""
         return save_fire_agent(self.fire_agent(), self.run_dir / FIRE_AGENT_FILE)
+
+
+def _logged_reward_curve(run_dir: Path, up_to_step: int) -> list[tuple[int, float]]:
+    """(step, mean episode reward) of the summaries in ``run_dir/tensorboard`` up to ``up_to_step``."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    folder = run_dir / "tensorboard"
+    if not folder.is_dir():
+        return []
+    events = EventAccumulator(str(folder), size_guidance={"scalars": 0})
+    events.Reload()
+    tag = "Environment/Cumulative Reward"
+    if tag not in events.Tags().get("scalars", []):
+        return []
+    latest: dict[int, float] = {}
+    for event in events.Scalars(tag):  # a step logged twice (a resumed run): its last value
+        if event.step <= up_to_step:
+            latest[int(event.step)] = float(event.value)
+    return sorted(latest.items())
 
 
 def train_fire(
@@ -545,6 +607,7 @@ def train_fire(
     seed: int | None = None,
     max_steps: int | None = None,
     num_envs: int | None = None,
+    stop: StopRule | str | None = None,
     resume: bool = False,
     force: bool = False,
     progress: bool = True,
@@ -553,10 +616,11 @@ def train_fire(
 ) -> Path:
     """Train a fire agent from ``config`` (a YAML path or a :class:`FireTrainConfig`) into ``run_dir``.
 
-    ``against``, ``seed``, ``max_steps`` and ``num_envs`` override the config. An existing run folder
-    needs ``resume`` (continue from its newest checkpoint with its saved config; only ``max_steps`` may
-    change) or ``force`` (start again). ``resolve_policy`` maps a robot policy's name (a shipped one) to
-    its path; ``on_update(trainer)`` is called after every update (tests, tools)."""
+    ``against``, ``seed``, ``max_steps``, ``num_envs`` and ``stop`` override the config. An existing run
+    folder needs ``resume`` (continue from its newest checkpoint with its saved config; only
+    ``max_steps`` and ``stop`` may change) or ``force`` (start again). ``resolve_policy`` maps a robot
+    policy's name (a shipped one) to its path; ``on_update(trainer)`` is called after every update
+    (tests, tools)."""
     if resume and force:
         raise RunFolderError("choose --resume or --force, not both")
     run_dir = Path(run_dir)
@@ -576,6 +640,8 @@ def train_fire(
             raise RunFolderError(f"{run_dir}: this run trains against '{cfg.against}', not '{against}'")
         if max_steps is not None:
             cfg = cfg.replace(max_steps=int(max_steps))
+        if stop is not None:
+            cfg = cfg.replace(stop=StopRule(stop))
     else:
         changes: dict[str, Any] = {}
         if against is not None:
@@ -583,6 +649,8 @@ def train_fire(
         for key, value in (("seed", seed), ("max_steps", max_steps), ("num_envs", num_envs)):
             if value is not None:
                 changes[key] = int(value)
+        if stop is not None:
+            changes["stop"] = StopRule(stop)
         if changes:
             if "num_envs" in changes:
                 changes["workers"] = min(cfg.workers, changes["num_envs"])
@@ -598,7 +666,8 @@ def train_fire(
             return run_dir
     if progress:
         print(
-            f"train-fire: against {cfg.against}, {cfg.num_envs} envs, to {cfg.max_steps:,} steps",
+            f"train-fire: against {cfg.against}, {cfg.num_envs} envs, to {cfg.max_steps:,} steps"
+            + (" or until the reward curve is flat" if cfg.stop is StopRule.FLAT else ""),
             file=sys.stderr,
         )
     trainer.run()
