@@ -1,18 +1,20 @@
 format: firescape-fire-agent-card v1
 name: vs-greedy
-note: PPO on eq. 10 against the paper's greedy robots for 40,000 fire decisions (5,000
-  episodes) on the world after 0.2.0 (stairs, pinned level sources). Its reward rose
-  to about 1,700 in the first 8,000 decisions and drifted up a little after; by the
-  card's plateau test it is not flat (the upper end of the last fifth's change is
-  10.0 % of the rise). Replaces vs-greedy-short (22,000 decisions, the 0.2.0 world)
-  for the robustness test.
+note: 'PPO on eq. 10 against the paper''s greedy robots on the world after 0.2.0 (stairs,
+  pinned level sources): 40,000 fire decisions (trained at 0133af0; its reward rose
+  to about 1,700 in the first 8,000 and drifted up a little after, not flat by the
+  card''s plateau test at 40,000), then resumed at a7c9bbb to 50,000 (--resume --max-steps,
+  which raised its learning rate again on the longer schedule). Flat by the plateau
+  test at 50,000; the verdict flickers near its bound (flat at 6 of the 10 summaries
+  after 40,000). Its fires are easier than random fire for every strategy: eq. 10
+  pays the fire for hurt evacuees and charges it for deaths.'
 trained_against: greedy
 fire_agent:
   file: fire_agent.pt
-  sha256: 7d2c9f8724fd6b9b5966c25b385d8382bcf6eebcf4a35ffc3b14c6eaf865a55c
-  step: 40000
-  decisions: 40000
-  source: fa-greedy-s0/fire_agent.pt
+  sha256: 388830b36a3396f30d4829122763dc0278d4f5012902777ab46ec66d9c2b6e59
+  step: 50000
+  decisions: 50000
+  source: fa-greedy-s0-long/fire_agent.pt
 env:
   building: null
   population: null
@@ -22,12 +24,12 @@ env:
   fire_interval_s: 10.0
   training: true
 training:
-  run_id: fa-greedy-s0
+  run_id: fa-greedy-s0-long
   seed: 0
-  env_steps: 40000
-  decisions: 40000
-  updates: 79
-  wall_time_s: 2281.0
+  env_steps: 50000
+  decisions: 50000
+  updates: 99
+  wall_time_s: 2719.7
   config:
     against: greedy
     env:
@@ -134,7 +136,8 @@ training:
         sequence_length: 16
     num_envs: 8
     workers: 0
-    max_steps: 40000
+    max_steps: 50000
+    stop: max_steps
     checkpoint_interval: 4096
     keep_checkpoints: 3
     summary_freq: 1024
@@ -301,21 +304,61 @@ reward_curve:
   fire_reward: 1754.3
   survival_pct: 93.96
   global_health: 54.41
+- step: 40960
+  fire_reward: 1777.22
+  survival_pct: 94.54
+  global_health: 56.1
+- step: 41984
+  fire_reward: 1766.6
+  survival_pct: 94.35
+  global_health: 56.2
+- step: 43008
+  fire_reward: 1662.33
+  survival_pct: 94.08
+  global_health: 55.83
+- step: 44032
+  fire_reward: 1701.41
+  survival_pct: 94.1
+  global_health: 55.78
+- step: 45056
+  fire_reward: 1806.4
+  survival_pct: 94.71
+  global_health: 56.26
+- step: 46080
+  fire_reward: 1694.34
+  survival_pct: 93.8
+  global_health: 55.57
+- step: 47104
+  fire_reward: 1729.95
+  survival_pct: 94.14
+  global_health: 55.55
+- step: 48128
+  fire_reward: 1779.58
+  survival_pct: 94.51
+  global_health: 55.63
+- step: 49152
+  fire_reward: 1709.01
+  survival_pct: 94.01
+  global_health: 55.37
+- step: 50000
+  fire_reward: 1748.15
+  survival_pct: 94.18
+  global_health: 55.86
 plateau:
   key: fire_reward
   fraction: 0.2
   tolerance: 0.1
-  flat: false
-  window_start_step: 31948
-  window_end_step: 39936
-  summaries: 8
-  change: 124.264
+  flat: true
+  window_start_step: 40000
+  window_end_step: 50000
+  summaries: 11
+  change: -12.432
   change_ci95:
-  - 57.842
-  - 190.686
-  rise: 1905.384
-commit: 0133af00771c792fe4eacfb7bff8d4270a71068d
-evaluated_at_commit: bc80d6f4719e4deb18fae98a39971a00264635f7
+  - -109.786
+  - 84.922
+  rise: 1884.396
+commit: a7c9bbb4e8c9c23ef955c05f9a30ec8ffaa50ade
+evaluated_at_commit: a7c9bbb4e8c9c23ef955c05f9a30ec8ffaa50ade
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v5701-x86_64-with-glibc2.36
@@ -338,13 +381,13 @@ evaluation:
   - strategy: none
     fire: fire-agent:vs-greedy
     n: 20
-    survival_pct: 90.917
-    survival_pct_sem: 1.62
-    global_health: 51.883
-    global_health_sem: 0.899
-    fire_deaths: 1.15
-    smoke_deaths: 4.3
-    difficulty: 1960.481
+    survival_pct: 89.417
+    survival_pct_sem: 1.264
+    global_health: 51.583
+    global_health_sem: 0.76
+    fire_deaths: 1.4
+    smoke_deaths: 4.95
+    difficulty: 2036.755
   - strategy: none
     fire: random
     n: 20
@@ -358,13 +401,13 @@ evaluation:
   - strategy: greedy
     fire: fire-agent:vs-greedy
     n: 20
-    survival_pct: 91.167
-    survival_pct_sem: 1.595
-    global_health: 54.687
-    global_health_sem: 1.043
-    fire_deaths: 1.6
-    smoke_deaths: 3.7
-    difficulty: 1870.974
+    survival_pct: 92.667
+    survival_pct_sem: 1.235
+    global_health: 55.368
+    global_health_sem: 0.924
+    fire_deaths: 1.15
+    smoke_deaths: 3.25
+    difficulty: 2025.724
   - strategy: greedy
     fire: random
     n: 20
@@ -378,13 +421,13 @@ evaluation:
   - strategy: planner
     fire: fire-agent:vs-greedy
     n: 20
-    survival_pct: 92.917
-    survival_pct_sem: 1.383
-    global_health: 55.781
-    global_health_sem: 0.949
-    fire_deaths: 1.55
-    smoke_deaths: 2.7
-    difficulty: 1786.856
+    survival_pct: 93.667
+    survival_pct_sem: 0.957
+    global_health: 56.599
+    global_health_sem: 0.729
+    fire_deaths: 0.85
+    smoke_deaths: 2.95
+    difficulty: 1869.714
   - strategy: planner
     fire: random
     n: 20
@@ -395,4 +438,4 @@ evaluation:
     fire_deaths: 6.25
     smoke_deaths: 5.35
     difficulty: 4497.83
-shipped_at: '2026-12-24T05:39:00+00:00'
+shipped_at: '2026-12-24T12:12:39+00:00'
