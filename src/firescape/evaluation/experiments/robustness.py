@@ -108,6 +108,7 @@ SOURCES = (
     "fire-agent:vs-greedy",
     "fire-agent:vs-planner",
     "fire-agent:vs-rlr",
+    "fire-agent:vs-rlr-b",
     "fire-agent:arlr-o-adversary",
     "fire-agent:arlr-b-adversary",
     "gwc",
