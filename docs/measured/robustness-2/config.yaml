@@ -5,6 +5,8 @@ strategies:
 - planner
 - rlr
 - arlr
+- rlr-b
+- arlr-b
 - rlr-o-clone
 - arlr-o-clone
 - lookahead-oracle
@@ -15,7 +17,9 @@ sources:
 - fire-agent:vs-greedy
 - fire-agent:vs-planner
 - fire-agent:vs-rlr
+- fire-agent:vs-rlr-b
 - fire-agent:arlr-o-adversary
+- fire-agent:arlr-b-adversary
 - gwc
 baseline: random
 episodes: 100
@@ -26,6 +30,8 @@ strategy_episodes:
 compare:
 - - arlr
   - rlr
+- - arlr-b
+  - rlr-b
 - - arlr-o-clone
   - rlr-o-clone
 workers: 2
