@@ -51,6 +51,7 @@ from firescape.rl.fire_agent import (
     load_fire_agent,
 )
 from firescape.rl.plateau import plateau
+from firescape.rl.scalars import read_scalars
 from firescape.seeds import SELECTION_SEEDS
 
 CARD_FORMAT = "firescape-fire-agent-card v1"
@@ -94,8 +95,6 @@ def reward_curve(run_dir: str | Path) -> list[dict[str, Any]]:
     (%) and global health; empty without event files. A ``train-fire`` run logs all three in
     ``tensorboard/``; an ARLR run logs the robots' scalars there and its adversary's reward in
     ``tensorboard/fire/``, which is then the fire reward."""
-    from firescape.evaluation.experiments.rewards import read_scalars
-
     logs = Path(run_dir) / "tensorboard"
     if not logs.is_dir():
         return []

@@ -64,6 +64,7 @@ from firescape.rl.policy_io import CHECKPOINT_FORMAT, save_torch
 from firescape.rl.policy_runtime import PolicyActor, load_learned
 from firescape.rl.ppo import PPOOptimizer
 from firescape.rl.returns import ReturnScaler
+from firescape.rl.scalars import read_scalars
 from firescape.rl.trainer import (
     RunFolderError,
     _ctrl_c_raises,
@@ -307,7 +308,6 @@ class FireTrainer:
         self.next_summary = cfg.summary_freq
         self.wall_time_s = 0.0
         self.reward_curve: list[tuple[int, float]] = []  # (step, mean episode reward) per summary
-        self.flat: dict[str, Any] | None = None  # the plateau verdict that stopped the run (stop: flat)
         self._session_start = time.perf_counter()
         self._episodes: dict[str, list[float]] = defaultdict(list)
         self._writer: SummaryWriter | None = None
@@ -442,7 +442,6 @@ class FireTrainer:
         verdict = plateau([{"step": step, "fire_reward": value} for step, value in self.reward_curve])
         if not verdict["flat"]:
             return False
-        self.flat = verdict
         print(
             f"train-fire: the reward curve is flat over the last fifth at step {self.step:,} "
             f"(change {verdict['change']:+,.0f}, 95 % {verdict['change_ci95'][0]:+,.0f} to "
@@ -582,21 +581,12 @@ class FireTrainer:
 
 def _logged_reward_curve(run_dir: Path, up_to_step: int) -> list[tuple[int, float]]:
     """(step, mean episode reward) of the summaries in ``run_dir/tensorboard`` up to ``up_to_step``."""
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
-    folder = run_dir / "tensorboard"
-    if not folder.is_dir():
-        return []
-    events = EventAccumulator(str(folder), size_guidance={"scalars": 0})
-    events.Reload()
     tag = "Environment/Cumulative Reward"
-    if tag not in events.Tags().get("scalars", []):
+    found = read_scalars(run_dir, [tag])
+    if tag not in found:
         return []
-    latest: dict[int, float] = {}
-    for event in events.Scalars(tag):  # a step logged twice (a resumed run): its last value
-        if event.step <= up_to_step:
-            latest[int(event.step)] = float(event.value)
-    return sorted(latest.items())
+    steps, values = found[tag]
+    return [(int(x), float(y)) for x, y in zip(steps, values, strict=True) if x <= up_to_step]
 
 
 def train_fire(

@@ -39,11 +39,11 @@ from typing import Any
 import numpy as np
 import yaml
 from scipy import stats
-from tensorboard.backend.event_processing import event_accumulator as ea
 
 from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape._strict import load_dataclass
 from firescape.evaluation.experiments.files import ExperimentConfigError, read_experiment_file
+from firescape.rl.scalars import read_scalars as _read_scalars
 from firescape.rl.trainer import train
 
 GROUP_REWARD = "Environment/Group Cumulative Reward"
@@ -223,34 +223,9 @@ def train_runs(
     return records
 
 
-def event_folder(run_dir: str | os.PathLike[str]) -> Path:
-    """Where a run's robot scalars are: ``run_dir/tensorboard`` (the trainer's writer; the adversary's
-    own scalars in ``tensorboard/fire/`` are left out), or ``run_dir`` itself if it has no such folder."""
-    folder = Path(run_dir) / "tensorboard"
-    return folder if folder.is_dir() else Path(run_dir)
-
-
 def read_scalars(run_dir: str | os.PathLike[str], tags: Iterable[str] = SCALARS) -> dict[str, np.ndarray]:
-    """The TensorBoard scalars ``tags`` found in the event files of ``event_folder(run_dir)`` (read
-    with TensorBoard's EventAccumulator, every event kept; subfolders are not read), each as a
-    (steps, values) array of shape (2, n) sorted by step; a step logged more than once (a resumed
-    run) keeps its latest value."""
-    wanted = set(tags)
-    folder = event_folder(run_dir)
-    if not folder.is_dir():
-        return {}
-    acc = ea.EventAccumulator(str(folder), size_guidance={ea.SCALARS: 0})
-    acc.Reload()
-    out = {}
-    for tag in acc.Tags().get("scalars", []):
-        if tag not in wanted:
-            continue
-        latest: dict[int, float] = {}
-        for e in sorted(acc.Scalars(tag), key=lambda e: (e.step, e.wall_time)):
-            latest[int(e.step)] = float(e.value)
-        steps = sorted(latest)
-        out[tag] = np.array([steps, [latest[s] for s in steps]], dtype=float).reshape(2, len(steps))
-    return out
+    """:func:`firescape.rl.scalars.read_scalars`, by default of the scalars this experiment compares."""
+    return _read_scalars(run_dir, tags)
 
 
 def align_curves(curves: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:

@@ -188,8 +188,12 @@ def load_robustness_config(path: str | os.PathLike[str], **overrides: Any) -> Ro
     pairs = data.get("compare")
     if "strategies" in overrides and "compare" not in overrides and isinstance(pairs, list):
         playing = set(_names(str(path), "strategies", overrides["strategies"]))
-        names = [p for p in pairs if isinstance(p, list) and all(isinstance(s, str) for s in p)]
-        data["compare"] = [p for p in pairs if p not in names or set(p) <= playing]  # malformed: refused
+
+        def left_out(pair: Any) -> bool:  # a malformed pair is kept, to be refused with its key below
+            named = isinstance(pair, list) and all(isinstance(s, str) for s in pair)
+            return named and not set(pair) <= playing
+
+        data["compare"] = [p for p in pairs if not left_out(p)]
     return robustness_config_from_dict(data, where=str(path))
 
 
