@@ -98,6 +98,7 @@ def test_train_fire_until_flat_stops_at_a_flat_curve_and_saves_the_rule(tmp_path
     import yaml
 
     from firescape.rl import fire_trainer
+    from firescape.rl.fire_agent import load_fire_agent
 
     def flat_from_the_third_summary(rows):
         flat = len(rows) >= 3
@@ -115,3 +116,10 @@ def test_train_fire_until_flat_stops_at_a_flat_curve_and_saves_the_rule(tmp_path
     assert "flat over the last fifth at step 48" in capsys.readouterr().err
     saved = yaml.safe_load((results / "flat" / "config.yaml").read_text())
     assert saved["stop"] == "flat" and saved["max_steps"] == 4000
+
+    # --no-until-flat on a resume sets the saved rule back: the run now goes on to --max-steps
+    assert main([*base, "--resume", "--max-steps", "96", "--no-until-flat"]) == 0
+    assert "flat over the last fifth" not in capsys.readouterr().err
+    saved = yaml.safe_load((results / "flat" / "config.yaml").read_text())
+    assert saved["stop"] == "max_steps" and saved["max_steps"] == 96
+    assert load_fire_agent(results / "flat").step >= 96

@@ -310,6 +310,30 @@ def test_ctrl_c_stops_a_run_started_in_the_background_with_sigint_ignored(tmp_pa
     assert latest_checkpoint(tmp_path / "run") is not None and (tmp_path / "run" / "policy.pt").exists()
 
 
+def test_sigterm_stops_a_run_with_a_checkpoint_and_gives_the_default_handler_back(tmp_path):
+    """``kill``, ``timeout`` and batch schedulers send SIGTERM; it must leave a checkpoint as Ctrl-C does."""
+    import os
+    import signal
+
+    from firescape.rl.trainer import latest_checkpoint
+
+    cfg = tiny(max_steps=640, checkpoint_interval=10**6)
+
+    def term(t):
+        if t.updates == 2:
+            os.kill(os.getpid(), signal.SIGTERM)
+
+    original = signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:
+        with pytest.raises(KeyboardInterrupt, match="SIGTERM"):
+            train(cfg, tmp_path / "run", progress=False, on_update=term)
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+    finally:
+        signal.signal(signal.SIGTERM, original)
+    interrupted_at = load_policy(tmp_path / "run" / "policy.pt").step
+    assert latest_checkpoint(tmp_path / "run").name == f"step-{interrupted_at}.pt"
+
+
 @pytest.mark.parametrize("fire", ["random", "adversary"])
 def test_the_first_update_leaves_a_checkpoint(tmp_path, fire):
     # against the adversary checkpoints fall on generator updates (every 2nd robot update here), so

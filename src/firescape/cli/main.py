@@ -304,9 +304,11 @@ def _add_train_fire_parser(sub) -> None:
     )
     tf.add_argument(
         "--until-flat",
-        action="store_true",
+        action=argparse.BooleanOptionalAction,
+        default=None,
         help="stop at the first summary where the fire reward curve is flat over the last fifth of the run "
-        "(the plateau test of the agent's card; --max-steps stays the cap), also when resuming",
+        "(the plateau test of the agent's card; --max-steps stays the cap), also when resuming; "
+        "--no-until-flat runs to --max-steps (default: the config's stop, or the resumed run's)",
     )
     group = tf.add_mutually_exclusive_group()
     group.add_argument(
@@ -335,7 +337,7 @@ def _cmd_train_fire(args: argparse.Namespace) -> int:
             seed=args.seed,
             max_steps=args.max_steps,
             num_envs=args.num_envs,
-            stop="flat" if args.until_flat else None,
+            stop=None if args.until_flat is None else ("flat" if args.until_flat else "max_steps"),
             resume=args.resume,
             force=args.force,
             progress=not args.no_progress,

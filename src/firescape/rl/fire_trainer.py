@@ -67,7 +67,7 @@ from firescape.rl.returns import ReturnScaler
 from firescape.rl.scalars import read_scalars
 from firescape.rl.trainer import (
     RunFolderError,
-    _ctrl_c_raises,
+    _stop_signals_raise,
     _scaler_state,
     _step_of,
     epoch_seed,
@@ -409,7 +409,7 @@ class FireTrainer:
         )
         self._clock = (time.perf_counter(), self.step, self.decisions)
         self._session_start = time.perf_counter()
-        with _ctrl_c_raises():
+        with _stop_signals_raise():
             try:
                 while self.step < cfg.max_steps:
                     before = self.step

@@ -30,7 +30,7 @@ derived from (seed, checkpoint count) (:func:`epoch_seed`: always a training see
 ``firescape.seeds.TRAINING_SEEDS``, never a table's or a selection's), in an uninterrupted run
 just as in a resumed one, so
 ``--resume`` continues exactly where the checkpoint left off: the next update is the same, bit for
-bit. Ctrl-C (KeyboardInterrupt) saves a checkpoint of the state as it is (the experiences of the
+bit. Ctrl-C or SIGTERM (KeyboardInterrupt) saves a checkpoint of the state as it is (the experiences of the
 unfinished buffer are dropped) and the policy, so ``--resume`` goes on from there. The update
 scalars are written at every update and the episode scalars every ``summary_freq`` steps and at the
 end, so a run shorter than ``summary_freq`` has its TensorBoard logs too.
@@ -465,7 +465,7 @@ class Trainer:
         self._summary_clock = (time.perf_counter(), self.step)
         self._session_start = time.perf_counter()
         self._announce_plan()
-        with _ctrl_c_raises():
+        with _stop_signals_raise():
             self._run(bar)
 
     def _run(self, bar: Any) -> None:
@@ -884,21 +884,31 @@ def latest_checkpoint(run_dir: Path) -> Path | None:
 
 
 @contextlib.contextmanager
-def _ctrl_c_raises() -> Iterator[None]:
-    """SIGINT raises KeyboardInterrupt while training, so Ctrl-C (or ``kill -INT``) leaves a
-    checkpoint even when the run was started in the background by a shell, which starts background
-    jobs with SIGINT ignored. Restores the previous handler afterwards; only in the main thread."""
+def _stop_signals_raise() -> Iterator[None]:
+    """SIGINT and SIGTERM raise KeyboardInterrupt while training, so Ctrl-C, ``kill -INT``, ``kill``
+    or a scheduler's or ``timeout``'s SIGTERM leave a checkpoint, also when the run was started in the
+    background by a shell (which starts background jobs with SIGINT ignored). A SIGTERM handler someone
+    else installed is kept. Restores the previous handlers afterwards; only in the main thread."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.getsignal(signal.SIGINT)
-    if previous is signal.SIG_IGN:
+    previous_int = signal.getsignal(signal.SIGINT)
+    previous_term = signal.getsignal(signal.SIGTERM)
+    if previous_int is signal.SIG_IGN:
         signal.signal(signal.SIGINT, signal.default_int_handler)
+    if previous_term is signal.SIG_DFL:
+        signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)
     try:
         yield
     finally:
-        if previous is signal.SIG_IGN:
-            signal.signal(signal.SIGINT, previous)
+        if previous_int is signal.SIG_IGN:
+            signal.signal(signal.SIGINT, previous_int)
+        if previous_term is signal.SIG_DFL:
+            signal.signal(signal.SIGTERM, previous_term)
+
+
+def _raise_keyboard_interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt(f"signal {signal.Signals(signum).name}")
 
 
 def train(
