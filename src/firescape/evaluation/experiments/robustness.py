@@ -109,6 +109,7 @@ SOURCES = (
     "fire-agent:vs-planner",
     "fire-agent:vs-rlr",
     "fire-agent:vs-rlr-b",
+    "fire-agent:vs-rlr-o-clone",
     "fire-agent:arlr-o-adversary",
     "fire-agent:arlr-b-adversary",
     "gwc",
