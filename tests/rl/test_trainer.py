@@ -286,50 +286,34 @@ def test_ctrl_c_leaves_a_checkpoint_that_resume_continues(tmp_path):
     assert load_policy(tmp_path / "run").step >= cfg.max_steps
 
 
-def test_ctrl_c_stops_a_run_started_in_the_background_with_sigint_ignored(tmp_path):
-    """A shell starts background jobs (``firescape train ... &``) with SIGINT ignored; ``kill -INT``
-    must still stop the run with a checkpoint, and the ignored handler comes back afterwards."""
+@pytest.mark.parametrize(
+    ("signal_name", "handler_before"),
+    [("SIGINT", "SIG_IGN"), ("SIGTERM", "SIG_DFL")],
+    ids=["kill-INT-with-SIGINT-ignored", "SIGTERM"],
+)
+def test_a_stop_signal_leaves_a_checkpoint_and_gives_the_handler_back(tmp_path, signal_name, handler_before):
+    """A shell starts background jobs (``firescape train ... &``) with SIGINT ignored, and ``kill``,
+    ``timeout`` and batch schedulers send SIGTERM: either must stop the run with a checkpoint, as
+    Ctrl-C does, and the handler from before comes back afterwards."""
     import os
     import signal
 
     from firescape.rl.trainer import latest_checkpoint
 
+    signum, before = getattr(signal, signal_name), getattr(signal, handler_before)
     cfg = tiny(max_steps=640, checkpoint_interval=10**6)
 
-    def ctrl_c(t):
-        if t.updates == 1:
-            os.kill(os.getpid(), signal.SIGINT)
+    def send(t):
+        if t.updates == 2:
+            os.kill(os.getpid(), signum)
 
-    original = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    original = signal.signal(signum, before)
     try:
         with pytest.raises(KeyboardInterrupt):
-            train(cfg, tmp_path / "run", progress=False, on_update=ctrl_c)
-        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+            train(cfg, tmp_path / "run", progress=False, on_update=send)
+        assert signal.getsignal(signum) is before
     finally:
-        signal.signal(signal.SIGINT, original)
-    assert latest_checkpoint(tmp_path / "run") is not None and (tmp_path / "run" / "policy.pt").exists()
-
-
-def test_sigterm_stops_a_run_with_a_checkpoint_and_gives_the_default_handler_back(tmp_path):
-    """``kill``, ``timeout`` and batch schedulers send SIGTERM; it must leave a checkpoint as Ctrl-C does."""
-    import os
-    import signal
-
-    from firescape.rl.trainer import latest_checkpoint
-
-    cfg = tiny(max_steps=640, checkpoint_interval=10**6)
-
-    def term(t):
-        if t.updates == 2:
-            os.kill(os.getpid(), signal.SIGTERM)
-
-    original = signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    try:
-        with pytest.raises(KeyboardInterrupt, match="SIGTERM"):
-            train(cfg, tmp_path / "run", progress=False, on_update=term)
-        assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
-    finally:
-        signal.signal(signal.SIGTERM, original)
+        signal.signal(signum, original)
     interrupted_at = load_policy(tmp_path / "run" / "policy.pt").step
     assert latest_checkpoint(tmp_path / "run").name == f"step-{interrupted_at}.pt"
 

@@ -67,9 +67,9 @@ from firescape.rl.returns import ReturnScaler
 from firescape.rl.scalars import read_scalars
 from firescape.rl.trainer import (
     RunFolderError,
-    _stop_signals_raise,
     _scaler_state,
     _step_of,
+    _stop_signals_raise,
     epoch_seed,
     latest_checkpoint,
 )
