@@ -110,6 +110,7 @@ SOURCES = (
     "fire-agent:vs-rlr",
     "fire-agent:vs-rlr-b",
     "fire-agent:vs-rlr-o-clone",
+    "fire-agent:vs-arlr-o-clone",
     "fire-agent:arlr-o-adversary",
     "fire-agent:arlr-b-adversary",
     "gwc",
