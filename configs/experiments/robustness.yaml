@@ -13,11 +13,11 @@ experiment: robustness
 # on the true future (an upper bound on what the robots' decisions can add), which cannot play
 # external fire (fire agents, gwc: their sources are chosen as the episode goes): the report marks
 # those cells "not playable"
-strategies: [none, greedy, planner, rlr, arlr, rlr-b, arlr-b, rlr-o-clone, arlr-o-clone, lookahead-oracle]
+strategies: [none, greedy, planner, rlr, arlr, rlr-b, arlr-b, rlr-o-clone, arlr-o-clone, rlr-b-clone, arlr-b-clone, lookahead-oracle]
 # at most this many seeds (seed .. seed + N - 1, a prefix of the others': pairing by seed holds) for a
 # slow strategy: lookahead-oracle takes about 26 s an episode on one core (docs/measured/lookahead.md)
 strategy_episodes: {lookahead-oracle: 20}
-sources: [random, L5, L5:drawn, fire-agent:vs-greedy, fire-agent:vs-planner, fire-agent:vs-rlr, fire-agent:vs-rlr-b, fire-agent:vs-rlr-o-clone, fire-agent:vs-arlr-o-clone, fire-agent:arlr-o-adversary, fire-agent:arlr-b-adversary, gwc]
+sources: [random, L5, L5:drawn, fire-agent:vs-greedy, fire-agent:vs-planner, fire-agent:vs-rlr, fire-agent:vs-rlr-b, fire-agent:vs-rlr-o-clone, fire-agent:vs-arlr-o-clone, fire-agent:vs-rlr-b-clone, fire-agent:arlr-o-adversary, fire-agent:arlr-b-adversary, gwc]
 baseline: random         # the drops are measured from this source
 episodes: 200            # seeds per strategy and source: seed .. seed + episodes - 1 (the table seeds)
 seed: 0
@@ -25,7 +25,7 @@ seed: 0
 # plain episode's cost, docs/measured/robustness.md), so its seeds are counted apart: seed ..
 # seed + gwc_episodes - 1, paired with the others' first seeds. null: the same as episodes.
 gwc_episodes: 40
-compare: [[arlr, rlr], [arlr-b, rlr-b], [arlr-o-clone, rlr-o-clone]]  # [a, b]: per seed, a's drop minus b's; negative: a lost less than b
+compare: [[arlr, rlr], [arlr-b, rlr-b], [arlr-o-clone, rlr-o-clone], [arlr-b-clone, rlr-b-clone]]  # [a, b]: per seed, a's drop minus b's; negative: a lost less than b
 workers: 1
 building: null           # null = the shipped default building
 population: null

@@ -124,10 +124,17 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
         "arlr-b",
         "rlr-o-clone",
         "arlr-o-clone",
+        "rlr-b-clone",
+        "arlr-b-clone",
         "lookahead-oracle",
     )
     assert default.strategy_episodes == (("lookahead-oracle", 20),)
-    assert default.compare == (("arlr", "rlr"), ("arlr-b", "rlr-b"), ("arlr-o-clone", "rlr-o-clone"))
+    assert default.compare == (
+        ("arlr", "rlr"),
+        ("arlr-b", "rlr-b"),
+        ("arlr-o-clone", "rlr-o-clone"),
+        ("arlr-b-clone", "rlr-b-clone"),
+    )
     clones = robustness_config_from_dict(
         {"strategies": ["none", "rlr-o-clone", "arlr-o-clone"], "sources": ["random"]}
     )
@@ -144,6 +151,7 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
         "fire-agent:vs-rlr-b",
         "fire-agent:vs-rlr-o-clone",
         "fire-agent:vs-arlr-o-clone",
+        "fire-agent:vs-rlr-b-clone",
         "fire-agent:arlr-o-adversary",
         "fire-agent:arlr-b-adversary",
     }

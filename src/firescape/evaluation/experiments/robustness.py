@@ -95,6 +95,8 @@ STRATEGIES = (
     "arlr-b",
     "rlr-o-clone",
     "arlr-o-clone",
+    "rlr-b-clone",
+    "arlr-b-clone",
     "lookahead-oracle",
 )
 # per strategy, at most this many seeds (a prefix of the others'): lookahead-oracle plays rollouts
@@ -111,6 +113,7 @@ SOURCES = (
     "fire-agent:vs-rlr-b",
     "fire-agent:vs-rlr-o-clone",
     "fire-agent:vs-arlr-o-clone",
+    "fire-agent:vs-rlr-b-clone",
     "fire-agent:arlr-o-adversary",
     "fire-agent:arlr-b-adversary",
     "gwc",
@@ -150,6 +153,7 @@ class RobustnessConfig:
         ("arlr", "rlr"),
         ("arlr-b", "rlr-b"),
         ("arlr-o-clone", "rlr-o-clone"),
+        ("arlr-b-clone", "rlr-b-clone"),
     )
     workers: int = 1
     building: str | None = None
