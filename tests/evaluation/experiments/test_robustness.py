@@ -152,6 +152,7 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
         "fire-agent:vs-rlr-o-clone",
         "fire-agent:vs-arlr-o-clone",
         "fire-agent:vs-rlr-b-clone",
+        "fire-agent:vs-arlr-b-clone",
         "fire-agent:arlr-o-adversary",
         "fire-agent:arlr-b-adversary",
     }

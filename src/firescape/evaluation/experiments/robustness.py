@@ -114,6 +114,7 @@ SOURCES = (
     "fire-agent:vs-rlr-o-clone",
     "fire-agent:vs-arlr-o-clone",
     "fire-agent:vs-rlr-b-clone",
+    "fire-agent:vs-arlr-b-clone",
     "fire-agent:arlr-o-adversary",
     "fire-agent:arlr-b-adversary",
     "gwc",
