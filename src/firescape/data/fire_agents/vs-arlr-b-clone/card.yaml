@@ -422,7 +422,7 @@ plateau:
   - -260.242
   - 247.095
   rise: 2876.966
-commit: cdcba200f61aa796f2040baf22835ab0147305f3
+commit: 9327bd0914414eb8199dd0880ba0791e4a51642c
 evaluated_at_commit: cdcba200f61aa796f2040baf22835ab0147305f3
 machine:
   cpu_cores: 2

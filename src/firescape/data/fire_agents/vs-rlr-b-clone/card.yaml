@@ -438,7 +438,7 @@ plateau:
   - -288.745
   - 289.976
   rise: 3072.241
-commit: 9327bd0914414eb8199dd0880ba0791e4a51642c
+commit: 9662121fe1c8c966dc6cc369e0a44bd0c411b3a8
 evaluated_at_commit: 9327bd0914414eb8199dd0880ba0791e4a51642c
 machine:
   cpu_cores: 2
