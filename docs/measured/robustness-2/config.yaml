@@ -9,6 +9,8 @@ strategies:
 - arlr-b
 - rlr-o-clone
 - arlr-o-clone
+- rlr-b-clone
+- arlr-b-clone
 - lookahead-oracle
 sources:
 - random
@@ -18,13 +20,17 @@ sources:
 - fire-agent:vs-planner
 - fire-agent:vs-rlr
 - fire-agent:vs-rlr-b
+- fire-agent:vs-rlr-o-clone
+- fire-agent:vs-arlr-o-clone
+- fire-agent:vs-rlr-b-clone
+- fire-agent:vs-arlr-b-clone
 - fire-agent:arlr-o-adversary
 - fire-agent:arlr-b-adversary
 - gwc
 baseline: random
-episodes: 100
+episodes: 200
 seed: 0
-gwc_episodes: 20
+gwc_episodes: 40
 strategy_episodes:
   lookahead-oracle: 20
 compare:
@@ -34,6 +40,8 @@ compare:
   - rlr-b
 - - arlr-o-clone
   - rlr-o-clone
+- - arlr-b-clone
+  - rlr-b-clone
 workers: 2
 building: null
 population: null
