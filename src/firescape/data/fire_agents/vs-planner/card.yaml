@@ -1,17 +1,22 @@
 format: firescape-fire-agent-card v1
 name: vs-planner
-note: PPO on eq. 10 against the planner robots for 40,000 fire decisions on the world
-  after 0.2.0 (stairs, pinned level sources); killed at 33,792 and resumed from its
-  checkpoint at 32,768 with --resume. Its reward rose to about 1,900 in the first
-  10,000 decisions and drifted up a little after; by the card's plateau test it is
-  not flat (see the plateau line).
+note: 'PPO on eq. 10 against the planner''s robots on the world after 0.2.0: 58,104
+  fire decisions. Trained to 40,000 (run fa-planner-s0, main 0133af0), where the card''s
+  plateau test saw a drift up (+86, 95 % -98 to +270, bound 180); resumed in a copy
+  (run fa-planner-s0-long) with --until-flat --max-steps 80000, which raised the learning
+  rate again on the longer schedule; the reward dipped by about 100 and came back.
+  --until-flat stopped it at 50,176 on an interval that excluded zero (-75, -148 to
+  -2); trained on, the test called the curve flat at each of the 7 summaries from
+  51,200 to 57,344 (change -63 to +26, intervals at most +-71 against a bound of 177),
+  and the run was stopped there with SIGTERM. The 40,000-decision agent is still playable
+  as fire-agent:runs/fire/fa-planner-s0.'
 trained_against: planner
 fire_agent:
   file: fire_agent.pt
-  sha256: 174e63831be8171ba2f4732c5fdcd91088570ac5a40c5a464adb1f5677b82e3f
-  step: 40000
-  decisions: 40000
-  source: fa-planner-s0/fire_agent.pt
+  sha256: 3576180eec11a9290fefcb9b195e68114dc984008c434b23db74c6a94be91999
+  step: 58104
+  decisions: 58112
+  source: fa-planner-s0-long/fire_agent.pt
 env:
   building: null
   population: null
@@ -21,12 +26,12 @@ env:
   fire_interval_s: 10.0
   training: true
 training:
-  run_id: fa-planner-s0
+  run_id: fa-planner-s0-long
   seed: 0
-  env_steps: 40000
-  decisions: 40000
-  updates: 79
-  wall_time_s: 4588.9
+  env_steps: 58104
+  decisions: 58112
+  updates: 114
+  wall_time_s: 5315.7
   config:
     against: planner
     env:
@@ -133,7 +138,8 @@ training:
         sequence_length: 16
     num_envs: 8
     workers: 0
-    max_steps: 40000
+    max_steps: 80000
+    stop: max_steps
     checkpoint_interval: 4096
     keep_checkpoints: 3
     summary_freq: 1024
@@ -300,21 +306,89 @@ reward_curve:
   fire_reward: 1746.32
   survival_pct: 95.83
   global_health: 55.44
+- step: 40960
+  fire_reward: 2046.19
+  survival_pct: 96.29
+  global_health: 56.84
+- step: 41984
+  fire_reward: 1982.5
+  survival_pct: 95.79
+  global_health: 56.78
+- step: 43008
+  fire_reward: 1941.7
+  survival_pct: 95.52
+  global_health: 56.44
+- step: 44032
+  fire_reward: 1918.29
+  survival_pct: 95.23
+  global_health: 56.7
+- step: 45056
+  fire_reward: 1974.11
+  survival_pct: 95.63
+  global_health: 56.49
+- step: 46080
+  fire_reward: 1932.01
+  survival_pct: 95.38
+  global_health: 56.52
+- step: 47104
+  fire_reward: 1973.8
+  survival_pct: 95.55
+  global_health: 56.22
+- step: 48128
+  fire_reward: 1940.11
+  survival_pct: 95.48
+  global_health: 56.33
+- step: 49152
+  fire_reward: 1919.02
+  survival_pct: 95.34
+  global_health: 56.32
+- step: 50176
+  fire_reward: 1930.0
+  survival_pct: 95.26
+  global_health: 56.51
+- step: 51200
+  fire_reward: 1953.49
+  survival_pct: 95.55
+  global_health: 56.75
+- step: 52224
+  fire_reward: 1954.29
+  survival_pct: 95.64
+  global_health: 56.23
+- step: 53248
+  fire_reward: 1922.32
+  survival_pct: 95.51
+  global_health: 56.6
+- step: 54272
+  fire_reward: 1958.94
+  survival_pct: 95.61
+  global_health: 56.57
+- step: 55296
+  fire_reward: 2027.12
+  survival_pct: 95.89
+  global_health: 56.71
+- step: 56320
+  fire_reward: 1964.32
+  survival_pct: 95.82
+  global_health: 56.63
+- step: 57344
+  fire_reward: 1908.59
+  survival_pct: 95.4
+  global_health: 56.05
 plateau:
   key: fire_reward
   fraction: 0.2
   tolerance: 0.1
-  flat: false
-  window_start_step: 31948
-  window_end_step: 39936
-  summaries: 8
-  change: 85.812
+  flat: true
+  window_start_step: 45875
+  window_end_step: 57344
+  summaries: 12
+  change: 17.057
   change_ci95:
-  - -98.441
-  - 270.064
-  rise: 1801.548
-commit: 0133af00771c792fe4eacfb7bff8d4270a71068d
-evaluated_at_commit: 1e89b3aff4beab4a94c70d25565bf9b71c57032e
+  - -50.07
+  - 84.184
+  rise: 1766.547
+commit: 362c2120c0c7db958f8f37fc8a4d0844543fe1e5
+evaluated_at_commit: ccac113879bfd9b3fd69a5ed9802871a823a36fc
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v5701-x86_64-with-glibc2.36
@@ -337,13 +411,13 @@ evaluation:
   - strategy: none
     fire: fire-agent:vs-planner
     n: 20
-    survival_pct: 90.667
-    survival_pct_sem: 1.703
-    global_health: 51.601
-    global_health_sem: 1.054
-    fire_deaths: 1.8
-    smoke_deaths: 3.8
-    difficulty: 1965.414
+    survival_pct: 89.667
+    survival_pct_sem: 1.73
+    global_health: 51.741
+    global_health_sem: 0.888
+    fire_deaths: 0.95
+    smoke_deaths: 5.25
+    difficulty: 1776.694
   - strategy: none
     fire: random
     n: 20
@@ -357,13 +431,13 @@ evaluation:
   - strategy: greedy
     fire: fire-agent:vs-planner
     n: 20
-    survival_pct: 93.5
-    survival_pct_sem: 1.399
-    global_health: 55.318
-    global_health_sem: 1.1
-    fire_deaths: 1.15
-    smoke_deaths: 2.75
-    difficulty: 2013.032
+    survival_pct: 92.5
+    survival_pct_sem: 1.532
+    global_health: 55.244
+    global_health_sem: 1.023
+    fire_deaths: 1.05
+    smoke_deaths: 3.45
+    difficulty: 1834.386
   - strategy: greedy
     fire: random
     n: 20
@@ -377,13 +451,13 @@ evaluation:
   - strategy: planner
     fire: fire-agent:vs-planner
     n: 20
-    survival_pct: 93.583
-    survival_pct_sem: 1.142
-    global_health: 56.209
-    global_health_sem: 0.914
-    fire_deaths: 1.0
-    smoke_deaths: 2.85
-    difficulty: 2013.049
+    survival_pct: 93.25
+    survival_pct_sem: 1.493
+    global_health: 56.28
+    global_health_sem: 0.959
+    fire_deaths: 0.85
+    smoke_deaths: 3.2
+    difficulty: 1815.746
   - strategy: planner
     fire: random
     n: 20
@@ -394,4 +468,4 @@ evaluation:
     fire_deaths: 6.25
     smoke_deaths: 5.35
     difficulty: 4497.83
-shipped_at: '2026-12-24T06:30:30+00:00'
+shipped_at: '2026-12-24T15:50:33+00:00'
