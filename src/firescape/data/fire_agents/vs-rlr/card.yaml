@@ -1,17 +1,22 @@
 format: firescape-fire-agent-card v1
 name: vs-rlr
-note: 'The paper''s eq. 10 fire agent (PPO) trained against the from-scratch rlr (RLR-O,
-  stage 1 of issue 27) for 320,000 robot env steps (45,679 fire decisions) on
-  the world after 0.2.0; the robots did not learn while it did. Its cross-play partner
-  for the robustness test: does an adversary trained against RLR hurt RLR more than
-  ARLR?'
+note: 'PPO on eq. 10 against the from-scratch rlr robots (RLR-O, stage 1) on the world
+  after 0.2.0: 455,544 robot env steps, 67,306 fire decisions. Trained to 320,000
+  env steps (run fa-rlr-s0, main c27797c), not flat there (-225, 95 % -483 to +32,
+  bound 354); resumed in a copy (run fa-rlr-s0-long) with --until-flat --max-steps
+  700000, which raised the learning rate again. --until-flat stopped it at 343,040
+  (-58, -337 to +221) one summary after a not-flat one; trained on with --no-until-flat,
+  the verdict flickered (the change over the last fifth wandered from -228 to +225)
+  until it was flat at each of the 30 summaries from 424,960 to 454,656 (change -126
+  to +88), and the run was stopped there with SIGTERM. The 320,000-step agent is still
+  playable as fire-agent:runs/fire/fa-rlr-s0.'
 trained_against: rlr
 fire_agent:
   file: fire_agent.pt
-  sha256: 112fccd1135d6a4bae29de6a1ec5f7620dea19245a608d7feab539c3de0811c5
-  step: 320000
-  decisions: 45679
-  source: fa-rlr-s0/fire_agent.pt
+  sha256: 6c100145a86e4bf0bae979a189cd2f4c62966be36e14cc1dd7e49aaf12a01025
+  step: 455544
+  decisions: 67306
+  source: fa-rlr-s0-long/fire_agent.pt
 env:
   building: null
   population: null
@@ -21,12 +26,12 @@ env:
   fire_interval_s: 10.0
   training: true
 training:
-  run_id: fa-rlr-s0
+  run_id: fa-rlr-s0-long
   seed: 0
-  env_steps: 320000
-  decisions: 45679
-  updates: 88
-  wall_time_s: 4848.4
+  env_steps: 455544
+  decisions: 67306
+  updates: 129
+  wall_time_s: 5362.9
   config:
     against: rlr
     env:
@@ -133,7 +138,8 @@ training:
         sequence_length: 16
     num_envs: 8
     workers: 0
-    max_steps: 320000
+    max_steps: 700000
+    stop: max_steps
     checkpoint_interval: 4096
     keep_checkpoints: 3
     summary_freq: 1024
@@ -1392,21 +1398,549 @@ reward_curve:
   fire_reward: 112.68
   survival_pct: 82.5
   global_health: 48.43
+- step: 320512
+  fire_reward: -1014.88
+  survival_pct: 74.33
+  global_health: 41.87
+- step: 321536
+  fire_reward: 205.34
+  survival_pct: 82.92
+  global_health: 46.74
+- step: 322560
+  fire_reward: -121.79
+  survival_pct: 80.79
+  global_health: 45.86
+- step: 323584
+  fire_reward: 136.5
+  survival_pct: 83.04
+  global_health: 47.67
+- step: 324608
+  fire_reward: 292.92
+  survival_pct: 83.82
+  global_health: 46.15
+- step: 325632
+  fire_reward: 281.46
+  survival_pct: 82.94
+  global_health: 45.46
+- step: 326656
+  fire_reward: 666.81
+  survival_pct: 85.98
+  global_health: 46.98
+- step: 327680
+  fire_reward: 337.08
+  survival_pct: 83.69
+  global_health: 46.69
+- step: 328704
+  fire_reward: 701.79
+  survival_pct: 85.65
+  global_health: 48.15
+- step: 329728
+  fire_reward: 137.58
+  survival_pct: 82.25
+  global_health: 44.83
+- step: 330752
+  fire_reward: 291.28
+  survival_pct: 83.97
+  global_health: 47.45
+- step: 331776
+  fire_reward: -84.39
+  survival_pct: 80.87
+  global_health: 44.84
+- step: 332800
+  fire_reward: 446.5
+  survival_pct: 84.71
+  global_health: 47.72
+- step: 333824
+  fire_reward: 139.55
+  survival_pct: 83.15
+  global_health: 48.16
+- step: 334848
+  fire_reward: -234.41
+  survival_pct: 80.51
+  global_health: 45.74
+- step: 335872
+  fire_reward: 97.16
+  survival_pct: 82.54
+  global_health: 46.02
+- step: 336896
+  fire_reward: 208.94
+  survival_pct: 82.98
+  global_health: 47.03
+- step: 337920
+  fire_reward: 275.18
+  survival_pct: 83.82
+  global_health: 47.53
+- step: 338944
+  fire_reward: 171.1
+  survival_pct: 82.83
+  global_health: 46.33
+- step: 339968
+  fire_reward: 409.6
+  survival_pct: 84.44
+  global_health: 47.31
+- step: 340992
+  fire_reward: 25.72
+  survival_pct: 81.86
+  global_health: 47.28
+- step: 342016
+  fire_reward: 300.46
+  survival_pct: 84.06
+  global_health: 47.34
+- step: 343040
+  fire_reward: 420.85
+  survival_pct: 84.17
+  global_health: 47.45
+- step: 344064
+  fire_reward: 476.7
+  survival_pct: 84.9
+  global_health: 48.33
+- step: 345088
+  fire_reward: -19.67
+  survival_pct: 81.48
+  global_health: 46.13
+- step: 346112
+  fire_reward: 651.5
+  survival_pct: 86.0
+  global_health: 48.15
+- step: 347136
+  fire_reward: 465.23
+  survival_pct: 84.58
+  global_health: 46.87
+- step: 348160
+  fire_reward: 341.37
+  survival_pct: 83.75
+  global_health: 45.82
+- step: 349184
+  fire_reward: 124.62
+  survival_pct: 82.98
+  global_health: 46.69
+- step: 350208
+  fire_reward: 332.46
+  survival_pct: 84.12
+  global_health: 47.73
+- step: 351232
+  fire_reward: 11.59
+  survival_pct: 82.04
+  global_health: 46.15
+- step: 352256
+  fire_reward: -165.99
+  survival_pct: 81.3
+  global_health: 45.78
+- step: 353280
+  fire_reward: 36.51
+  survival_pct: 82.4
+  global_health: 46.08
+- step: 354304
+  fire_reward: 288.07
+  survival_pct: 83.07
+  global_health: 46.95
+- step: 355328
+  fire_reward: 137.53
+  survival_pct: 83.06
+  global_health: 47.39
+- step: 356352
+  fire_reward: 414.65
+  survival_pct: 85.0
+  global_health: 48.98
+- step: 357376
+  fire_reward: 201.13
+  survival_pct: 83.33
+  global_health: 47.14
+- step: 358400
+  fire_reward: -219.87
+  survival_pct: 81.27
+  global_health: 45.57
+- step: 359424
+  fire_reward: 284.59
+  survival_pct: 83.08
+  global_health: 47.22
+- step: 360448
+  fire_reward: 770.34
+  survival_pct: 86.07
+  global_health: 47.73
+- step: 361472
+  fire_reward: 128.92
+  survival_pct: 83.11
+  global_health: 47.07
+- step: 362496
+  fire_reward: 733.61
+  survival_pct: 86.05
+  global_health: 47.84
+- step: 363520
+  fire_reward: 53.52
+  survival_pct: 82.26
+  global_health: 46.29
+- step: 364544
+  fire_reward: 363.48
+  survival_pct: 83.79
+  global_health: 46.97
+- step: 365568
+  fire_reward: 98.47
+  survival_pct: 82.92
+  global_health: 47.04
+- step: 366592
+  fire_reward: -97.21
+  survival_pct: 81.15
+  global_health: 45.75
+- step: 367616
+  fire_reward: 317.32
+  survival_pct: 83.95
+  global_health: 45.84
+- step: 368640
+  fire_reward: 190.93
+  survival_pct: 83.07
+  global_health: 47.05
+- step: 369664
+  fire_reward: 18.1
+  survival_pct: 81.86
+  global_health: 45.96
+- step: 370688
+  fire_reward: 461.95
+  survival_pct: 84.0
+  global_health: 46.94
+- step: 371712
+  fire_reward: -20.15
+  survival_pct: 82.04
+  global_health: 46.44
+- step: 372736
+  fire_reward: -316.18
+  survival_pct: 80.07
+  global_health: 45.39
+- step: 373760
+  fire_reward: 141.28
+  survival_pct: 81.83
+  global_health: 45.85
+- step: 374784
+  fire_reward: -25.44
+  survival_pct: 81.76
+  global_health: 46.89
+- step: 375808
+  fire_reward: -16.29
+  survival_pct: 81.85
+  global_health: 46.34
+- step: 376832
+  fire_reward: -11.75
+  survival_pct: 82.06
+  global_health: 46.6
+- step: 377856
+  fire_reward: -157.33
+  survival_pct: 80.32
+  global_health: 45.1
+- step: 378880
+  fire_reward: 127.3
+  survival_pct: 82.02
+  global_health: 44.67
+- step: 379904
+  fire_reward: 495.76
+  survival_pct: 84.77
+  global_health: 46.55
+- step: 380928
+  fire_reward: 230.6
+  survival_pct: 83.42
+  global_health: 46.62
+- step: 381952
+  fire_reward: -92.37
+  survival_pct: 82.06
+  global_health: 45.93
+- step: 382976
+  fire_reward: -70.07
+  survival_pct: 82.22
+  global_health: 45.62
+- step: 384000
+  fire_reward: 407.86
+  survival_pct: 84.3
+  global_health: 46.73
+- step: 385024
+  fire_reward: 192.61
+  survival_pct: 83.33
+  global_health: 47.71
+- step: 386048
+  fire_reward: -234.32
+  survival_pct: 81.14
+  global_health: 46.59
+- step: 387072
+  fire_reward: 364.74
+  survival_pct: 84.55
+  global_health: 48.42
+- step: 388096
+  fire_reward: 73.09
+  survival_pct: 82.54
+  global_health: 46.38
+- step: 389120
+  fire_reward: 435.56
+  survival_pct: 85.18
+  global_health: 48.02
+- step: 390144
+  fire_reward: 709.48
+  survival_pct: 86.3
+  global_health: 48.99
+- step: 391168
+  fire_reward: -24.48
+  survival_pct: 81.45
+  global_health: 45.12
+- step: 392192
+  fire_reward: 385.96
+  survival_pct: 84.22
+  global_health: 47.63
+- step: 393216
+  fire_reward: 737.12
+  survival_pct: 86.67
+  global_health: 48.81
+- step: 394240
+  fire_reward: -26.49
+  survival_pct: 81.75
+  global_health: 46.07
+- step: 395264
+  fire_reward: -471.45
+  survival_pct: 78.75
+  global_health: 44.17
+- step: 396288
+  fire_reward: 108.1
+  survival_pct: 82.31
+  global_health: 47.01
+- step: 397312
+  fire_reward: 241.73
+  survival_pct: 83.0
+  global_health: 47.13
+- step: 398336
+  fire_reward: -212.04
+  survival_pct: 81.22
+  global_health: 46.01
+- step: 399360
+  fire_reward: 80.07
+  survival_pct: 82.75
+  global_health: 47.18
+- step: 400384
+  fire_reward: -106.0
+  survival_pct: 81.23
+  global_health: 46.0
+- step: 401408
+  fire_reward: 137.89
+  survival_pct: 83.0
+  global_health: 47.92
+- step: 402432
+  fire_reward: 42.37
+  survival_pct: 81.74
+  global_health: 44.16
+- step: 403456
+  fire_reward: 475.09
+  survival_pct: 85.23
+  global_health: 47.51
+- step: 404480
+  fire_reward: -65.11
+  survival_pct: 82.04
+  global_health: 46.75
+- step: 405504
+  fire_reward: 457.34
+  survival_pct: 84.71
+  global_health: 47.82
+- step: 406528
+  fire_reward: -296.64
+  survival_pct: 80.45
+  global_health: 45.86
+- step: 407552
+  fire_reward: -85.72
+  survival_pct: 81.58
+  global_health: 46.93
+- step: 408576
+  fire_reward: -249.81
+  survival_pct: 80.74
+  global_health: 46.65
+- step: 409600
+  fire_reward: 114.71
+  survival_pct: 83.06
+  global_health: 46.36
+- step: 410624
+  fire_reward: -163.89
+  survival_pct: 81.84
+  global_health: 45.69
+- step: 411648
+  fire_reward: 235.09
+  survival_pct: 83.48
+  global_health: 46.23
+- step: 412672
+  fire_reward: -69.38
+  survival_pct: 81.23
+  global_health: 45.66
+- step: 413696
+  fire_reward: 44.19
+  survival_pct: 82.86
+  global_health: 47.11
+- step: 414720
+  fire_reward: 548.38
+  survival_pct: 85.56
+  global_health: 47.87
+- step: 415744
+  fire_reward: -38.31
+  survival_pct: 81.44
+  global_health: 46.39
+- step: 416768
+  fire_reward: 139.81
+  survival_pct: 83.02
+  global_health: 45.78
+- step: 417792
+  fire_reward: 325.24
+  survival_pct: 84.17
+  global_health: 47.64
+- step: 418816
+  fire_reward: 195.33
+  survival_pct: 82.81
+  global_health: 45.02
+- step: 419840
+  fire_reward: 213.65
+  survival_pct: 83.02
+  global_health: 45.55
+- step: 420864
+  fire_reward: -7.07
+  survival_pct: 81.79
+  global_health: 45.6
+- step: 421888
+  fire_reward: 257.5
+  survival_pct: 83.52
+  global_health: 46.47
+- step: 422912
+  fire_reward: 235.99
+  survival_pct: 84.03
+  global_health: 48.66
+- step: 423936
+  fire_reward: 194.1
+  survival_pct: 83.13
+  global_health: 47.34
+- step: 424960
+  fire_reward: 716.99
+  survival_pct: 86.57
+  global_health: 48.79
+- step: 425984
+  fire_reward: 510.12
+  survival_pct: 84.93
+  global_health: 47.34
+- step: 427008
+  fire_reward: 704.14
+  survival_pct: 86.11
+  global_health: 47.89
+- step: 428032
+  fire_reward: 344.68
+  survival_pct: 84.42
+  global_health: 47.07
+- step: 429056
+  fire_reward: -25.71
+  survival_pct: 82.38
+  global_health: 46.45
+- step: 430080
+  fire_reward: 746.95
+  survival_pct: 86.76
+  global_health: 48.83
+- step: 431104
+  fire_reward: 131.57
+  survival_pct: 83.11
+  global_health: 46.58
+- step: 432128
+  fire_reward: -314.06
+  survival_pct: 80.1
+  global_health: 43.93
+- step: 433152
+  fire_reward: 456.48
+  survival_pct: 85.1
+  global_health: 48.0
+- step: 434176
+  fire_reward: 637.6
+  survival_pct: 85.95
+  global_health: 48.12
+- step: 435200
+  fire_reward: 165.52
+  survival_pct: 82.92
+  global_health: 47.93
+- step: 436224
+  fire_reward: 34.89
+  survival_pct: 82.55
+  global_health: 47.86
+- step: 437248
+  fire_reward: -354.03
+  survival_pct: 80.08
+  global_health: 45.47
+- step: 438272
+  fire_reward: -259.29
+  survival_pct: 80.1
+  global_health: 43.26
+- step: 439296
+  fire_reward: 238.47
+  survival_pct: 83.77
+  global_health: 47.1
+- step: 440320
+  fire_reward: -365.88
+  survival_pct: 80.64
+  global_health: 46.09
+- step: 441344
+  fire_reward: 210.77
+  survival_pct: 84.27
+  global_health: 47.97
+- step: 442368
+  fire_reward: 295.83
+  survival_pct: 83.89
+  global_health: 47.95
+- step: 443392
+  fire_reward: 91.43
+  survival_pct: 83.02
+  global_health: 47.68
+- step: 444416
+  fire_reward: -282.77
+  survival_pct: 79.92
+  global_health: 45.58
+- step: 445440
+  fire_reward: 635.58
+  survival_pct: 85.87
+  global_health: 47.82
+- step: 446464
+  fire_reward: 364.82
+  survival_pct: 84.44
+  global_health: 47.59
+- step: 447488
+  fire_reward: 56.66
+  survival_pct: 83.15
+  global_health: 47.71
+- step: 448512
+  fire_reward: -107.64
+  survival_pct: 80.83
+  global_health: 45.81
+- step: 449536
+  fire_reward: -20.79
+  survival_pct: 81.96
+  global_health: 45.85
+- step: 450560
+  fire_reward: 471.49
+  survival_pct: 84.82
+  global_health: 46.89
+- step: 451584
+  fire_reward: 687.85
+  survival_pct: 85.74
+  global_health: 47.45
+- step: 452608
+  fire_reward: -387.04
+  survival_pct: 80.0
+  global_health: 45.02
+- step: 453632
+  fire_reward: 344.34
+  survival_pct: 84.06
+  global_health: 46.87
+- step: 454656
+  fire_reward: -194.25
+  survival_pct: 80.56
+  global_health: 45.9
 plateau:
   key: fire_reward
   fraction: 0.2
   tolerance: 0.1
-  flat: false
-  window_start_step: 256000
-  window_end_step: 320000
-  summaries: 64
-  change: -225.343
+  flat: true
+  window_start_step: 363724
+  window_end_step: 454656
+  summaries: 89
+  change: 53.265
   change_ci95:
-  - -482.803
-  - 32.117
-  rise: 3539.52
-commit: c27797ca63ea569e394234a223d6c2a64e7ea459
-evaluated_at_commit: be405d45769b98f56a4e8d8bb26ca8edfd8b0b90
+  - -160.039
+  - 266.569
+  rise: 3537.413
+commit: 6a3f5bf7a9712dfa2a6ebf7f81e464ba9e69c088
+evaluated_at_commit: 6a3f5bf7a9712dfa2a6ebf7f81e464ba9e69c088
 machine:
   cpu_cores: 2
   platform: Linux-6.18.44-fc-v5701-x86_64-with-glibc2.36
@@ -1430,13 +1964,13 @@ evaluation:
   - strategy: none
     fire: fire-agent:vs-rlr
     n: 20
-    survival_pct: 87.833
-    survival_pct_sem: 1.83
-    global_health: 50.871
-    global_health_sem: 1.06
-    fire_deaths: 1.65
-    smoke_deaths: 5.65
-    difficulty: 2478.913
+    survival_pct: 89.917
+    survival_pct_sem: 1.468
+    global_health: 50.852
+    global_health_sem: 1.069
+    fire_deaths: 1.75
+    smoke_deaths: 4.3
+    difficulty: 2381.461
   - strategy: none
     fire: random
     n: 20
@@ -1450,13 +1984,13 @@ evaluation:
   - strategy: greedy
     fire: fire-agent:vs-rlr
     n: 20
-    survival_pct: 92.25
-    survival_pct_sem: 1.614
-    global_health: 55.117
-    global_health_sem: 1.075
+    survival_pct: 90.5
+    survival_pct_sem: 1.685
+    global_health: 53.839
+    global_health_sem: 1.185
     fire_deaths: 1.8
-    smoke_deaths: 2.85
-    difficulty: 2545.161
+    smoke_deaths: 3.9
+    difficulty: 2147.051
   - strategy: greedy
     fire: random
     n: 20
@@ -1470,13 +2004,13 @@ evaluation:
   - strategy: planner
     fire: fire-agent:vs-rlr
     n: 20
-    survival_pct: 92.083
-    survival_pct_sem: 1.747
-    global_health: 55.755
-    global_health_sem: 1.069
-    fire_deaths: 1.95
-    smoke_deaths: 2.8
-    difficulty: 2487.899
+    survival_pct: 92.0
+    survival_pct_sem: 1.219
+    global_health: 54.735
+    global_health_sem: 1.11
+    fire_deaths: 1.45
+    smoke_deaths: 3.35
+    difficulty: 2236.9
   - strategy: planner
     fire: random
     n: 20
@@ -1490,13 +2024,13 @@ evaluation:
   - strategy: rlr
     fire: fire-agent:vs-rlr
     n: 20
-    survival_pct: 81.167
-    survival_pct_sem: 1.916
-    global_health: 46.509
-    global_health_sem: 0.832
-    fire_deaths: 4.95
-    smoke_deaths: 6.35
-    difficulty: 2464.397
+    survival_pct: 79.667
+    survival_pct_sem: 2.312
+    global_health: 45.909
+    global_health_sem: 1.109
+    fire_deaths: 5.5
+    smoke_deaths: 6.7
+    difficulty: 2365.896
   - strategy: rlr
     fire: random
     n: 20
@@ -1507,4 +2041,4 @@ evaluation:
     fire_deaths: 10.2
     smoke_deaths: 8.75
     difficulty: 4548.767
-shipped_at: '2026-12-24T08:57:34+00:00'
+shipped_at: '2026-12-24T16:12:56+00:00'
