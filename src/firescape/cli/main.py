@@ -337,7 +337,7 @@ def _cmd_train_fire(args: argparse.Namespace) -> int:
             seed=args.seed,
             max_steps=args.max_steps,
             num_envs=args.num_envs,
-            stop=None if args.until_flat is None else ("flat" if args.until_flat else "max_steps"),
+            stop={None: None, True: "flat", False: "max_steps"}[args.until_flat],
             resume=args.resume,
             force=args.force,
             progress=not args.no_progress,

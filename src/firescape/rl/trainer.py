@@ -892,19 +892,16 @@ def _stop_signals_raise() -> Iterator[None]:
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous_int = signal.getsignal(signal.SIGINT)
-    previous_term = signal.getsignal(signal.SIGTERM)
-    if previous_int is signal.SIG_IGN:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-    if previous_term is signal.SIG_DFL:
-        signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)
+    replaced = []  # (signal, the handler it had)
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        replaced.append((signal.SIGINT, signal.signal(signal.SIGINT, signal.default_int_handler)))
+    if signal.getsignal(signal.SIGTERM) is signal.SIG_DFL:
+        replaced.append((signal.SIGTERM, signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)))
     try:
         yield
     finally:
-        if previous_int is signal.SIG_IGN:
-            signal.signal(signal.SIGINT, previous_int)
-        if previous_term is signal.SIG_DFL:
-            signal.signal(signal.SIGTERM, previous_term)
+        for signum, previous in replaced:
+            signal.signal(signum, previous)
 
 
 def _raise_keyboard_interrupt(signum: int, frame: object) -> None:
