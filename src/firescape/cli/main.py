@@ -664,6 +664,13 @@ def _add_experiment_parser(sub) -> None:
                 help="at most N seeds (from --seed) for strategy NAME, e.g. lookahead-oracle=20 (replaces "
                 "the config's caps)",
             )
+            e.add_argument(
+                "--replay",
+                nargs="+",
+                metavar="F",
+                help="sources whose episodes saved in --out are dropped and played again (a fire agent "
+                "shipped anew under its old name)",
+            )
         if name == "rewards":
             e.add_argument("--runs", type=_positive_int, metavar="N", help="training runs per method")
             e.add_argument("--max-steps", type=_positive_int, metavar="N", help="training steps per run")
@@ -972,7 +979,8 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
             load, from_dict, run = load_exp2_config, exp2_config_from_dict, run_exp2
         # without --config: the defaults of configs/experiments/<name>.yaml (the config class defaults)
         config = load(args.config, **overrides) if args.config else from_dict(overrides)
-        result = run(config, args.out, progress=not args.no_progress)
+        replay = {"replay": tuple(args.replay)} if args.name == "robustness" and args.replay else {}
+        result = run(config, args.out, progress=not args.no_progress, **replay)
     except (ExperimentConfigError, ValueError, OSError) as exc:
         raise UsageError(str(exc)) from None
     except KeyboardInterrupt:

@@ -373,7 +373,7 @@ class EpisodeRun:
                     f"{self.csv_path}: seed {row['seed']} of {row['strategy']} on {row['level']} was made "
                     f"from other inputs: {' and '.join(what[c] for c in changed)} changed since; resuming "
                     "would mix their results: write to another --out, or start again (firescape run: "
-                    "--force; an experiment: remove its episodes.csv)"
+                    "--force; robustness: --replay SOURCE; another experiment: remove its episodes.csv)"
                 )
             self.done[key] = row
 

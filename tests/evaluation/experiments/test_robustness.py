@@ -45,10 +45,10 @@ from firescape.sim.simulation import Simulation
 SEEDS = 2  # seeds per strategy and source (0, 1); gwc plays seed 0 only
 
 
-def _tiny_fire_agent(building_path: Path, path: Path) -> Path:
+def _tiny_fire_agent(building_path: Path, path: Path, seed: int = 0) -> Path:
     cfg = EnvConfig.from_kwargs(building=str(building_path), fire="adversary")
     space = FirescapeEnv(cfg).observation_space("fire")
-    torch.manual_seed(0)
+    torch.manual_seed(seed)
     model = FireActorCritic(
         ObsSpec(tuple(space["grid"].shape), int(space["vector"].shape[0])),
         NetworkSettings(hidden_units=16, num_layers=1, normalize=False, memory_size=0),
@@ -264,6 +264,30 @@ def test_a_rerun_after_an_interruption_gives_the_same_rows(world, ran, tmp_path)
     assert len(result["rows"]) == len(first)
     assert (out / "health.csv").read_text() == (ran / "health.csv").read_text()
     assert (out / "crossplay.csv").read_text() == (ran / "crossplay.csv").read_text()
+
+
+def test_replay_plays_a_reshipped_fire_agents_episodes_again_and_keeps_the_others(world, tmp_path, capsys):
+    agent = _tiny_fire_agent(Path(world["building"]), tmp_path / "agent" / "fire_agent.pt")
+    source = f"fire-agent:{agent}"
+    args = ["experiment", "robustness", "--out", str(tmp_path / "out"), "--no-progress", "--building"]
+    args += [world["building"], "--strategies", "none", "greedy", "--sources", "random", source]
+    args += ["--episodes", "2"]
+    assert main(args) == 0
+    before = (tmp_path / "out" / "episodes.csv").read_text().splitlines()
+    _tiny_fire_agent(Path(world["building"]), agent, seed=1)  # shipped anew under the same name
+    capsys.readouterr()
+    assert main(args) == 2  # resuming alone refuses rows made from the old file
+    assert "other inputs" in capsys.readouterr().err
+    assert main([*args, "--replay", "L5"]) == 2
+    assert "--replay: 'L5' is not one of the sources" in capsys.readouterr().err
+    assert main([*args, "--replay", source]) == 0
+    after = (tmp_path / "out" / "episodes.csv").read_text().splitlines()
+    assert len(after) == len(before) == 1 + 2 * 2 * 2
+    old_agent_rows = {line for line in before if str(agent) in line}
+    assert len(old_agent_rows) == 4 and not old_agent_rows & set(after)  # played again, new inputs
+    assert {line for line in before if str(agent) not in line} <= set(after)  # random's rows kept
+    people = (tmp_path / "out" / "people.csv").read_text().splitlines()
+    assert len(people) == len(after)  # one line per episode: the old agent's lines dropped
 
 
 def test_gwc_against_a_learned_strategy_runs_and_is_no_better_than_its_random_start(world):

@@ -395,11 +395,20 @@ class PeopleFile:
 
 
 def run_robustness(
-    config: RobustnessConfig, out_dir: str | os.PathLike[str], *, progress: bool = True
+    config: RobustnessConfig,
+    out_dir: str | os.PathLike[str],
+    *,
+    progress: bool = True,
+    replay: tuple[str, ...] = (),
 ) -> dict[str, Any]:
-    """Run (or resume) the robustness experiment and write its outputs; returns its tables."""
+    """Run (or resume) the robustness experiment and write its outputs; returns its tables.
+
+    ``replay``: sources of the config whose saved episodes are dropped first and played again (a
+    fire agent shipped anew under the same name: resuming alone refuses rows made from its old file)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    if replay:
+        drop_sources(config, out, replay)
     write_text_atomic(
         out / "config.yaml", yaml.safe_dump({"experiment": "robustness", **config.to_dict()}, sort_keys=False)
     )
@@ -426,6 +435,40 @@ def run_robustness(
         people.close()
     wall_s = time.perf_counter() - started
     return write_outputs(config, out, rows, people.read(rows), building.name, wall_s)
+
+
+def drop_sources(config: RobustnessConfig, out: Path, sources: tuple[str, ...]) -> dict[str, int]:
+    """Delete the rows of ``sources`` (sources of ``config``) from ``out``'s episodes.csv and
+    people.csv, each file rewritten atomically (a line cut short by an interrupt is dropped too);
+    returns the number of rows dropped per file."""
+    unknown = [s for s in sources if s not in config.sources]
+    if unknown:
+        raise ExperimentConfigError(
+            f"--replay: '{unknown[0]}' is not one of the sources {list(config.sources)}"
+        )
+    labels = {label for label, src in source_of_label(config).items() if src in sources}
+    dropped = {}
+    for name in ("episodes.csv", "people.csv"):
+        path = out / name
+        if not path.exists():
+            continue
+        text = path.read_text(encoding="utf-8")
+        lines = text[: text.rfind("\n") + 1].splitlines()  # a last line without its end: cut short
+        if not lines:
+            continue
+        header = next(csv.reader(lines[:1]))
+        if "level" not in header:
+            raise ExperimentConfigError(f"{path}: no 'level' column in its header {header!r}")
+        column = header.index("level")
+        kept = [lines[0]]
+        for line in lines[1:]:
+            fields = next(csv.reader([line]), [])
+            if len(fields) > column and fields[column] in labels:
+                continue
+            kept.append(line)
+        dropped[name] = len(lines) - len(kept)
+        write_text_atomic(path, "".join(line + "\n" for line in kept))
+    return dropped
 
 
 def episode_plan(config: RobustnessConfig) -> list[tuple[list[str], list[str], range]]:
