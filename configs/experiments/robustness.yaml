@@ -17,7 +17,7 @@ strategies: [none, greedy, planner, rlr, arlr, rlr-b, arlr-b, rlr-o-clone, arlr-
 # at most this many seeds (seed .. seed + N - 1, a prefix of the others': pairing by seed holds) for a
 # slow strategy: lookahead-oracle takes about 26 s an episode on one core (docs/measured/lookahead.md)
 strategy_episodes: {lookahead-oracle: 20}
-sources: [random, L5, L5:drawn, fire-agent:vs-greedy, fire-agent:vs-planner, fire-agent:vs-rlr, fire-agent:vs-rlr-b, fire-agent:vs-rlr-o-clone, fire-agent:vs-arlr-o-clone, fire-agent:vs-rlr-b-clone, fire-agent:vs-arlr-b-clone, fire-agent:arlr-o-adversary, fire-agent:arlr-b-adversary, gwc]
+sources: [random, L5, L5:drawn, fire-agent:vs-greedy, fire-agent:vs-planner, fire-agent:vs-rlr, fire-agent:vs-arlr, fire-agent:vs-rlr-b, fire-agent:vs-rlr-o-clone, fire-agent:vs-arlr-o-clone, fire-agent:vs-rlr-b-clone, fire-agent:vs-arlr-b-clone, fire-agent:arlr-o-adversary, fire-agent:arlr-b-adversary, gwc]
 baseline: random         # the drops are measured from this source
 episodes: 200            # seeds per strategy and source: seed .. seed + episodes - 1 (the table seeds)
 seed: 0

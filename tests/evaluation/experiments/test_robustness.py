@@ -148,6 +148,7 @@ def test_the_learned_defaults_are_the_from_scratch_policies_beside_the_clones(mo
         "fire-agent:vs-greedy",
         "fire-agent:vs-planner",
         "fire-agent:vs-rlr",
+        "fire-agent:vs-arlr",
         "fire-agent:vs-rlr-b",
         "fire-agent:vs-rlr-o-clone",
         "fire-agent:vs-arlr-o-clone",

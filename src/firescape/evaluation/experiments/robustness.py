@@ -110,6 +110,7 @@ SOURCES = (
     "fire-agent:vs-greedy",
     "fire-agent:vs-planner",
     "fire-agent:vs-rlr",
+    "fire-agent:vs-arlr",
     "fire-agent:vs-rlr-b",
     "fire-agent:vs-rlr-o-clone",
     "fire-agent:vs-arlr-o-clone",
