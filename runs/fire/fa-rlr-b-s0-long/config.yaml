@@ -1,0 +1,112 @@
+against: rlr-b
+env:
+  building: null
+  fire: adversary
+  level: L3
+  reward: optimized
+  robot_command: learned
+  training: true
+  population: null
+  max_decision_interval_s: 10.0
+  grid_size: 40
+  max_cycles: null
+  navigation_credit: once_toward_exit
+  route_features: none
+  rewards:
+    evacuated_bonus: null
+    death_penalty: null
+    navigation_group: null
+    rate_per_frame: 0.01
+    encounter_fire: -100.0
+    destroyed: null
+    navigation_individual: null
+    fire_invalid: -200.0
+    fire_death: -200.0
+    fire_low_health_slope: 5.0
+    fire_high_health_slope: 1.25
+    fire_peak_health: 20.0
+  sim:
+    dt_s: 0.1
+    max_duration_s: 300.0
+    initial_health: 100.0
+    smoke_damage_per_s: 0.5
+    heat_damage_per_s: 20.0
+    heat_radius_m: 1.5
+    walk_speed_mean_mps: 1.34
+    walk_speed_std_mps: 0.26
+    walk_speed_min_mps: 0.6
+    walk_speed_max_mps: 2.0
+    body_radius_m: 0.25
+    time_gap_s: 1.0
+    neighbour_repulsion: 8.0
+    neighbour_repulsion_range_m: 0.1
+    wall_repulsion: 5.0
+    wall_repulsion_range_m: 0.02
+    spawn_tries: 200
+    fov_deg: 120.0
+    n_rays: 15
+    view_range_m: 20.0
+    sign_range_m: 40.0
+    sign_reach_cells: 2
+    memory_size: 20
+    look_round_looks: 3
+    side_glances: true
+    follow_radius_m: 10.0
+    follow_distance_m: 1.5
+    leader_grace_s: 3.0
+    think_interval_s: 0.3
+    door_preference: 0.05
+    room_door_preference: 0.9
+    stuck_time_s: 4.0
+    flame_avoid_radius_m: 1.5
+    spawn_fire_clearance_m: 2.0
+    stair_flight_length_m: 7.0
+    stair_down_speed_factor: 0.518
+    stair_up_speed_factor: 0.455
+    stair_flow_per_s: 1.2
+    stair_flight_capacity: 20
+    trust_probability: 1.0
+    team_release_m: 6.0
+    door_path_max_ratio: 2.0
+    robot_speed_mps: 1.2
+    snap_radius_m: 5.0
+    robot_fire_radius_m: 1.0
+    robot_reach_m: 0.3
+    robot_fire_clearance_cells: 1
+    spread_rate_per_s: 0.05
+    fire_sources: 8
+    first_fire_s: 0.0
+    fire_interval_s: 10.0
+fire:
+  batch_size: 128
+  buffer_size: 512
+  learning_rate: 0.0003
+  learning_rate_schedule: linear
+  learning_rate_floor: 0.1
+  beta: 0.005
+  beta_schedule: linear
+  epsilon: 0.2
+  epsilon_schedule: linear
+  lambd: 0.95
+  num_epoch: 3
+  gamma: 0.99
+  strength: 0.01
+  time_horizon: 64
+  max_grad_norm: 0.5
+  value_clipping: false
+  reward_normalization: true
+  network:
+    hidden_units: 256
+    num_layers: 3
+    normalize: false
+    memory_size: 0
+    sequence_length: 16
+num_envs: 8
+workers: 0
+max_steps: 1600000
+stop: max_steps
+checkpoint_interval: 4096
+keep_checkpoints: 3
+summary_freq: 1024
+seed: 0
+torch_threads: 1
