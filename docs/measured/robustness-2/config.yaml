@@ -19,6 +19,7 @@ sources:
 - fire-agent:vs-greedy
 - fire-agent:vs-planner
 - fire-agent:vs-rlr
+- fire-agent:vs-arlr
 - fire-agent:vs-rlr-b
 - fire-agent:vs-rlr-o-clone
 - fire-agent:vs-arlr-o-clone
@@ -42,7 +43,7 @@ compare:
   - rlr-o-clone
 - - arlr-b-clone
   - rlr-b-clone
-workers: 2
+workers: 1
 building: null
 population: null
 reward: optimized
