@@ -30,5 +30,8 @@ workers: 1
 building: null           # null = the shipped default building
 population: null
 reward: optimized        # the weights of R (group_return), which the gwc search minimises
+# E (eq. 12) per cell, every episode scored from its R and h with one calibration for all strategies:
+# Experiment 1's, fitted on the selection seeds (a path from where the command runs; null: no E)
+constants: docs/measured/exp1_constants.yaml
 bootstrap_samples: 10000
 bootstrap_seed: 0

@@ -47,5 +47,6 @@ workers: 1
 building: null
 population: null
 reward: optimized
+constants: docs/measured/exp1_constants.yaml
 bootstrap_samples: 10000
 bootstrap_seed: 0

@@ -665,6 +665,11 @@ def _add_experiment_parser(sub) -> None:
                 "the config's caps)",
             )
             e.add_argument(
+                "--constants",
+                metavar="FILE",
+                help="eq. 12 constants (firescape calibrate, Experiment 1's constants.yaml): E per cell",
+            )
+            e.add_argument(
                 "--replay",
                 nargs="+",
                 metavar="F",
@@ -935,7 +940,7 @@ _EXP_ONLY = {
     "exp1": ("strategies", "levels", "constants", "candidates"),
     "exp2": ("strategies", "levels", "backend", "address"),
     "rewards": ("runs", "max_steps", "methods", "num_envs", "summary_freq"),
-    "robustness": ("strategies", "sources", "gwc_episodes", "strategy_episodes"),
+    "robustness": ("strategies", "sources", "gwc_episodes", "strategy_episodes", "constants"),
 }
 
 

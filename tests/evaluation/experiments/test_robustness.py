@@ -18,6 +18,7 @@ from firescape.env.config import EnvConfig
 from firescape.env.firescape_env import FirescapeEnv
 from firescape.env.rewards import resolved_weights
 from firescape.evaluation.experiments import robustness
+from firescape.evaluation.experiments.efficiency import EfficiencyConstants, save_constants
 from firescape.evaluation.experiments.files import ExperimentConfigError
 from firescape.evaluation.experiments.robustness import (
     NOT_PLAYABLE,
@@ -289,6 +290,30 @@ def test_replay_plays_a_reshipped_fire_agents_episodes_again_and_keeps_the_other
     assert {line for line in before if str(agent) not in line} <= set(after)  # random's rows kept
     people = (tmp_path / "out" / "people.csv").read_text().splitlines()
     assert len(people) == len(after)  # one line per episode: the old agent's lines dropped
+
+
+def test_with_constants_every_cell_has_the_mean_e_of_its_episodes_by_one_calibration(world, ran, tmp_path):
+    numbers = {"alpha": 500.0, "b": 1.3, "c": 8.0, "k": 10.0, "beta": 0.9, "r_best": 5e3, "r_worst": -2e3}
+    constants = EfficiencyConstants(**numbers)
+    path = save_constants(constants, tmp_path / "constants.yaml")
+    out = tmp_path / "out"
+    out.mkdir()
+    for name in ("episodes.csv", "people.csv"):  # every episode played: only the tables are written
+        (out / name).write_bytes((ran / name).read_bytes())
+    config = robustness_config_from_dict(_settings(world, constants=str(path)))
+    result = run_robustness(config, out, progress=False)
+    assert len(result["rows"]) == len(read_results(ran / "episodes.csv"))
+    rows = by_source(read_results(ran / "episodes.csv"), config)
+    for cell in result["crossplay"]:
+        mine = [r for r in rows if r["strategy"] == cell["strategy"] and r["level"] == cell["source"]]
+        E = [constants.evaluate(float(r["group_return"]), float(r["difficulty"])) for r in mine]
+        assert cell["efficiency_mean"] == pytest.approx(sum(E) / len(E))
+    assert "efficiency_mean" in (out / "crossplay.csv").read_text().splitlines()[0]
+    assert "efficiency_mean" not in (ran / "crossplay.csv").read_text().splitlines()[0]  # no constants
+    assert "constants.yaml" in (out / "report.md").read_text()
+    (tmp_path / "bad.yaml").write_text("format: firescape-efficiency-constants\nalpha: 1\n")
+    with pytest.raises(ExperimentConfigError, match="key 'constants': .*bad.yaml: missing key"):
+        robustness_config_from_dict(_settings(world, constants=str(tmp_path / "bad.yaml")))
 
 
 def test_gwc_against_a_learned_strategy_runs_and_is_no_better_than_its_random_start(world):

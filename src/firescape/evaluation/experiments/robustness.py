@@ -32,7 +32,8 @@ there" needs that difference below zero, its interval and p < 0.05 both saying s
   missing episodes and never repeats or loses a row), ``people.csv``: per episode every person's
   health and status at its end (the histograms' data, written before the episode's row);
 - ``crossplay.csv``: per strategy and source, mean and 95 % t interval of survival (%), global
-  health, remaining health, fire and smoke deaths, h and h_120;
+  health, remaining health, fire and smoke deaths, h and h_120, and E (eq. 12) where ``constants``
+  names a calibration (one for all strategies, e.g. Experiment 1's);
 - ``drops.csv``: per strategy and adversarial source, the paired drop from the baseline with its
   95 % t interval; ``compare.csv``: the claim's test per pair, source and metric;
 - ``health.csv``: per strategy and source, health at the end (bins of 5) of the evacuated (their
@@ -64,6 +65,7 @@ from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape._strict import load_dataclass
 from firescape.building import default_building, load_building
 from firescape.evaluation.episode import level_scenario
+from firescape.evaluation.experiments.efficiency import ConstantsError, EfficiencyConstants, load_constants
 from firescape.evaluation.experiments.files import (
     ExperimentConfigError,
     check_strategies,
@@ -130,6 +132,7 @@ CROSSPLAY_METRICS = (
     ("difficulty", "h", 1.0),
     ("difficulty_h_120", "h_120", 1.0),
 )
+EFFICIENCY_METRIC = ("efficiency", "E", 1.0)  # with ``constants``: eq. 12 from each episode's R and h
 DROP_METRICS = (("survival_rate", "survival (points)", 100.0), ("global_health", "global health", 1.0))
 HEALTH_BIN = 5.0  # width of the health histograms' bins
 LOW_HEALTH = 30.0  # the share of evacuees leaving below this is reported (eq. 10 pays most near 20)
@@ -161,6 +164,9 @@ class RobustnessConfig:
     building: str | None = None
     population: int | None = None
     reward: str = "optimized"  # the weights of R (group_return), which the gwc search minimises
+    # a constants file of eq. 12 (firescape calibrate, or Experiment 1's constants.yaml): every episode
+    # scored with E from its R and h by that one calibration; None: no E
+    constants: str | None = None
     bootstrap_samples: int = 10_000
     bootstrap_seed: int = 0
 
@@ -280,6 +286,16 @@ def robustness_config_from_dict(
         if key == "building":
             if value is not None and not isinstance(value, str):
                 raise ExperimentConfigError(f"{where}: key 'building': expected a file path")
+            return value
+        if key == "constants":
+            if value is None:
+                return value
+            if not isinstance(value, str) or not value:
+                raise ExperimentConfigError(f"{where}: key 'constants': expected a constants file's path")
+            try:
+                load_constants(value)
+            except (ConstantsError, OSError) as exc:
+                raise ExperimentConfigError(f"{where}: key 'constants': {exc}") from None
             return value
         if key == "reward":
             if value not in ("optimized", "basic"):
@@ -550,16 +566,32 @@ def _by_seed(
     }
 
 
+def crossplay_metrics(config: RobustnessConfig) -> tuple[tuple[str, str, float], ...]:
+    """The cross-play table's metrics: :data:`CROSSPLAY_METRICS`, and E where ``constants`` is set."""
+    return CROSSPLAY_METRICS + ((EFFICIENCY_METRIC,) if config.constants else ())
+
+
+def scored(rows: list[dict[str, Any]], constants: EfficiencyConstants) -> list[dict[str, Any]]:
+    """The rows with ``efficiency``: E (eq. 12) from each row's group return R and difficulty h."""
+    R = np.array([float(r["group_return"]) for r in rows])
+    h = np.array([float(r["difficulty"]) for r in rows])
+    E = np.atleast_1d(np.asarray(constants.evaluate(R, h), dtype=float))
+    return [{**r, "efficiency": float(e)} for r, e in zip(rows, E, strict=True)]
+
+
 def crossplay_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[dict[str, Any]]:
-    """Per strategy and source: n and mean ± 95 % t half-width of :data:`CROSSPLAY_METRICS`, and a
-    note saying why a cell is empty where its strategy cannot play its source (:func:`not_playable`)."""
+    """Per strategy and source: n and mean ± 95 % t half-width of :func:`crossplay_metrics` (E from
+    ``constants``, :func:`scored`), and a note saying why a cell is empty where its strategy cannot
+    play its source (:func:`not_playable`)."""
     rows = by_source(rows, config)
+    if config.constants and rows and "efficiency" not in rows[0]:
+        rows = scored(rows, load_constants(config.constants))
     table = []
     for s in config.strategies:
         for src in config.sources:
             cell = [r for r in rows if r["strategy"] == s and r["level"] == src]
             entry: dict[str, Any] = {"strategy": s, "source": src, "n": len(cell)}
-            for m, _, scale in CROSSPLAY_METRICS:
+            for m, _, scale in crossplay_metrics(config):
                 mean, half, _ = mean_ci(float(r[m]) * scale for r in cell)
                 entry[f"{m}_mean"], entry[f"{m}_ci95"] = mean, half
             entry["note"] = not_playable(s, src) or ""
@@ -1043,17 +1075,25 @@ def report(
             for a in agents
         ]
         lines.append("")
+    metrics = crossplay_metrics(config)
     lines += [
         "## Cross-play (mean ± 95 % t interval)",
         "",
-        "| strategy | source | n | " + " | ".join(title for _, title, _ in CROSSPLAY_METRICS) + " |",
-        "|---|---|---|" + "---|" * len(CROSSPLAY_METRICS),
+        *(
+            [
+                f"E (eq. 12) of every episode from its R and h with one calibration for all strategies: "
+                f"`{relative_name(Path(config.constants))}`.",
+                "",
+            ]
+            if config.constants
+            else []
+        ),
+        "| strategy | source | n | " + " | ".join(title for _, title, _ in metrics) + " |",
+        "|---|---|---|" + "---|" * len(metrics),
     ]
+    digits = {"difficulty": 0, "difficulty_h_120": 0, "efficiency": 2}
     for e in crossplay:
-        cells = [
-            _cell(e[f"{m}_mean"], e[f"{m}_ci95"], 0 if m.startswith("difficulty") else 1)
-            for m, _, _ in CROSSPLAY_METRICS
-        ]
+        cells = [_cell(e[f"{m}_mean"], e[f"{m}_ci95"], digits.get(m, 1)) for m, _, _ in metrics]
         if e["note"]:
             cells = [e["note"]] + [""] * (len(cells) - 1)
         lines.append(
