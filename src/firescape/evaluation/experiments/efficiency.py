@@ -30,6 +30,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -375,6 +376,13 @@ def calibrate(
 
 # --------------------------------------------------------------------------------------------------
 # files
+
+
+def score_rows(rows: Sequence[dict[str, Any]], constants: EfficiencyConstants) -> np.ndarray:
+    """E (eq. 12) of every results row from its group return R and its difficulty h."""
+    R = np.array([float(r["group_return"]) for r in rows])
+    h = np.array([float(r["difficulty"]) for r in rows])
+    return np.atleast_1d(np.asarray(constants.evaluate(R, h), dtype=float))
 
 
 def save_constants(constants: EfficiencyConstants, path: str | os.PathLike[str]) -> Path:

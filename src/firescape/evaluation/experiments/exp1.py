@@ -52,6 +52,7 @@ from firescape.evaluation.experiments.efficiency import (
     calibrate,
     load_constants,
     save_constants,
+    score_rows,
 )
 from firescape.evaluation.experiments.files import (
     ExperimentConfigError,
@@ -507,13 +508,6 @@ def run_exp1(config: Exp1Config, out_dir: str | os.PathLike[str], *, progress: b
     return write_outputs(config, out, rows, constants, building.name, wall_s)
 
 
-def score(rows: list[dict[str, Any]], constants: EfficiencyConstants) -> np.ndarray:
-    """E (eq. 12) of every row from its group return R and its difficulty h."""
-    R = np.array([float(r["group_return"]) for r in rows])
-    h = np.array([float(r["difficulty"]) for r in rows])
-    return np.atleast_1d(np.asarray(constants.evaluate(R, h), dtype=float))
-
-
 def write_outputs(
     config: Exp1Config,
     out: Path,
@@ -523,7 +517,7 @@ def write_outputs(
     wall_s: float,
 ) -> dict[str, Any]:
     """The tables, figure and report of ``rows`` (all scored with ``constants``) into ``out``."""
-    E = score(rows, constants)
+    E = score_rows(rows, constants)
     strategies = tuple(s for s in config.strategies if any(r["strategy"] == s for r in rows))
     fig5 = fig5_table(rows, E, strategies, config.difficulty_edges, config.thresholds)
     e_bands = e_band_table(rows, E, strategies, config.thresholds)

@@ -65,7 +65,12 @@ from firescape._atomic import write_bytes_atomic, write_text_atomic
 from firescape._strict import load_dataclass
 from firescape.building import default_building, load_building
 from firescape.evaluation.episode import level_scenario
-from firescape.evaluation.experiments.efficiency import ConstantsError, EfficiencyConstants, load_constants
+from firescape.evaluation.experiments.efficiency import (
+    ConstantsError,
+    EfficiencyConstants,
+    load_constants,
+    score_rows,
+)
 from firescape.evaluation.experiments.files import (
     ExperimentConfigError,
     check_strategies,
@@ -573,10 +578,7 @@ def crossplay_metrics(config: RobustnessConfig) -> tuple[tuple[str, str, float],
 
 def scored(rows: list[dict[str, Any]], constants: EfficiencyConstants) -> list[dict[str, Any]]:
     """The rows with ``efficiency``: E (eq. 12) from each row's group return R and difficulty h."""
-    R = np.array([float(r["group_return"]) for r in rows])
-    h = np.array([float(r["difficulty"]) for r in rows])
-    E = np.atleast_1d(np.asarray(constants.evaluate(R, h), dtype=float))
-    return [{**r, "efficiency": float(e)} for r, e in zip(rows, E, strict=True)]
+    return [{**r, "efficiency": float(e)} for r, e in zip(rows, score_rows(rows, constants), strict=True)]
 
 
 def crossplay_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> list[dict[str, Any]]:
