@@ -459,17 +459,15 @@ def run_robustness(
     return write_outputs(config, out, rows, people.read(rows), building.name, wall_s)
 
 
-def drop_sources(config: RobustnessConfig, out: Path, sources: tuple[str, ...]) -> dict[str, int]:
+def drop_sources(config: RobustnessConfig, out: Path, sources: tuple[str, ...]) -> None:
     """Delete the rows of ``sources`` (sources of ``config``) from ``out``'s episodes.csv and
-    people.csv, each file rewritten atomically (a line cut short by an interrupt is dropped too);
-    returns the number of rows dropped per file."""
+    people.csv, each file rewritten atomically (a line cut short by an interrupt is dropped too)."""
     unknown = [s for s in sources if s not in config.sources]
     if unknown:
         raise ExperimentConfigError(
             f"--replay: '{unknown[0]}' is not one of the sources {list(config.sources)}"
         )
     labels = {label for label, src in source_of_label(config).items() if src in sources}
-    dropped = {}
     for name in ("episodes.csv", "people.csv"):
         path = out / name
         if not path.exists():
@@ -488,9 +486,7 @@ def drop_sources(config: RobustnessConfig, out: Path, sources: tuple[str, ...]) 
             if len(fields) > column and fields[column] in labels:
                 continue
             kept.append(line)
-        dropped[name] = len(lines) - len(kept)
         write_text_atomic(path, "".join(line + "\n" for line in kept))
-    return dropped
 
 
 def episode_plan(config: RobustnessConfig) -> list[tuple[list[str], list[str], range]]:
@@ -586,7 +582,7 @@ def crossplay_table(rows: list[dict[str, Any]], config: RobustnessConfig) -> lis
     ``constants``, :func:`scored`), and a note saying why a cell is empty where its strategy cannot
     play its source (:func:`not_playable`)."""
     rows = by_source(rows, config)
-    if config.constants and rows and "efficiency" not in rows[0]:
+    if config.constants:
         rows = scored(rows, load_constants(config.constants))
     table = []
     for s in config.strategies:
